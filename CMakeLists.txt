@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.22)
+project(psl_harness LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Dependencies (Debian 12 packages, installed by `make deps`).
+find_package(mujoco 2.2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ompl REQUIRED)
+find_package(PCL 1.13 REQUIRED COMPONENTS common filters kdtree)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Torch REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# The source tree root is the include root: #include "envs/env.h", "harness/params.h", ...
+include_directories(${CMAKE_SOURCE_DIR})
+add_compile_definitions(PSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Every module folder with a CMakeLists.txt is added; each defines its own library.
+macro(psl_add_modules parent)
+  file(GLOB _children RELATIVE ${CMAKE_SOURCE_DIR}/${parent} ${CMAKE_SOURCE_DIR}/${parent}/*)
+  list(SORT _children)
+  foreach(_child ${_children})
+    if(EXISTS ${CMAKE_SOURCE_DIR}/${parent}/${_child}/CMakeLists.txt)
+      add_subdirectory(${parent}/${_child})
+    endif()
+  endforeach()
+endmacro()
+
+add_subdirectory(envs)
+add_subdirectory(methods)
+add_subdirectory(harness)
+
+enable_testing()
+include(GoogleTest)
+psl_add_modules(tests)

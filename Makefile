@@ -1,0 +1,64 @@
+# psl-harness: the commands a user types. CMake does the building; this file wraps it.
+# See README.md for what each target does and how long it takes on a 2-core machine.
+
+BUILD_DIR ?= build
+BUDGET    ?= quick
+JOBS      ?= $(shell nproc)
+PYTHON    ?= /usr/bin/python3
+DB        ?= results/psl.db
+BIN       := $(BUILD_DIR)/psl-harness
+
+# The exact Debian 12 package list (see ../shared/reference/dependencies.md for why each one is here).
+DEB_PACKAGES := \
+  build-essential cmake pkg-config ccache git sqlite3 \
+  libmujoco-dev libosmesa6-dev libompl-dev libpcl-dev libopencv-dev libtorch-dev \
+  libopenblas0-openmp libeigen3-dev libcli11-dev libfmt-dev libyaml-cpp-dev \
+  libsqlite3-dev libgtest-dev libssl-dev nlohmann-json3-dev libcpp-httplib-dev \
+  python3-matplotlib python3-numpy
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: deps configure build test ctest smoke bench reproduce-table2 clean help
+
+help:
+	@echo "make deps | build | test | smoke | bench | reproduce-table2   (see README.md)"
+
+# Idempotent: asks dpkg first, so it costs about a second when everything is installed.
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do \
+	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "make deps: installing $$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $(DEB_PACKAGES); \
+	else echo "make deps: all $(words $(DEB_PACKAGES)) Debian packages present"; fi
+
+$(BUILD_DIR)/CMakeCache.txt:
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+
+configure: $(BUILD_DIR)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+ctest: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The smoke grid runs every registered method on a few tasks at the `smoke` budget, in a scratch database.
+smoke: build
+	rm -f $(BUILD_DIR)/smoke.db*
+	$(BIN) run experiments/smoke.yaml --budget smoke --db $(BUILD_DIR)/smoke.db
+	$(BIN) run experiments/smoke.yaml --budget smoke --db $(BUILD_DIR)/smoke.db --expect-none
+	$(BIN) status experiments/smoke.yaml --db $(BUILD_DIR)/smoke.db
+
+test: deps ctest smoke
+
+bench: build
+	$(BIN) bench env --task RS-Lift
+
+reproduce-table2: deps build
+	$(BIN) run experiments/table2.yaml --budget $(BUDGET) --db $(DB)
+	$(BIN) status experiments/table2.yaml --db $(DB)
+
+clean:
+	rm -rf $(BUILD_DIR)

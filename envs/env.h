@@ -1,0 +1,144 @@
+// The Env API: the only way methods see a simulated task. envs/ knows MuJoCo and nothing of methods.
+// Frames: world z up, metres, radians, quaternions (w, x, y, z) unless a field says otherwise.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+struct mjModel_;
+struct mjData_;
+typedef struct mjModel_ mjModel;
+typedef struct mjData_ mjData;
+
+namespace envs {
+
+// One rendered camera image. Rows top-down, row-major.
+struct Frame {
+  std::string camera;              // camera name, e.g. "agentview", "eye_in_hand"
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgb;        // height x width x 3; empty unless requested
+  std::vector<float> depth_m;      // height x width, metric z-depth along the optical axis, m; empty unless requested
+  std::vector<int32_t> seg;        // height x width, TaskInfo object index, or -1 (robot: kSegRobot, background/arena: -1)
+  Eigen::Matrix3d K = Eigen::Matrix3d::Identity();         // pinhole intrinsics, pixels (u right, v down)
+  Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();  // camera pose; camera frame x right, y down, z forward (OpenCV)
+};
+constexpr int32_t kSegRobot = -2;  // segmentation id of every robot geom (arm, hand, fingers)
+
+// What to render, as in {"agentview", 128, 128, rgb+depth+seg}.
+struct CameraRequest {
+  std::string camera;
+  int width = 84;
+  int height = 84;
+  bool rgb = true;
+  bool depth = false;
+  bool seg = false;
+};
+
+// A scene object with its language labels, resolved to MuJoCo ids once at model build time.
+struct ObjectInfo {
+  std::string name;                 // canonical name, e.g. "can", "square_nut", "door"
+  std::vector<std::string> labels;  // language labels and synonyms, e.g. {"can", "soda can"}
+  int body_id = -1;                 // MuJoCo body id of the object's root body
+  std::vector<int> geom_ids;        // collision geoms belonging to the object
+  bool movable = true;              // has a free joint (false: fixed or articulated like the door)
+};
+
+// A target region: a bin compartment, a peg, a handle. Used by Seq to aim and by planners as goals.
+struct RegionInfo {
+  std::string name;                 // e.g. "bin4", "gold_peg", "door_handle"
+  std::vector<std::string> labels;  // e.g. {"bin 4", "bin4"}
+  Eigen::Vector3d center_w = Eigen::Vector3d::Zero();     // world frame, m (for a handle: its site, at reset)
+  Eigen::Vector3d half_extent = Eigen::Vector3d::Zero();  // axis-aligned half sizes, m
+  int object_index = -1;            // TaskInfo object this region belongs to (peg, door), or -1
+};
+
+// One step of a language plan: (region label, stage termination condition), as in the paper's App. G.
+struct PlanStep {
+  std::string region;     // e.g. "can", "bin 4"
+  std::string condition;  // grasp | place | push | open | close | turn
+};
+
+// Static facts about a task: built once, shared by every episode.
+struct TaskInfo {
+  std::string name;              // e.g. "RS-Can"
+  std::string suite;             // e.g. "robosuite"
+  std::string description;       // the paper's task description (App. G)
+  int horizon = 0;               // env steps per episode (PSL's path_length)
+  int action_dim = 0;            // e.g. 7 for OSC_POSE + gripper
+  std::vector<PlanStep> plan;    // the paper's plan for this task
+  std::vector<ObjectInfo> objects;
+  std::vector<RegionInfo> regions;
+  std::vector<std::string> cameras;  // camera names this task can render
+};
+
+// Proprioception plus whatever frames were requested.
+struct Obs {
+  Eigen::Vector3d ee_pos_w = Eigen::Vector3d::Zero();   // grip site position, world, m
+  Eigen::Quaterniond ee_quat_w = Eigen::Quaterniond::Identity();  // grip site orientation, world
+  double gripper_opening = 0;                           // distance between finger joints, m (0 closed, 0.08 open)
+  Eigen::VectorXd joint_pos;                            // arm joints, rad (7)
+  Eigen::VectorXd joint_vel;                            // arm joints, rad/s (7)
+  std::map<std::string, Frame> frames;                  // requested cameras by name
+};
+
+// Privileged simulator state for oracle modes and planners.
+struct ObjectState {
+  Eigen::Vector3d pos_w = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond quat_w = Eigen::Quaterniond::Identity();
+};
+struct State {
+  std::vector<ObjectState> objects;     // indexed like TaskInfo::objects
+  std::map<std::string, double> joints; // articulated parts, e.g. {"door_hinge", 0.12}
+};
+
+// The result of one env step.
+struct StepResult {
+  Obs obs;
+  double reward = 0;
+  bool success = false;      // the task's success test at this step
+  bool terminated = false;   // episode over for a reason other than time (e.g. unstable sim)
+  bool truncated = false;    // horizon reached
+  std::string error;         // non-empty when terminated by a fault (e.g. "simulation unstable: ...")
+};
+
+// One simulated task instance. Not thread-safe: one Env per thread; create more with the factory.
+class Env {
+ public:
+  virtual ~Env() = default;
+  virtual const TaskInfo& task() const = 0;
+  // Starts an episode; all randomness of the episode derives from seed.
+  virtual Obs Reset(uint64_t seed) = 0;
+  // Applies one action in [-1, 1]^action_dim. Throws std::invalid_argument on wrong size or non-finite values.
+  virtual StepResult Step(const Eigen::VectorXd& action) = 0;
+  // Renders a camera now. Throws std::invalid_argument for an unknown camera name.
+  virtual Frame Render(const CameraRequest& request) = 0;
+  // Frames to attach to every Obs from now on (empty: none).
+  virtual void SetObservationCameras(std::vector<CameraRequest> requests) = 0;
+  virtual State GetState() const = 0;
+  virtual bool Success() const = 0;
+  virtual double Reward() const = 0;
+  virtual int steps() const = 0;  // env steps taken in this episode
+
+  // Robot access for IK, planning and teleporting (privileged).
+  virtual const mjModel* model() const = 0;
+  virtual const mjData* data() const = 0;
+  virtual std::vector<int> arm_qpos_adr() const = 0;   // qpos addresses of the 7 arm joints
+  virtual std::vector<int> arm_dof_adr() const = 0;    // dof addresses of the 7 arm joints
+  virtual int ee_site_id() const = 0;                   // grip site
+  // Sets the arm joints (and zero velocity) and runs forward kinematics; a held object (index) moves with the hand.
+  virtual void TeleportArm(const Eigen::VectorXd& q, int held_object = -1) = 0;
+  // True when both finger pads touch the object's geoms.
+  virtual bool IsGrasped(int object_index) const = 0;
+};
+
+// Creates fresh Env instances of one task (each has its own mjData; the compiled model may be shared).
+using EnvFactory = std::function<std::unique_ptr<Env>()>;
+
+}  // namespace envs

@@ -1,0 +1,7 @@
+// PLACEHOLDER until its owner lands it: registers nothing. Must be replaced before the issue closes.
+#include "harness/cli.h"
+
+namespace harness::cli {
+void AddRunCommand(CLI::App&) {}
+void AddWorkerCommand(CLI::App&) {}
+}  // namespace harness::cli

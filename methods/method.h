@@ -1,0 +1,57 @@
+// The Method API and the method registry. The harness knows methods only through this header:
+// a name, a parameter schema, and a factory. Learners train and call the shared evaluation protocol;
+// planners only evaluate. Everyone reports through the Recorder.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "envs/env.h"
+#include "harness/params.h"
+#include "harness/recorder.h"
+
+namespace methods {
+
+// Resolved budget of one cell (values from experiments/budgets.yaml, overridable per grid under `fixed:`).
+struct Budget {
+  std::string name;              // preset name: smoke | quick | paper
+  int64_t train_episodes = 0;    // training episodes per cell (0 for pure planners)
+  int64_t eval_every = 0;        // evaluate every this many training episodes
+  int64_t eval_episodes = 0;     // episodes per evaluation point
+  int64_t seeds = 1;             // seeds per (method, task) when a grid says `seed: budget`
+  double cell_timeout_s = 0;     // wall-clock limit per cell attempt, 0 = none
+};
+
+// What a cell gives its method.
+struct CellContext {
+  std::string task;              // task name, e.g. "RS-Can"
+  uint64_t seed = 0;             // cell seed
+  harness::ParamSet params;      // every declared parameter, defaults filled in
+  Budget budget;
+  envs::EnvFactory make_env;     // fresh env instances of `task`
+};
+
+class Method {
+ public:
+  virtual ~Method() = default;
+  // Runs the whole cell (train + evaluate, or evaluate only). Expected failures are recorded as metrics;
+  // a thrown exception fails the cell.
+  virtual void Run(const CellContext& ctx, harness::Recorder& recorder) = 0;
+};
+
+struct MethodInfo {
+  std::string name;                           // e.g. "psl"
+  std::string doc;                            // one line
+  std::vector<harness::ParamSpec> params;     // every key the method reads, with defaults
+  std::function<std::unique_ptr<Method>()> make;
+};
+
+// All registered methods, sorted by name. Defined in methods/registry.cc, which lists every method explicitly.
+const std::vector<MethodInfo>& Methods();
+// nullptr when unknown.
+const MethodInfo* FindMethod(const std::string& name);
+
+}  // namespace methods

@@ -1,0 +1,25 @@
+// Every registered method, listed explicitly (static-initializer registration is dropped by the linker
+// from static libraries). Add one line per method, keep the list sorted by name.
+#include "methods/method.h"
+
+#include <algorithm>
+
+namespace methods {
+
+const std::vector<MethodInfo>& Methods() {
+  static const std::vector<MethodInfo> methods = [] {
+    std::vector<MethodInfo> all = {
+    };
+    std::sort(all.begin(), all.end(), [](const MethodInfo& a, const MethodInfo& b) { return a.name < b.name; });
+    return all;
+  }();
+  return methods;
+}
+
+const MethodInfo* FindMethod(const std::string& name) {
+  for (const MethodInfo& m : Methods())
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+}  // namespace methods
