@@ -1,13 +1,29 @@
-# methods: every subfolder with a CMakeLists.txt defines a library psl_<folder> (llm, vision, planning, rl,
-# psl, e2e, saycan, tamp, ...). This file links them, plus the registry in this folder, into psl_methods.
-psl_add_modules(methods)
+# methods: shared parts (llm, vision, planning, rl) and one folder per method, each defining its own library.
+# Order matters only for if(TARGET ...) checks inside the subfolders: shared parts come first.
+foreach(_part llm vision planning rl)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
+    add_subdirectory(${_part})
+  endif()
+endforeach()
+file(GLOB _children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT _children)
+list(REMOVE_ITEM _children llm vision planning rl)
+# psl first among the methods, since baselines (saycan) reuse its stages.
+list(REMOVE_ITEM _children psl)
+list(PREPEND _children psl)
+foreach(_child ${_children})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_child}/CMakeLists.txt)
+    add_subdirectory(${_child})
+  endif()
+endforeach()
 
+# psl_methods: the registry (registry.cc) and the shared evaluation protocol, linked with every method library.
 file(GLOB PSL_METHODS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(psl_methods STATIC ${PSL_METHODS_SOURCES})
 target_link_libraries(psl_methods PUBLIC psl_params psl_envs)
-file(GLOB _method_parts RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(_part ${_method_parts})
-  if(TARGET psl_${_part})
-    target_link_libraries(psl_methods PUBLIC psl_${_part})
+foreach(_lib psl_llm psl_vision psl_planning psl_rl psl_plan psl_seq psl_learn
+             psl_random psl_scripted psl_e2e psl_saycan psl_tamp)
+  if(TARGET ${_lib})
+    target_link_libraries(psl_methods PUBLIC ${_lib})
   endif()
 endforeach()
