@@ -29,8 +29,14 @@ using EpisodeRunner = std::function<EpisodeOutcome(envs::Env& env, uint64_t seed
 uint64_t TrainEpisodeSeed(uint64_t cell_seed, int64_t episode);
 uint64_t EvalEpisodeSeed(uint64_t cell_seed, int64_t i);
 
+// True when a learner that has completed `episodes_done` training episodes should evaluate now: at 0, at every
+// multiple of eval_every, and at train_episodes (the final point). Planners (train_episodes == 0) evaluate once.
+bool IsEvalPoint(const Budget& budget, int64_t episodes_done);
+
 // Runs ctx.budget.eval_episodes episodes with `run` on `eval_env`, records each episode (phase "eval") and
-// the curve point, and returns the point. `at_episode`/`env_steps`/`wall_s` describe training progress so far.
+// the curve point, and returns the point. Eval episode indices are (evaluation point number) * eval_episodes + i,
+// with point number ceil(at_episode / eval_every), so repeating an evaluation after a resume overwrites its rows.
+// `at_episode`/`env_steps`/`wall_s` describe training progress so far.
 harness::CurvePoint Evaluate(const CellContext& ctx, envs::Env& eval_env, const EpisodeRunner& run,
                              int64_t at_episode, int64_t env_steps, double wall_s, harness::Recorder& recorder);
 
