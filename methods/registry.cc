@@ -4,11 +4,14 @@
 
 #include <algorithm>
 
+#include "methods/random/random_method.h"
+
 namespace methods {
 
 const std::vector<MethodInfo>& Methods() {
   static const std::vector<MethodInfo> methods = [] {
     std::vector<MethodInfo> all = {
+        RandomMethod(),
     };
     std::sort(all.begin(), all.end(), [](const MethodInfo& a, const MethodInfo& b) { return a.name < b.name; });
     return all;
