@@ -1,0 +1,111 @@
+#include "methods/vision/scene_estimate.h"
+
+#include <map>
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "methods/vision/mask_clean.h"
+
+namespace vision {
+namespace {
+
+constexpr int kLabelRobot = -2;  // internal: dropped before anything leaves this file
+
+// Per-pixel label of one frame: cleaned object masks win over the scene; the dilated robot mask wins over all.
+std::vector<int> PixelLabels(const envs::Frame& frame, int num_objects, const VisionConfig& config) {
+  const int w = frame.width, h = frame.height;
+  if (static_cast<int>(frame.seg.size()) != w * h)
+    throw std::invalid_argument(fmt::format(
+        "vision::EstimateScene: camera '{}' frame has {} segmentation pixels, expected {}x{} (request seg=true)",
+        frame.camera, frame.seg.size(), w, h));
+  std::vector<int> labels(w * h, kLabelScene);
+  for (int i = 0; i < num_objects; ++i) {
+    const Mask mask = CleanMask(MaskOfId(frame.seg, w, h, i));
+    for (int p = 0; p < w * h; ++p)
+      if (mask.pixels[p]) labels[p] = i;
+  }
+  const Mask robot = DilateMask(MaskOfId(frame.seg, w, h, envs::kSegRobot), config.robot_dilate_px);
+  for (int p = 0; p < w * h; ++p)
+    if (robot.pixels[p]) labels[p] = kLabelRobot;
+  return labels;
+}
+
+// Back-projects every non-robot pixel inside the workspace, grouped by label.
+void AddFramePoints(const envs::Frame& frame, int num_objects, const VisionConfig& config,
+                    std::map<int, Points>* by_label) {
+  const std::vector<int> labels = PixelLabels(frame, num_objects, config);
+  for (int label = kLabelScene; label < num_objects; ++label) {
+    Mask mask{frame.width, frame.height, std::vector<uint8_t>(labels.size())};
+    for (size_t p = 0; p < labels.size(); ++p) mask.pixels[p] = labels[p] == label;
+    if (mask.Count() == 0) continue;
+    Points points = CropToBox(BackProject(frame, &mask), config.filter.workspace);
+    Points& dst = (*by_label)[label];
+    dst.insert(dst.end(), points.begin(), points.end());
+  }
+}
+
+// Statistical outlier removal over the whole labelled cloud, keeping the labels of the survivors.
+LabelledCloud RemoveOutliersLabelled(const LabelledCloud& in, const CloudFilterConfig& config) {
+  if (static_cast<int>(in.points.size()) <= config.sor_neighbours) return in;
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const Eigen::Vector3d& p : in.points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
+  sor.setInputCloud(cloud);
+  sor.setMeanK(config.sor_neighbours);
+  sor.setStddevMulThresh(config.sor_std);
+  pcl::Indices kept;
+  sor.filter(kept);
+  LabelledCloud out;
+  for (int i : kept) {
+    out.points.push_back(in.points[i]);
+    out.labels.push_back(in.labels[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+Points LabelledCloud::PointsWithLabel(int label) const {
+  Points out;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (labels[i] == label) out.push_back(points[i]);
+  return out;
+}
+
+Points LabelledCloud::PointsWithoutLabel(int label) const {
+  Points out;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (labels[i] != label) out.push_back(points[i]);
+  return out;
+}
+
+SceneEstimate EstimateScene(const std::vector<envs::Frame>& frames, int num_objects, const VisionConfig& config) {
+  // Projection and segmentation, per view; the views are merged per label.
+  std::map<int, Points> by_label;
+  for (const envs::Frame& frame : frames) AddFramePoints(frame, num_objects, config, &by_label);
+  // Voxel grid per label, so that a voxel never mixes an object with its support.
+  LabelledCloud merged;
+  for (const auto& [label, points] : by_label) {
+    for (const Eigen::Vector3d& p : VoxelDownsample(points, config.filter.voxel_m)) {
+      merged.points.push_back(p);
+      merged.labels.push_back(label);
+    }
+  }
+  // Outlier removal on the robot-free scene, then one mean per object.
+  SceneEstimate estimate;
+  estimate.scene = RemoveOutliersLabelled(merged, config.filter);
+  estimate.object_pos_w.assign(num_objects, std::nullopt);
+  estimate.object_num_points.assign(num_objects, 0);
+  for (int i = 0; i < num_objects; ++i) {
+    const Points object = estimate.scene.PointsWithLabel(i);
+    estimate.object_num_points[i] = static_cast<int>(object.size());
+    if (static_cast<int>(object.size()) >= config.min_object_points) estimate.object_pos_w[i] = Centroid(object);
+  }
+  return estimate;
+}
+
+}  // namespace vision
