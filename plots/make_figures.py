@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""Writes every figure for one experiment of the psl-harness store (what `psl-harness plot GRID` runs):
+
+  curves.{png,pdf}       success vs training episodes, one panel per task, one line per group
+  aggregate.{png,pdf}    IQM and mean over tasks with 95% stratified bootstrap CIs, per group
+  profile.{png,pdf}      performance profiles (run-score distributions)
+  improvement.{png,pdf}  probability of improvement between groups that share tasks
+  sweep_<key>.{png,pdf}  final success against each ablation axis of the grid, paper numbers beside ours
+
+A group is a method plus the values of the grid's ablation axes. Usage:
+  make_figures.py --db results/psl.db --experiment noise_ablation [--budget quick] --out DIR [--paper CSV ...]
+Exit status: 0 on success, 2 for bad input (no such database or experiment, nothing finished to plot).
+"""
+
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import numpy as np  # noqa: E402
+
+import ablations  # noqa: E402
+import aggregates  # noqa: E402
+import curves  # noqa: E402
+import store  # noqa: E402
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--db", required=True, help="SQLite store written by psl-harness run")
+    p.add_argument("--experiment", required=True, help="grid name (experiments.name)")
+    p.add_argument("--budget", help="only cells run at this budget (default: all stored cells of the grid)")
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--paper", nargs="*", default=[], help="paper CSVs (results/paper/*.csv) to show beside ours")
+    p.add_argument("--reps", type=int, default=50000, help="bootstrap resamples for the aggregate CIs")
+    return p.parse_args(argv)
+
+
+def fail(message):
+    print(f"make_figures: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def load_finished(args):
+    """Cells with at least one curve point; exits 2 with a reason when there are none."""
+    try:
+        cells = store.load_cells(args.db, args.experiment, args.budget)
+    except FileNotFoundError as e:
+        fail(str(e))
+    if not cells:
+        budgets = store.stored_budgets(args.db, args.experiment)
+        hint = f" (stored budgets: {', '.join(budgets)})" if budgets else " (run the grid first)"
+        fail(f"{args.db}: no cells of experiment '{args.experiment}'"
+                 + (f" at budget '{args.budget}'" if args.budget else "") + hint)
+    finished = [c for c in cells if c.success]
+    if not finished:
+        fail(f"{args.db}: experiment '{args.experiment}' has {len(cells)} cells but none with "
+                 "an evaluation point yet (see psl-harness status)")
+    return cells, finished
+
+
+def main(argv):
+    args = parse_args(argv)
+    cells, finished = load_finished(args)
+    paper = store.load_paper(args.paper)
+    keys = store.varying_keys(finished)
+    label_of = lambda c: store.group_label(c, keys)  # noqa: E731
+    rng = np.random.default_rng(0)
+    written = []
+    title = f"{args.experiment}: success rate vs training episodes (mean over seeds, 95% bootstrap band)"
+    written += curves.plot_curves(finished, label_of, args.out, reps=2000, rng=rng, title=title)
+    strata = aggregates.final_strata(finished, label_of)
+    written += aggregates.plot_aggregates(strata, args.out, reps=args.reps, rng=rng)
+    written += aggregates.plot_profiles(strata, args.out, reps=2000, rng=rng)
+    written += aggregates.plot_improvement(strata, args.out, reps=2000, rng=rng) or []
+    for key in keys:
+        others = [k for k in keys if k != key]
+        series_of = lambda c, others=others: store.group_label(c, others)  # noqa: E731
+        written += ablations.plot_sweep(finished, key, series_of, paper, args.out, rng=rng)
+    skipped = len(cells) - len(finished)
+    if skipped:
+        print(f"make_figures: {skipped} of {len(cells)} cells have no evaluation point yet and are not shown")
+    for path in written:
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,131 @@
+"""Reads one experiment's results from the psl-harness SQLite store (schema: README "Results store").
+
+Only the public tables are used: experiment_cells (which cells belong to a grid), cells (method, task, seed,
+canonical config JSON, status) and curve (one row per evaluation point). The database is opened read-only.
+"""
+
+import csv
+import dataclasses
+import json
+import os
+import sqlite3
+
+
+@dataclasses.dataclass
+class CellResult:
+    """One stored cell of the experiment and its learning curve."""
+    id: str
+    method: str
+    task: str
+    seed: int
+    status: str
+    params: dict        # every declared parameter of the method (config["params"])
+    budget: str         # config["budget"]["name"]
+    episodes: list      # training episodes at each evaluation point, ascending
+    success: list       # success rate at each evaluation point, in [0, 1]
+
+    def final_success(self):
+        """Success rate at the last evaluation point (the headline number), or None without points."""
+        return self.success[-1] if self.success else None
+
+
+def open_read_only(db_path):
+    if not os.path.exists(db_path):
+        raise FileNotFoundError(f"{db_path}: no such database (run the grid first: psl-harness run GRID --db {db_path})")
+    return sqlite3.connect(f"file:{db_path}?mode=ro", uri=True)
+
+
+def load_cells(db_path, experiment, budget=None):
+    """All stored cells of `experiment` (optionally only those run at `budget`), with their curves."""
+    con = open_read_only(db_path)
+    try:
+        rows = con.execute(
+            "SELECT c.id, c.method, c.task, c.seed, c.status, c.config FROM experiment_cells e "
+            "JOIN cells c ON c.id = e.cell_id WHERE e.experiment = ? ORDER BY e.cell_index", (experiment,)).fetchall()
+        cells = {}
+        for cid, method, task, seed, status, config_text in rows:
+            config = json.loads(config_text)
+            name = config.get("budget", {}).get("name", "")
+            if budget is not None and name != budget:
+                continue
+            cells[cid] = CellResult(cid, method, task, int(seed), status, config.get("params", {}), name, [], [])
+        points = con.execute(
+            "SELECT k.cell_id, k.episodes, k.success_rate FROM curve k JOIN experiment_cells e "
+            "ON e.cell_id = k.cell_id WHERE e.experiment = ? ORDER BY k.cell_id, k.episodes", (experiment,))
+        for cid, episodes, success in points:
+            if cid in cells:
+                cells[cid].episodes.append(int(episodes))
+                cells[cid].success.append(float(success))
+    finally:
+        con.close()
+    return list(cells.values())
+
+
+def stored_budgets(db_path, experiment):
+    """Budget names under which cells of `experiment` are stored (for a helpful error message)."""
+    con = open_read_only(db_path)
+    try:
+        rows = con.execute(
+            "SELECT DISTINCT json_extract(c.config, '$.budget.name') FROM experiment_cells e "
+            "JOIN cells c ON c.id = e.cell_id WHERE e.experiment = ?", (experiment,)).fetchall()
+    finally:
+        con.close()
+    return sorted(r[0] for r in rows if r[0] is not None)
+
+
+def varying_keys(cells):
+    """Parameter keys whose value differs between cells (the grid's ablation axes), sorted."""
+    values = {}
+    for c in cells:
+        for k, v in c.params.items():
+            values.setdefault(k, set()).add(json.dumps(v))
+    return sorted(k for k, vs in values.items() if len(vs) > 1)
+
+
+def group_label(cell, keys):
+    """'method' or 'method key=value ...' for the ablation keys this cell's method declares."""
+    parts = [f"{k}={format_value(cell.params[k])}" for k in keys if k in cell.params]
+    return cell.method + (" " + " ".join(parts) if parts else "")
+
+
+def format_value(value):
+    if isinstance(value, float):
+        return f"{value:g}"
+    return str(value)
+
+
+@dataclasses.dataclass
+class PaperNumber:
+    """One number the paper prints (results/paper/*.csv)."""
+    label: str
+    method: str
+    task: str
+    setting: dict       # harness key -> value as text
+    mean: float
+    spread: float       # None when the paper prints none
+    source: str         # file name
+
+
+def load_paper(paths):
+    """Rows of the given paper CSV files; '#' lines are comments."""
+    numbers = []
+    for path in paths:
+        with open(path, newline="") as f:
+            lines = [line for line in f if not line.startswith("#")]
+        for row in csv.DictReader(lines):
+            setting = {}
+            for pair in filter(None, row["setting"].split(";")):
+                key, _, value = pair.partition("=")
+                setting[key.strip()] = value.strip()
+            spread = float(row["spread"]) if row["spread"].strip() else None
+            numbers.append(PaperNumber(row["paper_label"], row["method"], row["task"], setting,
+                                       float(row["mean"]), spread, os.path.basename(path)))
+    return numbers
+
+
+def same_value(param_value, text):
+    """True when a stored parameter value equals a paper setting written as text (numbers compared as numbers)."""
+    try:
+        return float(param_value) == float(text)
+    except (TypeError, ValueError):
+        return str(param_value) == text

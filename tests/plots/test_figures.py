@@ -1,0 +1,75 @@
+"""The figure scripts run end to end on a small fixture store and write non-empty PNG and PDF files."""
+
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PLOTS = os.path.join(HERE, "..", "..", "plots")
+sys.path.insert(0, HERE)
+sys.path.insert(0, PLOTS)
+import fixture  # noqa: E402
+import store  # noqa: E402
+
+PAPER_CSV = os.path.join(HERE, "..", "..", "results", "paper", "table3.csv")
+
+
+class FiguresTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.db = os.path.join(cls.tmp.name, "fixture.db")
+        fixture.write(cls.db)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def run_script(self, *args):
+        env = dict(os.environ, MPLBACKEND="Agg")
+        return subprocess.run([sys.executable, os.path.join(PLOTS, "make_figures.py"), "--db", self.db, *args],
+                              capture_output=True, text=True, env=env, timeout=300)
+
+    def test_store_reads_cells_curves_and_axes(self):
+        cells = store.load_cells(self.db, fixture.EXPERIMENT)
+        self.assertEqual(len(cells), 2 * 2 * 2 * 3)
+        psl = [c for c in cells if c.method == "psl"]
+        self.assertEqual(psl[0].episodes, [0, 100, 200, 300])
+        self.assertEqual(store.varying_keys(cells), ["seq.pose_noise_sigma"])
+        self.assertEqual(store.load_cells(self.db, fixture.EXPERIMENT, budget="quick"), [])
+        self.assertEqual(store.stored_budgets(self.db, fixture.EXPERIMENT), ["smoke"])
+
+    def test_every_figure_is_written(self):
+        out = os.path.join(self.tmp.name, "figs")
+        result = self.run_script("--experiment", fixture.EXPERIMENT, "--out", out, "--reps", "500",
+                                 "--paper", PAPER_CSV)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        for name in ("curves", "aggregate", "profile", "improvement", "sweep_seq_pose_noise_sigma"):
+            for ext in ("png", "pdf"):
+                path = os.path.join(out, f"{name}.{ext}")
+                self.assertTrue(os.path.isfile(path), path)
+                self.assertGreater(os.path.getsize(path), 1000, path)
+        self.assertIn("curves.png", result.stdout)
+
+    def test_unknown_experiment_is_a_clear_error(self):
+        result = self.run_script("--experiment", "no_such_grid", "--out", os.path.join(self.tmp.name, "x"))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("no cells of experiment 'no_such_grid'", result.stderr)
+
+    def test_missing_database_is_a_clear_error(self):
+        result = subprocess.run([sys.executable, os.path.join(PLOTS, "make_figures.py"), "--db", "/nonexistent.db",
+                                 "--experiment", "x", "--out", self.tmp.name], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("/nonexistent.db: no such database", result.stderr)
+
+    def test_paper_csvs_parse(self):
+        numbers = store.load_paper([PAPER_CSV])
+        self.assertEqual(len(numbers), 10)
+        psl = [n for n in numbers if n.method == "psl" and n.setting["seq.pose_noise_sigma"] == "0.1"]
+        self.assertEqual((psl[0].mean, psl[0].spread), (0.75, 0.07))
+
+
+if __name__ == "__main__":
+    unittest.main()
