@@ -1,0 +1,11 @@
+# psl_llm: the LLM boundary (one pure-virtual Backend::Complete), the recorded-response store and backend,
+# and an OpenAI-compatible HTTP(S) backend on cpp-httplib + OpenSSL.
+# Debian's cpp-httplib is a compiled library (libcpp-httplib.so, built with OpenSSL, zlib and brotli): its
+# pkg-config target carries the matching CPPHTTPLIB_*_SUPPORT definitions, which every user of httplib.h in
+# the same binary must share (the class layouts depend on them), so the target is linked PUBLIC.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(OpenSSL REQUIRED COMPONENTS SSL Crypto)
+file(GLOB PSL_LLM_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(psl_llm STATIC ${PSL_LLM_SRC})
+target_link_libraries(psl_llm PUBLIC psl_params fmt::fmt yaml-cpp nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
+  OpenSSL::SSL OpenSSL::Crypto Threads::Threads)
