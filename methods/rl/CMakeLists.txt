@@ -1,0 +1,8 @@
+# psl_rl: DrQ-v2 (libtorch), replay with frame stacks by index, random-shift augmentation, the off-policy
+# training loop with checkpoints. Public headers are torch-free; <torch/torch.h> appears only in .cc files.
+file(GLOB PSL_RL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(psl_rl STATIC ${PSL_RL_SOURCES})
+# psl_methods provides the shared evaluation protocol (methods/evaluation.h); static libraries may form a cycle.
+target_link_libraries(psl_rl PUBLIC psl_params psl_envs psl_methods fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE ${TORCH_LIBRARIES})
+target_include_directories(psl_rl PRIVATE ${TORCH_INCLUDE_DIRS})

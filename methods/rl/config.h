@@ -1,0 +1,41 @@
+// Every DrQ-v2 hyperparameter in one struct (STYLE rule 11/13), declared as overridable `rl.*` parameters.
+// Defaults are the paper's (methods.md §1.7-1.8; PSL App. D.3.2) except hidden_dim: 256 is the CPU default
+// for state observations (about 100 updates/s on one core, against about 6/s at the paper's 1024).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "harness/params.h"
+
+namespace methods::rl {
+
+struct DrQV2Config {
+  int feature_dim = 50;           // trunk output: Linear -> LayerNorm -> tanh
+  int hidden_dim = 256;           // actor and critic MLP width (paper: 1024)
+  double lr = 1e-4;               // Adam, encoder / actor / critic
+  double critic_tau = 0.01;       // Polyak rate of the target critic
+  std::string stddev_schedule = "linear(1.0,0.1,500000)";  // exploration std, agent steps
+  double stddev_clip = 0.3;       // noise clip inside the updates
+  int64_t num_expl_steps = 2000;  // agent steps of uniform random actions
+  int64_t num_seed_frames = 4000; // env frames before the first update (steps = frames / action_repeat)
+  int batch_size = 256;
+  int nstep = 3;
+  double discount = 0.99;
+  int update_every_steps = 2;     // one update every this many agent steps
+  int64_t replay_capacity = 750000;  // transitions (PSL: 750K)
+  double replay_memory_gb = 4.0;  // cap on replay storage; capacity shrinks to fit (pixels: ~21 KB per frame)
+  int augment_pad = 4;            // random shift, replicate pad (pixels only); 0 disables
+  int frame_stack = 3;            // pixel frames per network input
+  int image_size = 84;            // camera frames are rendered at image_size x image_size
+  int threads = 1;                // torch intra-op threads for this worker (1 is fastest for MLPs here)
+  std::string device = "auto";    // auto | cpu | cuda (auto: cuda when the linked libtorch has it)
+};
+
+// The `rl.*` parameter declarations (defaults above).
+std::vector<harness::ParamSpec> RlParamSpecs();
+// Reads every `rl.*` key; throws std::logic_error naming a missing key.
+DrQV2Config ConfigFromParams(const harness::ParamSet& params);
+
+}  // namespace methods::rl

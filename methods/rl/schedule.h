@@ -1,0 +1,23 @@
+// Exploration-noise schedules as DrQ-v2 writes them: "0.2" (constant), "linear(init,final,duration)" and
+// "step_linear(init,final1,duration1,final2,duration2)", all counted in agent steps (methods.md §1.4).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace methods::rl {
+
+struct Schedule {
+  double init = 1.0;       // value at step 0
+  double final1 = 1.0;     // value after duration1 steps
+  int64_t duration1 = 0;   // 0: constant init
+  double final2 = 1.0;     // step_linear only: value after a further duration2 steps
+  int64_t duration2 = 0;   // 0: no second segment
+  // Value at `step` agent steps.
+  double At(int64_t step) const;
+};
+
+// Parses a schedule string; throws std::invalid_argument quoting the text and the accepted forms.
+Schedule ParseSchedule(const std::string& text);
+
+}  // namespace methods::rl
