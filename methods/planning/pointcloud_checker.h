@@ -1,0 +1,41 @@
+// Collision checking from vision (paper App. D.2): the robot's link spheres at q against a k-d tree
+// (pcl::KdTreeFLANN) of the robot-free scene cloud, plus sphere self-collision. A grasped object is removed from
+// the scene by the caller and carried with the hand as a set of small spheres around its points.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "methods/planning/collision_checker.h"
+#include "methods/planning/robot_spheres.h"
+
+namespace planning {
+
+struct PointCloudCheckerConfig {
+  double margin_m = 0.01;             // clearance added to every robot sphere, m
+  bool self_collision = true;         // also test sphere pairs of non-adjacent robot bodies
+  double carried_point_radius_m = 0.006;  // radius of the sphere around each carried object point, m
+};
+
+// Not thread-safe (scratch mjData); see collision_checker.h.
+class PointCloudChecker final : public CollisionChecker {
+ public:
+  // robot and its model must outlive the checker. `reference` supplies every non-arm joint (fingers, objects) and
+  // the configuration at which self-collision pairs are calibrated; it is copied. scene_w: robot-free points, m.
+  PointCloudChecker(const RobotSpheres& robot, const mjData* reference, const std::vector<Eigen::Vector3d>& scene_w,
+                    PointCloudCheckerConfig config = {});
+  ~PointCloudChecker() override;
+  PointCloudChecker(const PointCloudChecker&) = delete;
+  PointCloudChecker& operator=(const PointCloudChecker&) = delete;
+
+  // Carries these points (world frame at the reference configuration) rigidly with robot.hand_body().
+  void AttachPoints(const std::vector<Eigen::Vector3d>& object_w);
+  bool IsValid(const Eigen::VectorXd& q) const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace planning

@@ -1,0 +1,87 @@
+#include "methods/planning/joint_planner.h"
+
+#include <gtest/gtest.h>
+
+#include "methods/planning/pointcloud_checker.h"
+#include "methods/planning/sim_checker.h"
+#include "tests/planning/toy_arm.h"
+
+namespace {
+
+using planning_test::ToyArm;
+
+planning::JointLimits ToyLimits() { return {Eigen::Vector3d(-3, -2, -2), Eigen::Vector3d(3, 2, 2)}; }
+
+// Start and goal on both sides of the wall: the straight line between them goes through it.
+const Eigen::Vector3d kStart(-1.2, 0.0, 0.0), kGoal(1.2, 0.0, 0.0);
+
+void ExpectDenselyValid(const planning::JointPath& path, const planning::CollisionChecker& truth) {
+  ASSERT_EQ(path.status, planning::PlanStatus::kSolved);
+  ASSERT_GE(path.waypoints.size(), 2u);
+  EXPECT_TRUE(path.waypoints.front().isApprox(kStart));
+  EXPECT_TRUE(path.waypoints.back().isApprox(kGoal));
+  for (size_t i = 1; i < path.waypoints.size(); ++i) {
+    EXPECT_LE((path.waypoints[i] - path.waypoints[i - 1]).norm(), 0.05 + 1e-9);
+    ASSERT_TRUE(planning::SegmentIsValid(truth, path.waypoints[i - 1], path.waypoints[i], 0.001)) << i;
+  }
+}
+
+class PlannerTest : public testing::TestWithParam<std::string> {};
+
+TEST_P(PlannerTest, FindsAPathAroundTheWallThatMuJoCoFindsCollisionFree) {
+  ToyArm arm;
+  arm.Set(kStart);
+  planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);
+  const planning::SimChecker truth(robot, arm.data);
+  ASSERT_FALSE(planning::SegmentIsValid(truth, kStart, kGoal, 0.01));
+  planning::SimCheckerConfig margin;
+  margin.margin_m = 0.005;
+  const planning::SimChecker sim(robot, arm.data, margin);
+  planning::JointPlannerConfig config;
+  config.planner = GetParam();
+  config.time_s = 5.0;
+  ExpectDenselyValid(planning::PlanJointPath(sim, ToyLimits(), kStart, kGoal, config), truth);
+  const planning::PointCloudChecker cloud(robot, arm.data, planning_test::ToySceneCloud(0.01));
+  ExpectDenselyValid(planning::PlanJointPath(cloud, ToyLimits(), kStart, kGoal, config), truth);
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, PlannerTest, testing::Values("aitstar", "rrtconnect"));
+
+TEST(JointPlanner, InvalidEndpointsAreStatusesNotExceptions) {
+  ToyArm arm;
+  planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);
+  const planning::SimChecker sim(robot, arm.data);
+  planning::JointPlannerConfig config;
+  const Eigen::Vector3d in_wall(0, 0, 0);
+  EXPECT_EQ(planning::PlanJointPath(sim, ToyLimits(), in_wall, kGoal, config).status, planning::PlanStatus::kStartInvalid);
+  EXPECT_EQ(planning::PlanJointPath(sim, ToyLimits(), kStart, in_wall, config).status, planning::PlanStatus::kGoalInvalid);
+  EXPECT_EQ(planning::AsString(planning::PlanStatus::kGoalInvalid), "goal_invalid");
+}
+
+TEST(JointPlanner, UnreachableGoalTimesOut) {
+  // A checker that walls off every state with q0 in (-0.1, 0.1) across the whole space: no path exists.
+  const planning::FunctionChecker wall([](const Eigen::VectorXd& q) { return std::abs(q[0]) > 0.1; });
+  planning::JointPlannerConfig config;
+  config.planner = "rrtconnect";
+  config.time_s = 0.2;
+  const planning::JointPath path = planning::PlanJointPath(wall, ToyLimits(), kStart, kGoal, config);
+  EXPECT_EQ(path.status, planning::PlanStatus::kTimeout);
+  EXPECT_TRUE(path.waypoints.empty());
+}
+
+TEST(JointPlanner, BadConfigurationIsAnError) {
+  const planning::AllValidChecker all;
+  planning::JointPlannerConfig config;
+  config.planner = "prm";
+  EXPECT_THROW(planning::PlanJointPath(all, ToyLimits(), kStart, kGoal, config), std::invalid_argument);
+  EXPECT_THROW(planning::PlanJointPath(all, ToyLimits(), Eigen::Vector2d(0, 0), kGoal, {}), std::invalid_argument);
+}
+
+TEST(JointPlanner, DensifyBoundsTheStep) {
+  const std::vector<Eigen::VectorXd> path = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 0.3)};
+  const auto dense = planning::Densify(path, 0.1);
+  EXPECT_EQ(dense.size(), 1u + 10u + 3u);
+  for (size_t i = 1; i < dense.size(); ++i) EXPECT_LE((dense[i] - dense[i - 1]).norm(), 0.1 + 1e-12);
+}
+
+}  // namespace
