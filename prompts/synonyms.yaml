@@ -2,7 +2,7 @@
 # Each group lists words that name the same thing in these scenes; the first word is the canonical one.
 # Words are compared after normalization (lower case, punctuation removed, singular).
 groups:
-  - [bin, box, container, compartment, receptacle, tray]
+  - [bin, container, compartment, receptacle, tray]   # not "box": "cereal box" is the cereal
   - [can, soda, coke, tin]
   - [milk, carton]
   - [bread, loaf, slice]

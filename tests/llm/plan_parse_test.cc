@@ -1,0 +1,112 @@
+// What LLMs actually emit, parsed (or rejected) as specified: one row per answer shape.
+#include <gtest/gtest.h>
+
+#include <utility>
+#include <vector>
+
+#include "methods/psl/plan_parse.h"
+
+namespace {
+
+using methods::psl::ParsePlan;
+using methods::psl::ParseStatus;
+using Pairs = std::vector<std::pair<std::string, std::string>>;
+
+struct Case {
+  const char* name;
+  std::string answer;
+  ParseStatus status;
+  Pairs steps;  // expected (region, condition), condition lower case as written
+};
+
+const Pairs kCanBin = {{"can", "grasp"}, {"bin 1", "place"}};
+
+std::vector<Case> Cases() {
+  return {
+      {"StraightQuoteTuples", R"([("can", "grasp"), ("bin 1", "place")])", ParseStatus::kOk, kCanBin},
+      {"CurlyDoubleQuoteTuples", "[(\u201ccan\u201d, \u201cgrasp\u201d), (\u201cbin 1\u201d, \u201cplace\u201d)]",
+       ParseStatus::kOk, kCanBin},
+      {"CurlySingleQuoteTuples", "[(\u2018can\u2019, \u2018grasp\u2019), (\u2018bin 1\u2019, \u2018place\u2019)]",
+       ParseStatus::kOk, kCanBin},
+      {"PythonSingleQuotes", R"([('can', 'grasp'), ('bin 1', 'place')])", ParseStatus::kOk, kCanBin},
+      {"BracePairs", R"([{"can", "grasp"}, {"bin 1", "place"}])", ParseStatus::kOk, kCanBin},
+      {"JsonArrays", R"([["can", "grasp"], ["bin 1", "place"]])", ParseStatus::kOk, kCanBin},
+      {"JsonObjectsWithFieldNames",
+       R"([{"object": "can", "condition": "grasp"}, {"region": "bin 1", "stage termination condition": "place"}])",
+       ParseStatus::kOk, kCanBin},
+      {"JsonObjectRegionToCondition", R"({"can": "grasp", "bin 1": "place"})", ParseStatus::kOk, kCanBin},
+      {"JsonWrappedInAnObject", R"({"plan": [["can", "grasp"], ["bin 1", "place"]]})", ParseStatus::kOk, kCanBin},
+      {"CodeFence", "```python\n[(\"can\", \"grasp\"), (\"bin 1\", \"place\")]\n```", ParseStatus::kOk, kCanBin},
+      {"ProseAroundTheList",
+       "Sure! Here's the plan:\n[(\"can\", \"grasp\"), (\"bin 1\", \"place\")]\nThis grasps the can (the red, "
+       "cylindrical one) first, then places it.",
+       ParseStatus::kOk, kCanBin},
+      {"NumberedTupleLines", "1. (\"can\", \"grasp\")\n2. (\"bin 1\", \"place\")", ParseStatus::kOk, kCanBin},
+      {"NumberedPlainLines", "1. can, grasp\n2. bin 1, place", ParseStatus::kOk, kCanBin},
+      {"BulletedVerbFirstLines", "Plan:\n- Grasp the can\n- Place in bin 1", ParseStatus::kOk,
+       {{"can", "grasp"}, {"bin 1", "place"}}},
+      {"BulletedColonLines", "* can: grasp\n* bin 1: place", ParseStatus::kOk, kCanBin},
+      {"MarkdownBoldDashLines", "1. **can** - grasp\n2. **bin 1** - place", ParseStatus::kOk, kCanBin},
+      {"ArrowLines", "can -> grasp\nbin 1 \u2192 place", ParseStatus::kOk, kCanBin},
+      {"UnquotedTuples", "[(can, grasp), (bin 1, place)]", ParseStatus::kOk, kCanBin},
+      {"TuplesWithoutAnOuterList", R"(("can", "grasp"), ("bin 1", "place"))", ParseStatus::kOk, kCanBin},
+      {"ConditionFirstIsSwapped", R"([("grasp", "can"), ("place", "bin 1")])", ParseStatus::kOk, kCanBin},
+      {"CapitalizedAndInflected", R"([("Can", "Grasp"), ("Bin 1", "Placed")])", ParseStatus::kOk,
+       {{"Can", "grasp"}, {"Bin 1", "placed"}}},
+      {"FullWidthPunctuation", "[\uff08\"can\"\uff0c\"grasp\"\uff09]", ParseStatus::kOk, {{"can", "grasp"}}},
+      {"TruncatedAnswerKeepsWhatItHas", R"([("can", "grasp"), ("bin 1", "pla)", ParseStatus::kOk,
+       {{"can", "grasp"}, {"bin 1", "pla"}}},
+      {"UnbalancedClosersAreIgnored", R"([("can", "grasp")), ("bin 1", "place")]])", ParseStatus::kOk, kCanBin},
+      {"ApostropheInProseDoesNotOpenAQuote", "Here's the robot's plan: [('can', 'grasp')]", ParseStatus::kOk,
+       {{"can", "grasp"}}},
+      {"TripleIsNotAPair", R"([("can", "grasp", "fast")])", ParseStatus::kNoSteps, {}},
+      {"EmptyRegionIsNotAPair", R"([("", "grasp")])", ParseStatus::kNoSteps, {}},
+      {"EmptyAnswer", " \n\t", ParseStatus::kEmptyAnswer, {}},
+      {"Refusal", "I'm sorry, I cannot help with that request.", ParseStatus::kNoSteps, {}},
+  };
+}
+
+class ParsePlanCase : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ParsePlanCase, ParsesAsSpecified) {
+  const Case& c = GetParam();
+  const auto plan = ParsePlan(c.answer);
+  EXPECT_EQ(plan.status, c.status) << methods::psl::AsString(plan.status);
+  Pairs got;
+  for (const auto& s : plan.steps) got.emplace_back(s.region, s.condition);
+  EXPECT_EQ(got, c.steps);
+}
+
+INSTANTIATE_TEST_SUITE_P(Answers, ParsePlanCase, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+TEST(ParsePlan, SwappedStepsAreMarked) {
+  const auto plan = ParsePlan(R"([("grasp", "can"), ("bin 1", "place")])");
+  ASSERT_EQ(plan.steps.size(), 2u);
+  EXPECT_TRUE(plan.steps[0].swapped);
+  EXPECT_FALSE(plan.steps[1].swapped);
+}
+
+TEST(ParsePlan, ProseGroupsOutsideTheListAreNotSteps) {
+  // The parenthesis before the list holds two items, but only the list counts.
+  const auto plan = ParsePlan("Using (grasp, place):\n[(\"can\", \"grasp\")]\n(bin 1, place) is not needed.");
+  ASSERT_EQ(plan.steps.size(), 1u);
+  EXPECT_EQ(plan.steps[0].region, "can");
+  EXPECT_EQ(plan.format, methods::psl::PlanFormat::kBracketed);
+}
+
+TEST(CanonicalCondition, AcceptsTheSixConditionsAndTheirInflectionsOnly) {
+  using methods::psl::CanonicalCondition;
+  EXPECT_EQ(CanonicalCondition("Grasp"), "grasp");
+  EXPECT_EQ(CanonicalCondition("placed"), "place");
+  EXPECT_EQ(CanonicalCondition("pushing"), "push");
+  EXPECT_EQ(CanonicalCondition("opened"), "open");
+  EXPECT_EQ(CanonicalCondition("closes"), "close");
+  EXPECT_EQ(CanonicalCondition(" turn. "), "turn");
+  EXPECT_FALSE(CanonicalCondition("pick"));
+  EXPECT_FALSE(CanonicalCondition("lift"));
+  EXPECT_FALSE(CanonicalCondition("grasp and place"));
+  EXPECT_FALSE(CanonicalCondition(""));
+}
+
+}  // namespace
