@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -136,6 +137,17 @@ class Env {
   virtual void TeleportArm(const Eigen::VectorXd& q, int held_object = -1) = 0;
   // True when both finger pads touch the object's geoms.
   virtual bool IsGrasped(int object_index) const = 0;
+
+  // One control step (same substeps, reward, success and truncation as Step) that drives the arm toward the
+  // joint target q_target (7, rad) with joint-space PD + gravity compensation (computed torque, kp 400, kd 40:
+  // settles in about 4 steps) instead of the OSC; gripper_action as Step's last dim (+1 closes). For tracking
+  // planned joint paths: feed successive waypoints, one per step. Throws std::invalid_argument on wrong size or
+  // non-finite values. Envs without a joint controller throw std::logic_error.
+  virtual StepResult StepJointTarget(const Eigen::VectorXd& q_target, double gripper_action) {
+    throw std::logic_error("this Env has no joint-target controller");
+  }
+  // MuJoCo warnings raised in the current episode (unstable physics, full contact buffers).
+  virtual int sim_warnings() const { return 0; }
 };
 
 // Creates fresh Env instances of one task (each has its own mjData; the compiled model may be shared).

@@ -1,0 +1,79 @@
+#include "envs/core/model_builder.h"
+
+#include <fmt/format.h>
+
+#include "envs/core/panda.h"
+
+namespace envs {
+
+const std::vector<FixedCamera>& DefaultFixedCameras() {
+  // Poses of robosuite's table arena cameras (models/assets/arenas/table_arena.xml), fovy 45.
+  static const std::vector<FixedCamera> cameras = {
+      {"agentview", {0.5, 0.0, 1.35}, {0.653, 0.271, 0.271, 0.653}, 45},
+      {"frontview", {1.6, 0.0, 1.45}, {0.56, 0.43, 0.43, 0.56}, 45},
+      {"sideview", {-0.0565, 1.2761, 1.4880}, {0.009905, 0.006878, 0.591223, 0.806418}, 45},
+      {"birdview", {-0.2, 0.0, 3.0}, {0.7071, 0.0, 0.0, 0.7071}, 45},
+  };
+  return cameras;
+}
+
+std::vector<std::string> DefaultCameraNames() {
+  std::vector<std::string> names;
+  for (const auto& cam : DefaultFixedCameras()) names.push_back(cam.name);
+  names.push_back(panda::kWristCamera);
+  return names;
+}
+
+namespace {
+
+std::string CamerasXml(const std::string& scene) {
+  std::string xml;
+  for (const auto& c : DefaultFixedCameras()) {
+    if (scene.find(fmt::format("name=\"{}\"", c.name)) != std::string::npos) continue;
+    xml += fmt::format(
+        "    <camera name=\"{}\" mode=\"fixed\" pos=\"{} {} {}\" quat=\"{} {} {} {}\" fovy=\"{}\"/>\n", c.name,
+        c.pos[0], c.pos[1], c.pos[2], c.quat[0], c.quat[1], c.quat[2], c.quat[3], c.fovy_deg);
+  }
+  return xml;
+}
+
+std::string LightsXml(const std::string& scene) {
+  if (scene.find("<light") != std::string::npos) return "";
+  return R"(    <light name="light0" directional="true" castshadow="false" pos="0 0 4" dir="0 0 -1" diffuse="0.7 0.7 0.7"/>
+    <light name="light1" directional="true" castshadow="false" pos="2 -1 3" dir="-0.6 0.3 -0.7" diffuse="0.3 0.3 0.3"/>
+)";
+}
+
+}  // namespace
+
+std::string AssembleMjcf(const Task& task, const std::string& model_name) {
+  const std::string scene = task.SceneXml();
+  const RobotPlacement placement = task.Placement();
+  if (placement.robot != "panda") {
+    throw std::invalid_argument(fmt::format("task '{}': unknown robot '{}' (known: panda)", model_name, placement.robot));
+  }
+  // Timestep 2 ms (robosuite macros). Observation rendering: no MSAA; shadows are switched off per render.
+  return fmt::format(R"(<mujoco model="{name}">
+  <compiler autolimits="true" angle="radian"/>
+  <option timestep="0.002" integrator="Euler"/>
+  <visual>
+    <global offwidth="256" offheight="256"/>
+    <quality shadowsize="1024" offsamples="0"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
+  </visual>
+  <default>{robot_defaults}  </default>
+{assets}
+  <worldbody>
+{lights}{robot}{scene}
+{cameras}  </worldbody>
+  <actuator>
+{actuators}  </actuator>
+</mujoco>
+)",
+                     fmt::arg("name", model_name), fmt::arg("robot_defaults", panda::RobotDefaultXml()),
+                     fmt::arg("assets", task.SceneAssetsXml()), fmt::arg("lights", LightsXml(scene)),
+                     fmt::arg("robot", panda::RobotBodyXml(placement.base_pos_w)), fmt::arg("scene", scene),
+                     fmt::arg("cameras", CamerasXml(scene)), fmt::arg("actuators", panda::RobotActuatorXml()));
+}
+
+}  // namespace envs

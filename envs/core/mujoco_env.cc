@@ -1,0 +1,339 @@
+#include "envs/core/mujoco_env.h"
+
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "envs/core/arm_dynamics.h"
+#include "envs/core/controllers.h"
+#include "envs/core/model_builder.h"
+#include "envs/core/mujoco_util.h"
+#include "envs/core/panda.h"
+#include "envs/core/renderer.h"
+
+namespace envs {
+namespace {
+
+constexpr int kActionDim = 7;
+
+void RequireFinite(const Eigen::VectorXd& v, int expected_size, const char* what, const std::string& task) {
+  if (v.size() != expected_size) {
+    throw std::invalid_argument(
+        fmt::format("{}: {} has {} entries, expected {}", task, what, v.size(), expected_size));
+  }
+  for (int i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) {
+      throw std::invalid_argument(fmt::format("{}: {} entry {} is not finite ({})", task, what, i, v[i]));
+    }
+  }
+}
+
+bool IsDescendant(const mjModel* m, int body, int ancestor) {
+  for (; body > 0; body = m->body_parentid[body]) {
+    if (body == ancestor) return true;
+  }
+  return ancestor == 0;
+}
+
+// Segmentation id per geom: robot subtree -> kSegRobot, an object's body subtree or listed geoms -> its index.
+std::vector<int32_t> SegmentationOfGeoms(const mjModel* m, const TaskInfo& info, int robot_root) {
+  std::vector<int32_t> seg(m->ngeom, -1);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int body = m->geom_bodyid[g];
+    if (IsDescendant(m, body, robot_root)) {
+      seg[g] = kSegRobot;
+      continue;
+    }
+    for (size_t o = 0; o < info.objects.size(); ++o) {
+      const int root = info.objects[o].body_id;
+      if (root > 0 && IsDescendant(m, body, root)) seg[g] = static_cast<int32_t>(o);
+    }
+  }
+  for (size_t o = 0; o < info.objects.size(); ++o) {
+    for (int g : info.objects[o].geom_ids) {
+      if (g >= 0 && g < m->ngeom) seg[g] = static_cast<int32_t>(o);
+    }
+  }
+  return seg;
+}
+
+class MujocoEnv final : public Env {
+ public:
+  explicit MujocoEnv(std::unique_ptr<Task> task) : task_(std::move(task)) {
+    info_ = task_->Info();
+    model_ = CompileMjcf(AssembleMjcf(*task_, info_.name), fmt::format("task '{}'", info_.name));
+    task_->Bind(model_.get(), &info_);
+    info_.action_dim = kActionDim;
+    if (info_.cameras.empty()) info_.cameras = DefaultCameraNames();
+    data_ = DataPtr(mj_makeData(model_.get()));
+    arm_ = ResolveArm(model_.get());
+    osc_.emplace(arm_);
+    gripper_.emplace(model_.get(), RequireId(model_.get(), mjOBJ_ACTUATOR, panda::kLeftFingerActuator),
+                     RequireId(model_.get(), mjOBJ_ACTUATOR, panda::kRightFingerActuator));
+    left_pad_ = RequireId(model_.get(), mjOBJ_GEOM, panda::kLeftPadGeom);
+    right_pad_ = RequireId(model_.get(), mjOBJ_GEOM, panda::kRightPadGeom);
+    left_finger_qpos_ = model_->jnt_qposadr[RequireId(model_.get(), mjOBJ_JOINT, panda::kLeftFingerJoint)];
+    right_finger_qpos_ = model_->jnt_qposadr[RequireId(model_.get(), mjOBJ_JOINT, panda::kRightFingerJoint)];
+    seg_of_geom_ = SegmentationOfGeoms(model_.get(), info_, RequireId(model_.get(), mjOBJ_BODY, panda::kRootBody));
+    if (std::abs(model_->opt.timestep - kSimTimestep) > 1e-12) {
+      throw std::invalid_argument(fmt::format("task '{}': timestep {} (must be {})", info_.name,
+                                              model_->opt.timestep, kSimTimestep));
+    }
+  }
+
+  const TaskInfo& task() const override { return info_; }
+
+  Obs Reset(uint64_t seed) override {
+    Rng rng(seed);
+    mjModel* m = model_.get();
+    mjData* d = data_.get();
+    mj_resetData(m, d);
+    std::normal_distribution<double> noise(0.0, panda::kInitNoiseSigma);
+    for (int i = 0; i < panda::kArmDof; ++i) d->qpos[arm_.qpos_adr[i]] = panda::kInitQpos[i] + noise(rng);
+    d->qpos[left_finger_qpos_] = panda::kFingerOpen;
+    d->qpos[right_finger_qpos_] = -panda::kFingerOpen;
+    gripper_->Reset();
+    task_->InitializeEpisode(m, d, &rng);
+    mj_forward(m, d);
+    q_init_ = ArmQpos(d, arm_);
+    steps_ = 0;
+    fault_.clear();
+    return MakeObs();
+  }
+
+  StepResult Step(const Eigen::VectorXd& action) override {
+    RequireFinite(action, kActionDim, "action", info_.name);
+    if (!fault_.empty()) return FaultResult();
+    const Eigen::VectorXd a = action.cwiseMax(-1.0).cwiseMin(1.0);
+    osc_->SetGoal(data_.get(), a.head<6>());
+    const double grip = a[6];
+    RunSubsteps([&](const mjModel* m, mjData* d) {
+      gripper_->ApplySubstep(d, grip);
+      osc_->ApplyTorques(m, d, q_init_);
+    });
+    return FinishStep();
+  }
+
+  StepResult StepJointTarget(const Eigen::VectorXd& q_target, double gripper_action) override {
+    RequireFinite(q_target, panda::kArmDof, "joint target", info_.name);
+    if (!std::isfinite(gripper_action)) {
+      throw std::invalid_argument(fmt::format("{}: gripper action is not finite ({})", info_.name, gripper_action));
+    }
+    if (!fault_.empty()) return FaultResult();
+    const Vec7 target = q_target;
+    const double grip = std::clamp(gripper_action, -1.0, 1.0);
+    RunSubsteps([&](const mjModel* m, mjData* d) {
+      gripper_->ApplySubstep(d, grip);
+      ApplyJointTargetTorques(m, d, arm_, target);
+    });
+    return FinishStep();
+  }
+
+  Frame Render(const CameraRequest& request) override {
+    if (!renderer_) renderer_ = std::make_unique<Renderer>(model_.get(), seg_of_geom_);
+    return renderer_->Render(data_.get(), request);
+  }
+
+  void SetObservationCameras(std::vector<CameraRequest> requests) override {
+    for (const auto& r : requests) {
+      if (mj_name2id(model_.get(), mjOBJ_CAMERA, r.camera.c_str()) < 0) {
+        throw std::invalid_argument(fmt::format("{}: unknown camera '{}'", info_.name, r.camera));
+      }
+    }
+    obs_cameras_ = std::move(requests);
+  }
+
+  State GetState() const override {
+    State s;
+    for (const auto& o : info_.objects) {
+      ObjectState os;
+      if (o.body_id >= 0) {
+        os.pos_w = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * o.body_id);
+        const double* q = data_->xquat + 4 * o.body_id;
+        os.quat_w = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+      }
+      s.objects.push_back(os);
+    }
+    s.joints = task_->JointReadings(model_.get(), data_.get());
+    return s;
+  }
+
+  bool Success() const override { return task_->Success(model_.get(), data_.get()); }
+  double Reward() const override { return task_->Reward(model_.get(), data_.get()); }
+  int steps() const override { return steps_; }
+  const mjModel* model() const override { return model_.get(); }
+  const mjData* data() const override { return data_.get(); }
+  std::vector<int> arm_qpos_adr() const override { return {arm_.qpos_adr.begin(), arm_.qpos_adr.end()}; }
+  std::vector<int> arm_dof_adr() const override { return {arm_.dof_adr.begin(), arm_.dof_adr.end()}; }
+  int ee_site_id() const override { return arm_.site_id; }
+  int sim_warnings() const override { return WarningTotal(); }
+
+  void TeleportArm(const Eigen::VectorXd& q, int held_object) override;
+  bool IsGrasped(int object_index) const override;
+
+ private:
+  // Runs the 25 substeps with `control` writing d->ctrl between mj_step2 / mj_step1 pairs; stops on a fault.
+  template <typename Control>
+  void RunSubsteps(Control control) {
+    const mjModel* m = model_.get();
+    mjData* d = data_.get();
+    for (int k = 0; k < kSubstepsPerStep; ++k) {
+      control(m, d);
+      mj_step2(m, d);
+      mj_step1(m, d);  // position/velocity stages of the new state: next substep's controller and Obs use them
+      if (CheckFault()) break;
+    }
+  }
+
+  // Flags bad qpos/qvel/qacc warnings (MuJoCo then resets the state silently) or non-finite state.
+  bool CheckFault() {
+    const mjData* d = data_.get();
+    for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
+      if (d->warning[w].number > 0) {
+        fault_ = fmt::format("simulation unstable: MuJoCo warning {} (dof {}) at step {}", w, d->warning[w].lastinfo,
+                             steps_);
+        return true;
+      }
+    }
+    for (int i = 0; i < model_->nv; ++i) {
+      if (!std::isfinite(d->qvel[i]) || !std::isfinite(d->qacc[i])) {
+        fault_ = fmt::format("simulation unstable: non-finite velocity/acceleration at dof {} at step {}", i, steps_);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  int WarningTotal() const {
+    int total = 0;
+    for (int w = 0; w < mjNWARNING; ++w) total += data_->warning[w].number;
+    return total;
+  }
+
+  StepResult FinishStep() {
+    if (fault_.empty()) task_->AfterStep(model_.get(), data_.get());
+    ++steps_;
+    if (!fault_.empty()) return FaultResult();
+    StepResult r;
+    r.obs = MakeObs();
+    r.reward = Reward();
+    r.success = Success();
+    r.truncated = info_.horizon > 0 && steps_ >= info_.horizon;
+    return r;
+  }
+
+  StepResult FaultResult() {
+    StepResult r;
+    r.obs = MakeObs();
+    r.terminated = true;
+    r.truncated = info_.horizon > 0 && steps_ >= info_.horizon;
+    r.error = fault_;
+    return r;
+  }
+
+  Obs MakeObs() {
+    const mjData* d = data_.get();
+    Obs obs;
+    obs.ee_pos_w = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * arm_.site_id);
+    const Eigen::Matrix3d r = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * arm_.site_id);
+    obs.ee_quat_w = Eigen::Quaterniond(r).normalized();
+    obs.gripper_opening = d->qpos[left_finger_qpos_] - d->qpos[right_finger_qpos_];
+    obs.joint_pos = ArmQpos(d, arm_);
+    obs.joint_vel = ArmQvel(d, arm_);
+    for (const auto& req : obs_cameras_) obs.frames[req.camera] = Render(req);
+    return obs;
+  }
+
+  std::unique_ptr<Task> task_;
+  TaskInfo info_;
+  ModelPtr model_;
+  DataPtr data_;
+  ArmIndex arm_;
+  std::optional<OscPoseController> osc_;
+  std::optional<GripperController> gripper_;
+  std::unique_ptr<Renderer> renderer_;
+  std::vector<CameraRequest> obs_cameras_;
+  std::vector<int32_t> seg_of_geom_;
+  Vec7 q_init_ = Vec7::Zero();
+  int left_pad_ = -1, right_pad_ = -1;
+  int left_finger_qpos_ = -1, right_finger_qpos_ = -1;
+  int steps_ = 0;
+  std::string fault_;  // non-empty once the episode hit a simulation fault
+};
+
+void MujocoEnv::TeleportArm(const Eigen::VectorXd& q, int held_object) {
+  RequireFinite(q, panda::kArmDof, "teleport joint vector", info_.name);
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  // The held object's pose in the grip-site frame, kept fixed across the teleport.
+  std::optional<Eigen::Isometry3d> site_from_object;
+  int free_qpos = -1, free_dof = -1;
+  if (held_object >= 0) {
+    if (held_object >= static_cast<int>(info_.objects.size())) {
+      throw std::invalid_argument(fmt::format("{}: held object index {} out of range", info_.name, held_object));
+    }
+    const int body = info_.objects[held_object].body_id;
+    const int jnt = body >= 0 ? m->body_jntadr[body] : -1;
+    if (jnt < 0 || m->jnt_type[jnt] != mjJNT_FREE) {
+      throw std::invalid_argument(fmt::format("{}: held object '{}' has no free joint", info_.name,
+                                              info_.objects[held_object].name));
+    }
+    free_qpos = m->jnt_qposadr[jnt];
+    free_dof = m->jnt_dofadr[jnt];
+    auto pose_of = [](const double* pos, const double* mat) {
+      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+      t.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(mat);
+      t.translation() = Eigen::Map<const Eigen::Vector3d>(pos);
+      return t;
+    };
+    site_from_object = pose_of(d->site_xpos + 3 * arm_.site_id, d->site_xmat + 9 * arm_.site_id).inverse() *
+                       pose_of(d->xpos + 3 * body, d->xmat + 9 * body);
+  }
+  for (int i = 0; i < panda::kArmDof; ++i) {
+    d->qpos[arm_.qpos_adr[i]] = q[i];
+    d->qvel[arm_.dof_adr[i]] = 0.0;
+  }
+  if (site_from_object) {
+    mj_kinematics(m, d);
+    Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
+    site.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * arm_.site_id);
+    site.translation() = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * arm_.site_id);
+    const Eigen::Isometry3d object = site * *site_from_object;
+    const Eigen::Quaterniond quat(object.linear());
+    for (int k = 0; k < 3; ++k) d->qpos[free_qpos + k] = object.translation()[k];
+    d->qpos[free_qpos + 3] = quat.w();
+    d->qpos[free_qpos + 4] = quat.x();
+    d->qpos[free_qpos + 5] = quat.y();
+    d->qpos[free_qpos + 6] = quat.z();
+    for (int k = 0; k < 6; ++k) d->qvel[free_dof + k] = 0.0;
+  }
+  mj_forward(m, d);
+}
+
+bool MujocoEnv::IsGrasped(int object_index) const {
+  if (object_index < 0 || object_index >= static_cast<int>(info_.objects.size())) {
+    throw std::invalid_argument(fmt::format("{}: object index {} out of range", info_.name, object_index));
+  }
+  bool left = false, right = false;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    for (auto [pad, other] : {std::pair{c.geom1, c.geom2}, std::pair{c.geom2, c.geom1}}) {
+      if (seg_of_geom_[other] != object_index) continue;
+      left = left || pad == left_pad_;
+      right = right || pad == right_pad_;
+    }
+  }
+  return left && right;
+}
+
+}  // namespace
+
+std::unique_ptr<Env> MakeMujocoEnv(std::unique_ptr<Task> task) {
+  if (!task) throw std::invalid_argument("MakeMujocoEnv: null task");
+  return std::make_unique<MujocoEnv>(std::move(task));
+}
+
+}  // namespace envs

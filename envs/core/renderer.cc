@@ -1,0 +1,182 @@
+#include "envs/core/renderer.h"
+
+#include <GL/osmesa.h>
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace envs {
+
+struct Renderer::Gl {
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> window;  // OSMesa's default framebuffer; MuJoCo draws into its own offscreen FBO
+  mjvScene scene;
+  mjvOption option;
+  mjrContext con;
+  bool con_made = false;
+  std::vector<unsigned char> rgb;  // bottom-up scratch
+  std::vector<float> depth;        // bottom-up scratch
+  std::vector<int32_t> seg_of_segid;
+};
+
+namespace {
+
+constexpr int kWindowSize = 16;
+constexpr int kMaxSize = 2048;
+
+void MakeCurrent(Renderer::Gl* gl) {
+  if (!OSMesaMakeCurrent(gl->context, gl->window.data(), GL_UNSIGNED_BYTE, kWindowSize, kWindowSize)) {
+    throw std::runtime_error("OSMesaMakeCurrent failed");
+  }
+}
+
+void SetObservationFlags(mjvScene* scene, bool segmentation) {
+  scene->flags[mjRND_SHADOW] = 0;
+  scene->flags[mjRND_REFLECTION] = 0;
+  scene->flags[mjRND_SKYBOX] = 0;
+  scene->flags[mjRND_FOG] = 0;
+  scene->flags[mjRND_HAZE] = 0;
+  scene->flags[mjRND_SEGMENT] = segmentation ? 1 : 0;
+  scene->flags[mjRND_IDCOLOR] = segmentation ? 1 : 0;
+}
+
+template <typename T>
+void FlipRowsInto(const std::vector<T>& bottom_up, int width, int height, int channels, std::vector<T>* out) {
+  out->resize(static_cast<size_t>(width) * height * channels);
+  const size_t row = static_cast<size_t>(width) * channels;
+  for (int r = 0; r < height; ++r) {
+    std::copy_n(bottom_up.data() + (height - 1 - r) * row, row, out->data() + r * row);
+  }
+}
+
+}  // namespace
+
+Renderer::Renderer(mjModel* model, std::vector<int32_t> seg_of_geom)
+    : model_(model), seg_of_geom_(std::move(seg_of_geom)) {}
+
+Renderer::~Renderer() {
+  if (!gl_) return;
+  if (gl_->con_made) {
+    OSMesaMakeCurrent(gl_->context, gl_->window.data(), GL_UNSIGNED_BYTE, kWindowSize, kWindowSize);
+    mjr_freeContext(&gl_->con);
+  }
+  mjv_freeScene(&gl_->scene);
+  OSMesaDestroyContext(gl_->context);
+}
+
+// Creates (or regrows) the GL context so its offscreen buffer holds width x height.
+static void EnsureContext(mjModel* model, std::unique_ptr<Renderer::Gl>* gl_ptr, int width, int height) {
+  if (!*gl_ptr) {
+    // Rasterize in the calling thread: on 2 shared cores llvmpipe's worker threads only add overhead.
+    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+    auto gl = std::make_unique<Renderer::Gl>();
+    gl->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    if (gl->context == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
+    gl->window.assign(kWindowSize * kWindowSize * 4, 0);
+    mjv_defaultScene(&gl->scene);
+    mjv_makeScene(model, &gl->scene, model->ngeom + 200);
+    mjv_defaultOption(&gl->option);
+    mjr_defaultContext(&gl->con);
+    *gl_ptr = std::move(gl);
+  }
+  Renderer::Gl* gl = gl_ptr->get();
+  MakeCurrent(gl);
+  if (gl->con_made && gl->con.offWidth >= width && gl->con.offHeight >= height) return;
+  if (gl->con_made) mjr_freeContext(&gl->con);
+  model->vis.global.offwidth = std::max(model->vis.global.offwidth, width);
+  model->vis.global.offheight = std::max(model->vis.global.offheight, height);
+  mjr_makeContext(model, &gl->con, mjFONTSCALE_100);
+  gl->con_made = true;
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl->con);
+  if (gl->con.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo offscreen buffer unavailable");
+}
+
+Frame Renderer::Render(mjData* data, const CameraRequest& request) {
+  const int cam_id = mj_name2id(model_, mjOBJ_CAMERA, request.camera.c_str());
+  if (cam_id < 0) throw std::invalid_argument(fmt::format("unknown camera '{}'", request.camera));
+  if (request.width < 1 || request.height < 1 || request.width > kMaxSize || request.height > kMaxSize) {
+    throw std::invalid_argument(fmt::format("camera '{}': image size {}x{} outside [1, {}]", request.camera,
+                                            request.width, request.height, kMaxSize));
+  }
+  EnsureContext(model_, &gl_, request.width, request.height);
+  Gl* gl = gl_.get();
+  const int w = request.width, h = request.height;
+  const mjrRect viewport = {0, 0, w, h};
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  cam.type = mjCAMERA_FIXED;
+  cam.fixedcamid = cam_id;
+
+  Frame frame;
+  frame.camera = request.camera;
+  frame.width = w;
+  frame.height = h;
+  frame.K = IntrinsicsFromFovy(model_->cam_fovy[cam_id], w, h);
+  frame.T_world_cam = CameraPoseOpenCv(data, cam_id);
+  mjv_updateScene(model_, data, &gl->option, nullptr, &cam, mjCAT_ALL, &gl->scene);
+
+  if (request.rgb || request.depth) {
+    SetObservationFlags(&gl->scene, false);
+    mjr_render(viewport, &gl->scene, &gl->con);
+    gl->rgb.resize(static_cast<size_t>(w) * h * 3);
+    gl->depth.resize(static_cast<size_t>(w) * h);
+    mjr_readPixels(request.rgb ? gl->rgb.data() : nullptr, request.depth ? gl->depth.data() : nullptr, viewport,
+                   &gl->con);
+    if (request.rgb) FlipRowsInto(gl->rgb, w, h, 3, &frame.rgb);
+    if (request.depth) {
+      const double near_m = model_->vis.map.znear * model_->stat.extent;
+      const double far_m = model_->vis.map.zfar * model_->stat.extent;
+      for (float& z : gl->depth) z = static_cast<float>(LinearizeDepth(z, near_m, far_m));
+      FlipRowsInto(gl->depth, w, h, 1, &frame.depth_m);
+    }
+  }
+  if (request.seg) {
+    // Segmentation pass: every visual geom is drawn flat in colour segid+1 (0 = background).
+    gl->seg_of_segid.assign(gl->scene.ngeom + 1, -1);
+    for (int i = 0; i < gl->scene.ngeom; ++i) {
+      const mjvGeom& g = gl->scene.geoms[i];
+      if (g.segid < 0 || g.segid >= gl->scene.ngeom) continue;
+      if (g.objtype == mjOBJ_GEOM && g.objid >= 0) gl->seg_of_segid[g.segid + 1] = seg_of_geom_[g.objid];
+    }
+    SetObservationFlags(&gl->scene, true);
+    mjr_render(viewport, &gl->scene, &gl->con);
+    gl->rgb.resize(static_cast<size_t>(w) * h * 3);
+    mjr_readPixels(gl->rgb.data(), nullptr, viewport, &gl->con);
+    std::vector<int32_t> ids(static_cast<size_t>(w) * h);
+    for (size_t p = 0; p < ids.size(); ++p) {
+      const int color = gl->rgb[3 * p] | (gl->rgb[3 * p + 1] << 8) | (gl->rgb[3 * p + 2] << 16);
+      ids[p] = color > 0 && color < static_cast<int>(gl->seg_of_segid.size()) ? gl->seg_of_segid[color] : -1;
+    }
+    FlipRowsInto(ids, w, h, 1, &frame.seg);
+    SetObservationFlags(&gl->scene, false);
+  }
+  return frame;
+}
+
+Eigen::Matrix3d IntrinsicsFromFovy(double fovy_deg, int width, int height) {
+  const double f = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
+  Eigen::Matrix3d k = Eigen::Matrix3d::Identity();
+  k(0, 0) = f;
+  k(1, 1) = f;
+  k(0, 2) = 0.5 * (width - 1);
+  k(1, 2) = 0.5 * (height - 1);
+  return k;
+}
+
+Eigen::Isometry3d CameraPoseOpenCv(const mjData* data, int cam_id) {
+  // MuJoCo cameras look along -z with y up; OpenCV looks along +z with y down: flip the y and z axes.
+  const Eigen::Matrix3d r_mj = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data->cam_xmat + 9 * cam_id);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = r_mj * Eigen::Vector3d(1, -1, -1).asDiagonal();
+  t.translation() = Eigen::Map<const Eigen::Vector3d>(data->cam_xpos + 3 * cam_id);
+  return t;
+}
+
+double LinearizeDepth(double buffer_depth, double near_m, double far_m) {
+  return near_m / (1.0 - buffer_depth * (1.0 - near_m / far_m));
+}
+
+}  // namespace envs

@@ -1,0 +1,81 @@
+#include "envs/core/table_cube_task.h"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+
+#include "envs/core/mujoco_util.h"
+
+namespace envs {
+namespace {
+
+constexpr double kTableTopZ = 0.8;
+constexpr double kCubeHalf = 0.02;
+constexpr double kLiftHeight = 0.04;  // success when the cube centre is this far above its resting height
+
+class TableCubeTask final : public Task {
+ public:
+  TaskInfo Info() const override {
+    TaskInfo info;
+    info.name = kTableCubeTaskName;
+    info.suite = "core";
+    info.description = "lift the red cube";
+    info.horizon = 25;
+    info.plan = {{"red cube", "grasp"}};
+    ObjectInfo cube;
+    cube.name = "cube";
+    cube.labels = {"red cube", "cube"};
+    info.objects = {cube};
+    return info;
+  }
+
+  std::string SceneXml() const override {
+    return R"(
+    <geom name="floor" type="plane" size="3 3 0.1" rgba="0.55 0.5 0.45 1"/>
+    <body name="table" pos="0 0 0.775">
+      <geom name="table_collision" type="box" size="0.4 0.4 0.025" rgba="0.75 0.72 0.68 1" friction="1 0.005 0.0001"/>
+      <geom name="table_leg1" type="cylinder" size="0.025 0.3875" pos="0.35 0.35 -0.4125" rgba="0.4 0.4 0.4 1"/>
+      <geom name="table_leg2" type="cylinder" size="0.025 0.3875" pos="-0.35 0.35 -0.4125" rgba="0.4 0.4 0.4 1"/>
+      <geom name="table_leg3" type="cylinder" size="0.025 0.3875" pos="0.35 -0.35 -0.4125" rgba="0.4 0.4 0.4 1"/>
+      <geom name="table_leg4" type="cylinder" size="0.025 0.3875" pos="-0.35 -0.35 -0.4125" rgba="0.4 0.4 0.4 1"/>
+    </body>
+    <body name="cube" pos="0 0 0.82">
+      <freejoint name="cube_joint"/>
+      <geom name="cube_g0" type="box" size="0.02 0.02 0.02" rgba="0.85 0.1 0.1 1" density="500"
+            friction="1 0.005 0.0001"/>
+    </body>
+)";
+  }
+
+  void Bind(const mjModel* model, TaskInfo* info) override {
+    cube_body_ = RequireId(model, mjOBJ_BODY, "cube");
+    info->objects[0].body_id = cube_body_;
+    info->objects[0].geom_ids = {RequireId(model, mjOBJ_GEOM, "cube_g0")};
+    cube_qpos_ = model->jnt_qposadr[RequireId(model, mjOBJ_JOINT, "cube_joint")];
+  }
+
+  void InitializeEpisode(const mjModel* model, mjData* data, Rng* rng) override {
+    std::uniform_real_distribution<double> offset(-0.03, 0.03);
+    data->qpos[cube_qpos_ + 0] = offset(*rng);
+    data->qpos[cube_qpos_ + 1] = offset(*rng);
+    data->qpos[cube_qpos_ + 2] = kTableTopZ + kCubeHalf;
+  }
+
+  double Reward(const mjModel* model, const mjData* data) const override {
+    return Success(model, data) ? 1.0 : 0.0;
+  }
+
+  bool Success(const mjModel* model, const mjData* data) const override {
+    return data->xpos[3 * cube_body_ + 2] > kTableTopZ + kCubeHalf + kLiftHeight;
+  }
+
+ private:
+  int cube_body_ = -1;
+  int cube_qpos_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<Task> MakeTableCubeTask() { return std::make_unique<TableCubeTask>(); }
+
+}  // namespace envs
