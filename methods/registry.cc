@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "methods/e2e/e2e_method.h"
 #include "methods/random/random_method.h"
 
 namespace methods {
@@ -11,6 +12,7 @@ namespace methods {
 const std::vector<MethodInfo>& Methods() {
   static const std::vector<MethodInfo> methods = [] {
     std::vector<MethodInfo> all = {
+        E2EMethod(),
         RandomMethod(),
     };
     std::sort(all.begin(), all.end(), [](const MethodInfo& a, const MethodInfo& b) { return a.name < b.name; });
