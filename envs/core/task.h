@@ -32,6 +32,7 @@ class Task {
   // Static description: name, description, horizon, plan, object/region names and labels (ids filled by Bind).
   virtual TaskInfo Info() const = 0;
   // MJCF children of <worldbody> for arena and objects (free objects carry a <freejoint name="...">),
+  // compiled with <compiler angle="radian" autolimits="true"/> (joint ranges are radians),
   // plus optional <asset>/<default> content via SceneAssetsXml(). Geom names are used by Bind to resolve ids.
   virtual std::string SceneXml() const = 0;
   virtual std::string SceneAssetsXml() const { return ""; }

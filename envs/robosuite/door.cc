@@ -19,7 +19,9 @@ constexpr double kDoorBodyToPanel = G::kPanelX - G::kHingeX;  // panel center in
 std::string DoorXml() {
   std::string xml = fmt::format("<body name=\"door_root\" mocap=\"true\" pos=\"{}\">\n",
                                 Vec3(G::kTableX + 0.08, G::kTableY, G::kRootZ));
-  xml += fmt::format("<body name=\"door_frame\" pos=\"0 {:.6g} 0\" euler=\"0 0 -90\">\n", G::kFrameOffsetY);
+  const Eigen::Quaterniond frame_quat = YawQuat(-M_PI / 2);
+  xml += fmt::format("<body name=\"door_frame\" pos=\"0 {:.6g} 0\" quat=\"{:.9g} 0 0 {:.9g}\">\n", G::kFrameOffsetY,
+                     frame_quat.w(), frame_quat.z());
   for (const auto& [name, x] : {std::pair{"door_latch_post", G::kLatchPostX}, std::pair{"door_hinge_post", G::kHingeX}})
     xml += fmt::format("<geom name=\"{}\" type=\"cylinder\" size=\"{:.6g} {:.6g}\" pos=\"{:.6g} 0 0\" rgba=\"0.4 0.3 0.2 1\"/>\n",
                        name, G::kPostRadius, G::kPostHalfZ, x);
@@ -36,7 +38,7 @@ std::string DoorXml() {
       "<joint name=\"door_latch\" type=\"hinge\" axis=\"0 1 0\" range=\"{0:.6g} {1:.6g}\" stiffness=\"{2:.6g}\" "
       "springref=\"0\" frictionloss=\"{3:.6g}\" damping=\"0.01\"/>\n",
       -G::kLatchRange, G::kLatchRange, G::kLatchStiffness, G::kLatchFrictionLoss);
-  xml += fmt::format("<inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"0.0005 0.0005 0.0005\"/>\n", G::kLatchMass);
+  xml += fmt::format("<inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"0.002 0.002 0.002\"/>\n", G::kLatchMass);
   xml += BoxGeom("door_handle", {G::kHandleX, G::kHandleY, 0}, {G::kHandleHalfX, G::kHandleHalfY, G::kHandleHalfZ},
                  "friction=\"1 0.005 0.0001\" rgba=\"0.8 0.8 0.85 1\"");
   xml += BoxGeom("door_hook", {G::kHookX, G::kHookY, 0}, {G::kHookHalfX, G::kHookHalfY, G::kHookHalfZ},

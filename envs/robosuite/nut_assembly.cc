@@ -65,9 +65,10 @@ std::string NutXml(const NutKind& kind, bool square) {
   } else {
     for (int k = 0; k < 8; ++k) {
       const double a = k * M_PI / 4;
-      xml += fmt::format("<geom type=\"box\" pos=\"{}\" size=\"{}\" euler=\"0 0 {:.6g}\" {}/>\n",
+      const Eigen::Quaterniond q = YawQuat(a);
+      xml += fmt::format("<geom type=\"box\" pos=\"{}\" size=\"{}\" quat=\"{:.9g} 0 0 {:.9g}\" {}/>\n",
                          Vec3(N::kRingRadius * std::cos(a), N::kRingRadius * std::sin(a), 0),
-                         Vec3(N::kRingBox[0], N::kRingBox[1], N::kRingBox[2]), k * 45.0, attrs);
+                         Vec3(N::kRingBox[0], N::kRingBox[1], N::kRingBox[2]), q.w(), q.z(), attrs);
     }
   }
   const double handle_x = square ? N::kSquareHandleX : N::kRoundHandleX;

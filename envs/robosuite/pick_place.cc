@@ -116,8 +116,10 @@ class PickPlaceTask final : public Task {
     info.plan = spec_.plan;
     for (const PickTarget& t : spec_.targets) info.objects.push_back(NamedObject(t.object->name, ObjectLabels(*t.object), true));
     for (int id = 0; id < 4; ++id) {
-      const std::string name = fmt::format("bin{}", id + 1);
-      const std::vector<std::string> labels = {fmt::format("bin {}", id + 1), name};
+      const std::string name = fmt::format("compartment{}", id);
+      std::string compact = spec_.bin_labels[id];
+      compact.erase(std::remove(compact.begin(), compact.end(), ' '), compact.end());
+      const std::vector<std::string> labels = {spec_.bin_labels[id], compact};
       info.objects.push_back(NamedObject(name, labels, false));
       RegionInfo region = NamedRegion(name, labels);
       region.center_w = CompartmentCenter(id);
@@ -166,7 +168,7 @@ class PickPlaceTask final : public Task {
     std::vector<const PickObjectSpec*> sampled;
     if (spec_.sample_all_four) sampled.assign(std::begin(kAllObjects), std::end(kAllObjects));
     else for (const PickTarget& t : spec_.targets) sampled.push_back(t.object);
-    std::vector<Eigen::Vector3d> placed;  // x, y, radius
+    std::vector<Eigen::Vector3d> placed;  // x, y, clearance radius
     for (const PickObjectSpec* spec : sampled) {
       const Eigen::Vector3d xyr = SamplePlacement(*spec, placed, rng);
       placed.push_back(xyr);
@@ -251,15 +253,19 @@ class PickPlaceTask final : public Task {
     return std::max({r_reach, r_grasp, r_lift, r_hover});
   }
 
-  // robosuite's UniformRandomSampler in bin 1: uniform xy until the horizontal radii do not overlap.
+  // robosuite's UniformRandomSampler in bin 1: uniform xy (ranges shrunk by robosuite's horizontal radius)
+  // until no two objects overlap. The overlap test uses the footprint's circumscribed radius where that is
+  // larger (the cereal box: 0.052 vs 0.04), because overlapping primitives would start interpenetrating.
   static Eigen::Vector3d SamplePlacement(const PickObjectSpec& spec, const std::vector<Eigen::Vector3d>& placed, Rng* rng) {
+    const double footprint = spec.cylinder ? spec.half[0] : std::hypot(spec.half[0], spec.half[1]);
+    const double clearance = std::max(spec.radius, footprint);
     for (int attempt = 0; attempt < kMaxPlacementTries; ++attempt) {
       const double x = B::kBin1X + Uniform(rng, -B::kPlaceHalfX + spec.radius, B::kPlaceHalfX - spec.radius);
       const double y = B::kBin1Y + Uniform(rng, -B::kPlaceHalfY + spec.radius, B::kPlaceHalfY - spec.radius);
       const bool free = std::none_of(placed.begin(), placed.end(), [&](const Eigen::Vector3d& other) {
-        return std::hypot(x - other.x(), y - other.y()) <= spec.radius + other.z();
+        return std::hypot(x - other.x(), y - other.y()) <= clearance + other.z();
       });
-      if (free) return {x, y, spec.radius};
+      if (free) return {x, y, clearance};
     }
     throw std::runtime_error(fmt::format("{}: no non-overlapping placement for '{}' after {} tries", "PickPlace",
                                          spec.name, kMaxPlacementTries));

@@ -1,7 +1,6 @@
-// The registration table of the 11 robosuite tasks PSL evaluates. Horizons and reward scales from tasks.md §1-2.
-// Plans and descriptions: the paper's App. G where they agree with the success test; the PickPlace bin numbers
-// follow the official code's plans (PSL "bin k" = compartment id k-1), because App. G's bin numbers contradict
-// the success bins (README, robosuite section).
+// The registration table of the 11 robosuite tasks PSL evaluates. Horizons and reward scales from tasks.md §1-2;
+// descriptions and plans verbatim from the paper's App. G. The PickPlace compartments carry per-task labels
+// that make App. G's bin numbers name the success compartments (README, robosuite section).
 #include "envs/robosuite/robosuite_tasks.h"
 
 #include <fmt/format.h>
@@ -13,15 +12,20 @@
 namespace envs::robosuite {
 namespace {
 
+// App. G's single-object bin numbers fit one layout: milk -> "bin 2" (id 0), bread -> "bin 4" (id 1),
+// cereal -> "bin 3" (id 2), can -> "bin 1" (id 3).
+const std::array<std::string, 4> kSingleBinLabels = {"bin 2", "bin 4", "bin 3", "bin 1"};
+
 PickPlaceSpec SinglePick(const std::string& name, const PickObjectSpec& object, const std::string& label) {
-  const int bin = object.default_bin;
+  const std::string bin = kSingleBinLabels[object.default_bin];
   return PickPlaceSpec{name,
-                       {{&object, bin}},
+                       {{&object, object.default_bin}},
                        /*sample_all_four=*/true,
                        /*reward_scale=*/1.0,
                        /*horizon=*/50,
-                       fmt::format("{} goes into bin {}.", label, bin + 1),
-                       {{label, "grasp"}, {fmt::format("bin {}", bin + 1), "place"}}};
+                       fmt::format("{} goes into {}.", label, bin),
+                       {{label, "grasp"}, {bin, "place"}},
+                       kSingleBinLabels};
 }
 
 const std::map<std::string, std::function<std::unique_ptr<Task>()>>& Table() {
@@ -36,14 +40,17 @@ const std::map<std::string, std::function<std::unique_ptr<Task>()>>& Table() {
       {"RS-CanBread",
        [] {
          return MakePickPlaceTask(PickPlaceSpec{
-             "RS-CanBread", {{&kBread, 0}, {&kCan, 1}}, false, 4.0, 100, "can goes into bin 2, bread slice in bin 1.",
-             {{"can", "grasp"}, {"bin 2", "place"}, {"bread slice", "grasp"}, {"bin 1", "place"}}});
+             "RS-CanBread", {{&kBread, 0}, {&kCan, 1}}, false, 4.0, 100, "can goes into bin 1, bread slice in bin 4.",
+             {{"can", "grasp"}, {"bin 1", "place"}, {"bread slice", "grasp"}, {"bin 4", "place"}},
+             {"bin 4", "bin 1", "bin 2", "bin 3"}});
        }},
       {"RS-CerealMilk",
        [] {
          return MakePickPlaceTask(PickPlaceSpec{
-             "RS-CerealMilk", {{&kMilk, 0}, {&kCereal, 1}}, false, 4.0, 100, "milk goes into bin 1, cereal in bin 2.",
-             {{"milk", "grasp"}, {"bin 1", "place"}, {"cereal", "grasp"}, {"bin 2", "place"}}});
+             "RS-CerealMilk", {{&kMilk, 0}, {&kCereal, 1}}, false, 4.0, 100,
+             "milk goes into in bin 2, cereal in bin 3.",
+             {{"cereal", "grasp"}, {"bin 3", "place"}, {"milk", "grasp"}, {"bin 2", "place"}},
+             {"bin 2", "bin 3", "bin 1", "bin 4"}});
        }},
       {"RS-NutSquare",
        [] {

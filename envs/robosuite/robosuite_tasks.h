@@ -9,6 +9,7 @@
 //               bodies "gold_peg", "silver_peg"
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,7 +27,7 @@ std::unique_ptr<Task> MakeDoorTask();
 // One object of a PickPlace task and the compartment its success test wants it in.
 struct PickTarget {
   const PickObjectSpec* object;
-  int success_bin;  // compartment id 0..3 (PSL's "bin 1".."bin 4")
+  int success_bin;  // compartment id 0..3 of the target bin (robosuite's object_to_id)
 };
 // A PickPlace variant: which objects exist (in robosuite's list order), where each must go, and the text.
 struct PickPlaceSpec {
@@ -35,8 +36,11 @@ struct PickPlaceSpec {
   bool sample_all_four;                // single-object mode: all 4 are sampled at reset, the others removed
   double reward_scale;                 // PSL's reward_scale: 1 single, 4 multi (cancels robosuite's /4)
   int horizon;                         // env steps (PSL path_length)
-  std::string description;
-  std::vector<PlanStep> plan;
+  std::string description;             // App. G, verbatim
+  std::vector<PlanStep> plan;          // App. G
+  // Language label of compartment id 0..3 in this task, chosen so that App. G's text names the success
+  // compartment (App. G's bin numbers are not one fixed layout; README, robosuite section).
+  std::array<std::string, 4> bin_labels;
 };
 std::unique_ptr<Task> MakePickPlaceTask(const PickPlaceSpec& spec);
 

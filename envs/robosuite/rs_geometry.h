@@ -62,7 +62,7 @@ struct BinsGeometry {
   static constexpr double kFloorTopZ = kBinZ + kFloorHalfZ;  // 0.82
   static constexpr double kWallHalfT = 0.01, kWallHalfZ = 0.05;  // walls span z 0.80-0.90
   static constexpr double kFriction[3] = {1, 0.005, 0.0001};
-  // Compartment id i (PSL's "bin i+1"): x in (kCompX[i], +0.195), y in (kCompY[i], +0.245), z in (0.80, 0.90).
+  // Compartment id i (robosuite object_to_id; language labels are per task): x in (kCompX[i], +0.195), y in (kCompY[i], +0.245), z in (0.80, 0.90).
   static constexpr double kCompX[4] = {-0.095, 0.100, -0.095, 0.100};
   static constexpr double kCompY[4] = {0.035, 0.035, 0.280, 0.280};
   static constexpr double kCompSizeX = 0.195, kCompSizeY = 0.245;

@@ -18,7 +18,7 @@ namespace envs::robosuite::testing {
 class TestScene {
  public:
   explicit TestScene(const std::string& task_name) : task_(MakeRobosuiteTask(task_name)) {
-    const std::string xml = "<mujoco><compiler autolimits=\"true\"/><option timestep=\"0.002\"/><worldbody>\n" +
+    const std::string xml = "<mujoco><compiler angle=\"radian\" autolimits=\"true\"/><option timestep=\"0.002\"/><worldbody>\n" +
                             task_->SceneXml() + HandXml() + "</worldbody></mujoco>";
     char error[1000] = "";
     mjVFS vfs;
@@ -64,6 +64,9 @@ class TestScene {
   }
   Eigen::Vector3d Site(const std::string& name) const {
     return SitePos(data_, mj_name2id(model_, mjOBJ_SITE, name.c_str()));
+  }
+  double JointValue(const std::string& joint) const {
+    return data_->qpos[model_->jnt_qposadr[mj_name2id(model_, mjOBJ_JOINT, joint.c_str())]];
   }
   void Forward() { mj_forward(model_, data_); }
   void Step(int n) {
