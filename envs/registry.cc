@@ -7,13 +7,53 @@
 #include <map>
 #include <stdexcept>
 
+#include "envs/core/mujoco_env.h"
+#include "envs/robosuite/robosuite_tasks.h"
+
 namespace envs {
 namespace {
 
-// name -> builder. Suites add their tasks here (envs/robosuite fills this table).
+// name -> builder: every suite's tasks, each wrapped in the generic MuJoCo Env.
 const std::map<std::string, std::function<std::unique_ptr<Env>()>>& Table() {
-  static const std::map<std::string, std::function<std::unique_ptr<Env>()>> table = {};
+  static const std::map<std::string, std::function<std::unique_ptr<Env>()>> table = [] {
+    std::map<std::string, std::function<std::unique_ptr<Env>()>> all;
+    for (const std::string& name : robosuite::RobosuiteTaskNames())
+      all[name] = [name] { return MakeMujocoEnv(robosuite::MakeRobosuiteTask(name)); };
+    return all;
+  }();
   return table;
+}
+
+// Case-insensitive edit distance, for "did you mean" hints.
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string UnknownTaskMessage(const std::string& name) {
+  std::string nearest;
+  size_t best = std::string::npos;
+  for (const auto& [candidate, make] : Table()) {
+    const size_t d = EditDistance(name, candidate);
+    if (d < best) {
+      best = d;
+      nearest = candidate;
+    }
+  }
+  if (nearest.empty()) return fmt::format("unknown task '{}' (no tasks are registered)", name);
+  return fmt::format("unknown task '{}' (did you mean '{}'? `psl-harness list tasks` shows all)", name, nearest);
 }
 
 }  // namespace
@@ -28,12 +68,12 @@ bool HasTask(const std::string& name) { return Table().count(name) > 0; }
 
 std::unique_ptr<Env> MakeEnv(const std::string& name) {
   auto it = Table().find(name);
-  if (it == Table().end()) throw std::invalid_argument(fmt::format("unknown task '{}'", name));
+  if (it == Table().end()) throw std::invalid_argument(UnknownTaskMessage(name));
   return it->second();
 }
 
 EnvFactory MakeEnvFactory(const std::string& name) {
-  if (!HasTask(name)) throw std::invalid_argument(fmt::format("unknown task '{}'", name));
+  if (!HasTask(name)) throw std::invalid_argument(UnknownTaskMessage(name));
   return [name] { return MakeEnv(name); };
 }
 

@@ -50,8 +50,8 @@ std::string SourceBinXml() {
   return xml + BinWallsXml(rgba) + BinLegsXml() + "</body>\n";
 }
 
-// Target bin: the floor split into one box per compartment (same surface; each compartment is its own
-// object for segmentation), four walls and two dividers.
+// Target bin: the floor split into one body + box per compartment (same surface; each compartment is its own
+// object with its own pose for segmentation and grounding), four walls and two dividers.
 std::string TargetBinXml() {
   const std::string rgba = "0.45 0.3 0.2 1";
   const std::string attrs = fmt::format("friction=\"1 0.005 0.0001\" rgba=\"{}\"", rgba);
@@ -59,8 +59,11 @@ std::string TargetBinXml() {
   for (int id = 0; id < 4; ++id) {
     const double cx = B::kCompX[id] + B::kHoverHalfX - B::kBin2X;
     const double cy = B::kCompY[id] + B::kHoverHalfY - B::kBin2Y;
-    xml += BoxGeom(fmt::format("bin2_compartment{}", id), {std::copysign(B::kFloorHalfX / 2, cx), std::copysign(B::kFloorHalfY / 2, cy), 0},
-                   {B::kFloorHalfX / 2, B::kFloorHalfY / 2, B::kFloorHalfZ}, attrs);
+    xml += fmt::format("<body name=\"compartment{}\" pos=\"{}\">\n", id,
+                       Vec3(std::copysign(B::kFloorHalfX / 2, cx), std::copysign(B::kFloorHalfY / 2, cy), 0));
+    xml += BoxGeom(fmt::format("compartment{}_floor", id), {0, 0, 0}, {B::kFloorHalfX / 2, B::kFloorHalfY / 2, B::kFloorHalfZ},
+                   attrs);
+    xml += "</body>\n";
   }
   xml += BoxGeom("", {0, 0, B::kWallHalfZ}, {B::kFloorHalfX, B::kWallHalfT, B::kWallHalfZ}, attrs);
   xml += BoxGeom("", {0, 0, B::kWallHalfZ}, {B::kWallHalfT, B::kFloorHalfY, B::kWallHalfZ}, attrs);
@@ -156,11 +159,10 @@ class PickPlaceTask final : public Task {
       info->objects[i].geom_ids = bound.geoms;
       objects_.push_back(bound);
     }
-    const int bin2 = RequireId(model, mjOBJ_BODY, "bin2", spec_.name);
     for (int id = 0; id < 4; ++id) {
       ObjectInfo& compartment = info->objects[spec_.targets.size() + id];
-      compartment.body_id = bin2;
-      compartment.geom_ids = {RequireId(model, mjOBJ_GEOM, fmt::format("bin2_compartment{}", id), spec_.name)};
+      compartment.body_id = RequireId(model, mjOBJ_BODY, fmt::format("compartment{}", id), spec_.name);
+      compartment.geom_ids = GeomsOfSubtree(model, compartment.body_id);
     }
   }
 

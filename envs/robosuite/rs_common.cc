@@ -150,8 +150,7 @@ std::string TableXml(const std::string& name, double cx, double cy, double top_z
 }
 
 std::string FloorXml() {
-  return "<light name=\"scene_light\" pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>\n"
-         "<geom name=\"rs_floor\" type=\"plane\" size=\"3 3 0.1\" rgba=\"0.8 0.8 0.8 1\"/>\n";
+  return "<geom name=\"rs_floor\" type=\"plane\" size=\"3 3 0.1\" rgba=\"0.8 0.8 0.8 1\"/>\n";
 }
 
 }  // namespace envs::robosuite

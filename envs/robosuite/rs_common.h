@@ -64,7 +64,7 @@ std::string BoxGeom(const std::string& name, const Eigen::Vector3d& pos, const E
 // A tabletop (top surface at top_z, full size x,y, thickness t) with four visual legs down to the floor.
 std::string TableXml(const std::string& name, double cx, double cy, double top_z, double size_x, double size_y,
                      double thickness);
-// Ground plane at z = 0 plus scene lighting.
+// Ground plane at z = 0 (lights come from the model assembly).
 std::string FloorXml();
 
 }  // namespace envs::robosuite
