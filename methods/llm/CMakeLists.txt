@@ -9,3 +9,8 @@ file(GLOB PSL_LLM_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(psl_llm STATIC ${PSL_LLM_SRC})
 target_link_libraries(psl_llm PUBLIC psl_params fmt::fmt yaml-cpp nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
   OpenSSL::SSL OpenSSL::Crypto Threads::Threads)
+
+# psl-llm: print prompts, list recorded answers, ask a live endpoint and record its answers (README, llm section).
+add_executable(psl-llm tools/psl_llm_main.cc)
+target_link_libraries(psl-llm PRIVATE psl_llm psl_plan CLI11::CLI11)
+set_target_properties(psl-llm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
