@@ -275,9 +275,14 @@ std::optional<ParsedStep> StepOfLine(const std::string& line) {
   return ParsedStep{rest, Lower(CleanField(verb)), line, false};
 }
 
+// A list-item prefix: "-", "*", "+", "1.", "2)", "(3)", "Step 4:".
+const std::regex& BulletRegex() {
+  static const std::regex bullet(R"(^\s*(?:[-*+]|\d+\s*[.):]|\(\d+\)|step\s*\d+\s*[:.)-]?)\s*)", std::regex::icase);
+  return bullet;
+}
+
 void StepsFromLines(const std::string& text, ParsedPlan* plan) {
-  static const std::regex kBullet(R"(^\s*(?:[-*+]|\d+\s*[.):]|\(\d+\)|step\s*\d+\s*[:.)-]?)\s*)",
-                                  std::regex::icase);
+  const std::regex& kBullet = BulletRegex();
   std::vector<std::pair<bool, std::string>> lines;  // (bulleted, content)
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
@@ -358,6 +363,43 @@ std::optional<std::string> CanonicalCondition(const std::string& word) {
     if (std::find(forms.begin(), forms.end(), w) != forms.end()) return canonical;
   }
   return std::nullopt;
+}
+
+std::vector<std::string> ParseItemList(const std::string& answer) {
+  const std::string text = NormalizeAnswerText(answer);
+  std::vector<std::string> items;
+  // The first top-level [...] list whose elements are plain items.
+  for (const Group& g : TreeBuilder(text).Build()) {
+    if (g.parent >= 0 || g.open != '[' || !g.children.empty()) continue;
+    for (const auto& e : g.elements) {
+      if (!e.value.empty() && !e.has_key) items.push_back(e.value);
+    }
+    if (!items.empty()) return items;
+  }
+  // Otherwise list lines (bulleted ones only, when there are any).
+  const std::regex& kBullet = BulletRegex();
+  std::vector<std::pair<bool, std::string>> found;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    const bool bulleted = std::regex_search(line, m, kBullet) && m.position(0) == 0;
+    const std::string content = CleanField(bulleted ? m.suffix().str() : line);
+    if (!content.empty()) found.emplace_back(bulleted, content);
+  }
+  const bool any_bulleted = std::any_of(found.begin(), found.end(), [](const auto& l) { return l.first; });
+  for (const auto& [bulleted, content] : found) {
+    if (!any_bulleted || bulleted) items.push_back(content);
+  }
+  // A single line: its comma-separated parts.
+  if (items.size() == 1 && !any_bulleted) {
+    std::vector<std::string> parts;
+    std::istringstream one(items.front());
+    for (std::string part; std::getline(one, part, ',');) {
+      if (!CleanField(part).empty()) parts.push_back(CleanField(part));
+    }
+    return parts;
+  }
+  return items;
 }
 
 ParsedPlan ParsePlan(const std::string& answer) {

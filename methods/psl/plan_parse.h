@@ -39,6 +39,10 @@ struct ParsedPlan {
 // Parses an answer. Never throws.
 ParsedPlan ParsePlan(const std::string& answer);
 
+// The items of an answer that is "a list of robot skills" (SayCan, App. E.4): the elements of the first
+// [...] list, else the bulleted/numbered lines, else the comma-separated parts of a single line.
+std::vector<std::string> ParseItemList(const std::string& answer);
+
 // The answer with curly quotes, guillemets, full-width brackets, dashes, arrows and non-breaking spaces
 // replaced by ASCII, backticks and code-fence lines removed.
 std::string NormalizeAnswerText(const std::string& answer);

@@ -1,0 +1,89 @@
+#include "methods/psl/plan_skills.h"
+
+#include <cctype>
+#include <regex>
+#include <sstream>
+
+namespace methods::psl {
+namespace {
+
+// Lower-case words without articles or punctuation (a '/' stays, for "on/in").
+std::vector<std::string> Words(const std::string& text) {
+  std::string plain;
+  for (char c : text) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    plain += (std::isalnum(u) || c == '/') ? static_cast<char>(std::tolower(u)) : ' ';
+  }
+  std::vector<std::string> words;
+  std::istringstream in(plain);
+  for (std::string w; in >> w;) {
+    if (w != "the" && w != "a" && w != "an") words.push_back(w);
+  }
+  return words;
+}
+
+std::string Join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
+// A library skill as a regex over Words(): "on/in" accepts on, in, into, onto, inside; "x" captures the rest.
+std::regex SkillPattern(const std::string& skill, bool* has_argument) {
+  std::string pattern;
+  *has_argument = false;
+  for (const auto& w : Words(skill)) {
+    if (!pattern.empty()) pattern += " ";
+    if (w == "on/in") {
+      pattern += "(?:on/in|on|in|into|onto|inside)";
+    } else if (w == "x") {
+      pattern += "(.+)";
+      *has_argument = true;
+    } else {
+      pattern += w;  // words are [a-z0-9/] only: nothing to escape
+    }
+  }
+  return std::regex(pattern);
+}
+
+}  // namespace
+
+std::string AsString(SkillDropReason reason) {
+  switch (reason) {
+    case SkillDropReason::kNotInLibrary: return "not_in_library";
+    case SkillDropReason::kMissingArgument: return "missing_argument";
+  }
+  return "unknown";
+}
+
+SkillPlan ParseSkillPlan(const std::string& answer, const std::vector<std::string>& library) {
+  SkillPlan plan;
+  const std::vector<std::string> items = ParseItemList(answer);
+  if (items.empty()) {
+    plan.status = answer.find_first_not_of(" \t\r\n") == std::string::npos ? ParseStatus::kEmptyAnswer
+                                                                              : ParseStatus::kNoSteps;
+    return plan;
+  }
+  for (const auto& item : items) {
+    const std::string words = Join(Words(item));
+    bool matched = false, wanted_argument = false;
+    for (int i = 0; i < static_cast<int>(library.size()) && !matched; ++i) {
+      bool has_argument = false;
+      std::smatch m;
+      const std::regex pattern = SkillPattern(library[i], &has_argument);
+      if (std::regex_match(words, m, pattern)) {
+        plan.calls.push_back({i, library[i], has_argument ? m[1].str() : "", item});
+        matched = true;
+      } else if (has_argument && words == Join(Words(library[i].substr(0, library[i].rfind(" X"))))) {
+        wanted_argument = true;  // "put can on/in" with nothing after it
+      }
+    }
+    if (!matched) {
+      plan.dropped.push_back({item, wanted_argument ? SkillDropReason::kMissingArgument : SkillDropReason::kNotInLibrary});
+    }
+  }
+  plan.status = plan.calls.empty() ? ParseStatus::kNoSteps : ParseStatus::kOk;
+  return plan;
+}
+
+}  // namespace methods::psl

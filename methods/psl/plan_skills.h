@@ -1,0 +1,42 @@
+// SayCan's plans (paper App. E.4): the answer is "a list of robot skills" from the suite's skill library
+// (prompts/saycan_skills.yaml). Each item is matched to a library skill; "X" in a skill ("put can on/in X")
+// binds to the rest of the item ("bin 1"). Items that are not library skills are dropped with a reason,
+// like PSL's hallucination filter.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "methods/psl/plan_parse.h"
+
+namespace methods::psl {
+
+// One skill call of the plan.
+struct SkillCall {
+  int skill_index = -1;  // index into the skill library
+  std::string skill;     // the library entry, e.g. "put can on/in X"
+  std::string argument;  // what X names, e.g. "bin 1"; empty for skills without X
+  std::string text;      // the item as the answer wrote it
+};
+
+enum class SkillDropReason {
+  kNotInLibrary,     // the item matches no skill of the library
+  kMissingArgument,  // a skill with X, but nothing where X goes
+};
+std::string AsString(SkillDropReason reason);
+
+struct DroppedSkill {
+  std::string text;
+  SkillDropReason reason = SkillDropReason::kNotInLibrary;
+};
+
+struct SkillPlan {
+  ParseStatus status = ParseStatus::kNoSteps;  // kOk when at least one call survived
+  std::vector<SkillCall> calls;
+  std::vector<DroppedSkill> dropped;
+};
+
+// Parses a SayCan answer against a skill library.
+SkillPlan ParseSkillPlan(const std::string& answer, const std::vector<std::string>& library);
+
+}  // namespace methods::psl

@@ -1,0 +1,73 @@
+// SayCan answers ("a list of robot skills") matched to the suite's skill library.
+#include <gtest/gtest.h>
+
+#include "methods/llm/prompt_library.h"
+#include "methods/psl/plan_parse.h"
+#include "methods/psl/plan_skills.h"
+
+namespace {
+
+using methods::psl::ParseSkillPlan;
+using methods::psl::SkillDropReason;
+
+const std::vector<std::string>& Robosuite() {
+  static const llm::PromptLibrary library;
+  return library.SkillLibrary("robosuite");
+}
+
+std::vector<std::pair<std::string, std::string>> Calls(const methods::psl::SkillPlan& plan) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& c : plan.calls) out.emplace_back(c.skill, c.argument);
+  return out;
+}
+
+const std::vector<std::pair<std::string, std::string>> kCanIntoBin1 = {{"pick can", ""}, {"put can on/in X", "bin 1"}};
+
+TEST(ParseItemList, ListsLinesAndCommaSeparatedItems) {
+  using methods::psl::ParseItemList;
+  EXPECT_EQ(ParseItemList(R"(["pick can", "put can in bin 1"])"),
+            (std::vector<std::string>{"pick can", "put can in bin 1"}));
+  EXPECT_EQ(ParseItemList("Plan:\n1. pick can\n2. put can in bin 1."),
+            (std::vector<std::string>{"pick can", "put can in bin 1"}));
+  EXPECT_EQ(ParseItemList("pick can, put can in bin 1"), (std::vector<std::string>{"pick can", "put can in bin 1"}));
+  EXPECT_TRUE(ParseItemList("  ").empty());
+}
+
+TEST(ParseSkillPlan, JsonListOfLibrarySkillsBindsX) {
+  const auto plan = ParseSkillPlan(R"(["pick can", "put can on/in bin 1"])", Robosuite());
+  EXPECT_EQ(plan.status, methods::psl::ParseStatus::kOk);
+  EXPECT_EQ(Calls(plan), kCanIntoBin1);
+  EXPECT_TRUE(plan.dropped.empty());
+}
+
+TEST(ParseSkillPlan, NumberedLinesWithArticlesAndEitherPreposition) {
+  const auto plan = ParseSkillPlan("1. Pick the can.\n2. Put the can into bin 1.", Robosuite());
+  EXPECT_EQ(Calls(plan), kCanIntoBin1);
+}
+
+TEST(ParseSkillPlan, CurlyQuotesAndCodeFence) {
+  const auto plan = ParseSkillPlan("```\n[\u201cpick can\u201d, \u201cput can on bin 1\u201d]\n```", Robosuite());
+  EXPECT_EQ(Calls(plan), kCanIntoBin1);
+}
+
+TEST(ParseSkillPlan, SkillsOutsideTheLibraryAreDroppedWithAReason) {
+  const auto plan = ParseSkillPlan(R"(["pick can", "fly to bin 1", "put can on/in", "put can in bin 1"])", Robosuite());
+  EXPECT_EQ(Calls(plan), kCanIntoBin1);
+  ASSERT_EQ(plan.dropped.size(), 2u);
+  EXPECT_EQ(plan.dropped[0].reason, SkillDropReason::kNotInLibrary);
+  EXPECT_EQ(plan.dropped[1].reason, SkillDropReason::kMissingArgument);
+}
+
+TEST(ParseSkillPlan, NothingFromTheLibraryIsNoSteps) {
+  EXPECT_EQ(ParseSkillPlan("I cannot do that.", Robosuite()).status, methods::psl::ParseStatus::kNoSteps);
+  EXPECT_EQ(ParseSkillPlan("", Robosuite()).status, methods::psl::ParseStatus::kEmptyAnswer);
+}
+
+TEST(ParseSkillPlan, DoorSkillsWithoutArguments) {
+  const auto plan = ParseSkillPlan("- grasp door handle\n- turn door handle", Robosuite());
+  ASSERT_EQ(plan.calls.size(), 2u);
+  EXPECT_EQ(plan.calls[0].skill, "grasp door handle");
+  EXPECT_EQ(plan.calls[1].skill, "turn door handle");
+}
+
+}  // namespace
