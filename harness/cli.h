@@ -18,6 +18,12 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A subcommand that has already printed what happened and wants a specific exit code (e.g. `run` with failed
+// cells exits 1, `run --expect-none` with cells to run exits 3, a stopped run 130). main() returns `code`.
+struct CommandExit {
+  int code = 0;
+};
+
 namespace cli {
 void AddRunCommand(CLI::App& app);       // run GRID            (cli_run.cc)
 void AddWorkerCommand(CLI::App& app);    // worker (internal)   (cli_run.cc)

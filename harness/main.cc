@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const harness::CommandExit& e) {
+    return e.code;
   } catch (const harness::UsageError& e) {
     std::fprintf(stderr, "psl-harness: %s\n", e.what());
     return 2;
