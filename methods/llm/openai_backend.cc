@@ -39,20 +39,23 @@ std::string ErrorMessage(const std::string& body) {
   return Snippet(body);
 }
 
-Attempt Classify(const httplib::Result& result, const std::string& endpoint) {
+// elapsed_s tells a read timeout from a connection the server closed without answering (both are Error::Read).
+Attempt Classify(const httplib::Result& result, const std::string& endpoint, double elapsed_s, double timeout_s) {
   Attempt a;
   Completion& c = a.completion;
   if (!result) {
     const httplib::Error err = result.error();
     a.transient = true;
-    const bool timed_out = err == httplib::Error::Read || err == httplib::Error::ConnectionTimeout;
+    const bool timed_out = err == httplib::Error::ConnectionTimeout ||
+                           (err == httplib::Error::Read && elapsed_s >= 0.9 * timeout_s);
     c.status = timed_out ? CompletionStatus::kTimeout : CompletionStatus::kConnectionFailed;
-    c.error = fmt::format("{}: {} ({})", endpoint, timed_out ? "no answer within the timeout" : "request failed",
+    c.error = fmt::format("{}: {} ({})", endpoint,
+                          timed_out ? fmt::format("no answer within the timeout of {} s", timeout_s) : "request failed",
                           httplib::to_string(err));
     return a;
   }
   c.http_status = result->status;
-  if (result->status == 200) {
+  if (result->status >= 200 && result->status < 300) {
     std::string why;
     if (!ParseChatResponse(result->body, &c.text, &why)) {
       c.status = CompletionStatus::kMalformedResponse;
@@ -61,7 +64,8 @@ Attempt Classify(const httplib::Result& result, const std::string& endpoint) {
     return a;
   }
   if (result->has_header("Retry-After")) a.retry_after_s = std::atof(result->get_header_value("Retry-After").c_str());
-  a.transient = result->status == 429 || result->status >= 500;
+  // Retried like the official OpenAI clients do: request timeout, conflict, rate limit, server errors.
+  a.transient = result->status == 408 || result->status == 409 || result->status == 429 || result->status >= 500;
   c.status = result->status == 429 ? CompletionStatus::kRateLimited
              : result->status >= 500 ? CompletionStatus::kServerError
                                      : CompletionStatus::kClientError;
@@ -144,7 +148,10 @@ Completion OpenAiBackend::Complete(const CompletionRequest& request) {
       wait = std::min(wait, config_.max_backoff_s);
       std::this_thread::sleep_for(std::chrono::microseconds(static_cast<int64_t>(wait * 1e6)));
     }
-    attempt = Classify(client.Post(path_, headers, body, "application/json"), endpoint());
+    const auto start = std::chrono::steady_clock::now();
+    const httplib::Result result = client.Post(path_, headers, body, "application/json");
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    attempt = Classify(result, endpoint(), elapsed_s, config_.timeout_s);
     attempt.completion.attempts = i + 1;
     if (!attempt.transient) return attempt.completion;
   }

@@ -1,6 +1,6 @@
 // An OpenAI-compatible chat backend: POST <base_url>/chat/completions over HTTP or HTTPS (cpp-httplib with
-// OpenSSL), with a timeout, and retries with exponential backoff on 429, 5xx, timeouts and refused
-// connections. Works with api.openai.com and with local servers that speak the same API (vLLM, llama.cpp,
+// OpenSSL), with a timeout, and retries with exponential backoff on 408, 409, 429, 5xx, timeouts and
+// refused connections. Works with api.openai.com and with local servers that speak the same API (vLLM, llama.cpp,
 // Ollama's /v1).
 #pragma once
 
@@ -14,7 +14,7 @@ struct OpenAiConfig {
   std::string base_url = "https://api.openai.com/v1";  // scheme://host[:port][/prefix]; /chat/completions is appended
   std::string api_key_env = "OPENAI_API_KEY";           // environment variable holding the key; empty: send no key
   double timeout_s = 60;      // connect and read timeout per attempt, s
-  int retries = 4;            // extra attempts after the first on 429/5xx/timeout/connection errors
+  int retries = 4;            // extra attempts after the first on 408/409/429/5xx, timeouts, connection errors
   double backoff_s = 1.0;     // wait before the first retry, s; doubles each retry (a Retry-After header wins)
   double max_backoff_s = 30;  // cap on any single wait, s
 };
