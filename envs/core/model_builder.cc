@@ -39,8 +39,8 @@ std::string CamerasXml(const std::string& scene) {
 
 std::string LightsXml(const std::string& scene) {
   if (scene.find("<light") != std::string::npos) return "";
-  return R"(    <light name="light0" directional="true" castshadow="false" pos="0 0 4" dir="0 0 -1" diffuse="0.7 0.7 0.7"/>
-    <light name="light1" directional="true" castshadow="false" pos="2 -1 3" dir="-0.6 0.3 -0.7" diffuse="0.3 0.3 0.3"/>
+  return R"(    <light name="light0" directional="true" castshadow="false" pos="0 0 4" dir="0 0 -1" diffuse="0.45 0.45 0.45" specular="0.1 0.1 0.1"/>
+    <light name="light1" directional="true" castshadow="false" pos="2 -1 3" dir="-0.6 0.3 -0.7" diffuse="0.2 0.2 0.2" specular="0.05 0.05 0.05"/>
 )";
 }
 
@@ -59,7 +59,7 @@ std::string AssembleMjcf(const Task& task, const std::string& model_name) {
   <visual>
     <global offwidth="256" offheight="256"/>
     <quality shadowsize="1024" offsamples="0"/>
-    <headlight ambient="0.35 0.35 0.35" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
+    <headlight ambient="0.25 0.25 0.25" diffuse="0.3 0.3 0.3" specular="0.05 0.05 0.05"/>
   </visual>
   <default>{robot_defaults}  </default>
 {assets}
