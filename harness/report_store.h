@@ -1,0 +1,35 @@
+// Read-only access to one experiment's stored results, for reports (`psl-harness table`). Uses only the public
+// schema: experiment_cells (grid membership), cells (identity, status, config JSON) and curve. Owner: results.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace harness {
+
+// One evaluation point of a stored cell.
+struct StoredPoint {
+  int64_t episodes = 0;       // training episodes completed at this evaluation
+  double success_rate = 0;    // [0, 1]
+};
+
+// One stored cell of an experiment.
+struct StoredCell {
+  std::string id;
+  std::string method;
+  std::string task;
+  uint64_t seed = 0;
+  std::string status;               // pending | running | done | failed | interrupted
+  std::string budget;               // config.budget.name
+  nlohmann::json config;            // canonical config as stored
+  std::vector<StoredPoint> curve;   // ascending in episodes
+};
+
+// Every cell stored under `experiment` (any budget), with its curve. Throws UsageError when the database
+// does not exist or lacks the tables.
+std::vector<StoredCell> LoadStoredCells(const std::string& db_path, const std::string& experiment);
+
+}  // namespace harness

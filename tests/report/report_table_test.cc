@@ -1,0 +1,175 @@
+#include "harness/report_table.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "harness/report_format.h"
+
+namespace harness {
+namespace {
+
+methods::Budget QuickBudget() {
+  methods::Budget b;
+  b.name = "quick";
+  b.train_episodes = 100;
+  b.eval_every = 50;
+  b.eval_episodes = 10;
+  return b;
+}
+
+Cell MakeCell(const std::string& method, const std::string& task, uint64_t seed, double sigma) {
+  Cell c;
+  c.method = method;
+  c.task = task;
+  c.seed = seed;
+  c.params = ParamSet({{"seq.pose_noise_sigma", sigma}});
+  c.budget = QuickBudget();
+  c.id = fmt::format("{}-{}-{}-{}", method, task, seed, sigma);
+  return c;
+}
+
+StoredCell Stored(const Cell& c, std::vector<StoredPoint> curve, const std::string& status = "done") {
+  StoredCell s;
+  s.id = c.id;
+  s.method = c.method;
+  s.task = c.task;
+  s.seed = c.seed;
+  s.status = status;
+  s.budget = "quick";
+  s.curve = std::move(curve);
+  return s;
+}
+
+PaperNumber Paper(const std::string& label, const std::string& method, const std::string& task, double mean,
+                  std::map<std::string, std::string> setting = {}) {
+  PaperNumber p;
+  p.label = label;
+  p.method = method;
+  p.task = task;
+  p.mean = mean;
+  p.spread = 0.1;
+  p.setting = std::move(setting);
+  return p;
+}
+
+TEST(Summarize, SampleStandardDeviation) {
+  SeedSummary s = Summarize({0.0, 1.0});
+  EXPECT_EQ(s.n, 2);
+  EXPECT_DOUBLE_EQ(s.mean, 0.5);
+  EXPECT_DOUBLE_EQ(s.std, std::sqrt(0.5));  // sum of squares 0.5 over n - 1 = 1
+  EXPECT_DOUBLE_EQ(Summarize({0.4}).std, 0.0);
+}
+
+TEST(NormalizeValue, NumbersCompareByValue) {
+  EXPECT_EQ(NormalizeText("0.10"), NormalizeValue(ParamValue(0.1)));
+  EXPECT_EQ(NormalizeText("0"), NormalizeValue(ParamValue(int64_t{0})));
+  EXPECT_EQ(NormalizeText("wrist"), "wrist");
+  EXPECT_EQ(NormalizeValue(ParamValue(true)), "true");
+}
+
+// Two tasks, a method the paper has and one it does not, a paper-only method and a paper-only task.
+TEST(BuildTable, TasksAsColumnsKeepPaperRowsAndColumnsThatDoNotRun) {
+  Grid grid;
+  grid.name = "t";
+  grid.budget_name = "quick";
+  for (const char* task : {"RS-Can", "RS-Lift"})
+    for (uint64_t seed : {0, 1}) grid.cells.push_back(MakeCell("psl", task, seed, 0));
+  grid.cells.push_back(MakeCell("random", "RS-Can", 0, 0));
+  std::vector<StoredCell> stored = {
+      Stored(grid.cells[0], {{0, 0.0}, {50, 0.9}, {100, 0.6}}),  // final 0.6, max 0.9
+      Stored(grid.cells[1], {{0, 0.0}, {50, 0.5}, {100, 1.0}}),  // final 1.0, max 1.0
+      Stored(grid.cells[2], {}, "failed"),
+  };
+  PaperTable paper;
+  paper.title = "Table X";
+  paper.numbers = {Paper("PSL", "psl", "RS-Can", 1.0), Paper("E2E", "e2e", "RS-Can", 0.3),
+                   Paper("PSL", "psl", "RS-Bread", 1.0)};
+  ResultTable t = BuildTable(grid, stored, {paper});
+  EXPECT_EQ(t.column_key, "task");
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"RS-Can", "RS-Bread", "RS-Lift"}));
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.rows[0].label, "PSL");
+  EXPECT_EQ(t.rows[1].label, "E2E");
+  EXPECT_EQ(t.rows[2].label, "random");
+
+  const TableEntry& can = t.entries[0][0];
+  EXPECT_EQ(can.expected, 2);
+  EXPECT_EQ(can.finished, 2);
+  EXPECT_DOUBLE_EQ(can.final_success.mean, 0.8);
+  EXPECT_DOUBLE_EQ(can.max_success.mean, 0.95);
+  EXPECT_DOUBLE_EQ(can.paper->mean, 1.0);
+  EXPECT_EQ(OursText(can, false), "0.80 ± 0.28 (n=2)");
+  EXPECT_EQ(OursText(t.entries[0][1], false), "not run");       // RS-Bread: paper only
+  EXPECT_EQ(PaperText(t.entries[0][1]), "1.00 ± 0.10");
+  EXPECT_EQ(OursText(t.entries[0][2], false), "failed (1/2)");  // RS-Lift: one failed, one not stored
+  EXPECT_EQ(PaperText(t.entries[0][2]), "—");
+  EXPECT_EQ(OursText(t.entries[1][0], false), "not run");       // E2E: paper only
+  EXPECT_EQ(OursText(t.entries[2][0], false), "pending (0/1)");
+}
+
+// Table 3's layout: one task, a swept parameter the paper also sweeps: its values become the columns.
+TEST(BuildTable, OneTaskSweepPutsTheParameterInTheColumns) {
+  Grid grid;
+  grid.name = "noise";
+  grid.budget_name = "quick";
+  for (double sigma : {0.5, 0.0, 0.1}) grid.cells.push_back(MakeCell("psl", "RS-Can", 0, sigma));
+  std::vector<StoredCell> stored = {Stored(grid.cells[2], {{100, 0.7}})};
+  PaperTable paper;
+  paper.numbers = {Paper("SayCan", "saycan", "RS-Can", 0.93, {{"seq.pose_noise_sigma", "0.01"}}),
+                   Paper("PSL", "psl", "RS-Can", 0.75, {{"seq.pose_noise_sigma", "0.10"}})};
+  ResultTable t = BuildTable(grid, stored, {paper});
+  EXPECT_EQ(t.column_key, "seq.pose_noise_sigma");
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"0", "0.01", "0.1", "0.5"}));
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0].label, "SayCan");
+  EXPECT_EQ(t.rows[1].label, "PSL");
+  const TableEntry& psl_01 = t.entries[1][2];
+  EXPECT_EQ(psl_01.finished, 1);
+  EXPECT_DOUBLE_EQ(psl_01.final_success.mean, 0.7);
+  EXPECT_DOUBLE_EQ(psl_01.paper->mean, 0.75);
+  EXPECT_EQ(OursText(t.entries[0][1], false), "not run");
+  EXPECT_DOUBLE_EQ(t.entries[0][1].paper->mean, 0.93);
+  EXPECT_EQ(OursText(t.entries[1][0], false), "pending (0/1)");
+}
+
+TEST(BuildTable, CellsOfAnotherBudgetAreNamedInANote) {
+  Grid grid;
+  grid.name = "g";
+  grid.budget_name = "quick";
+  grid.cells.push_back(MakeCell("psl", "RS-Can", 0, 0));
+  StoredCell old = Stored(grid.cells[0], {{10, 1.0}});
+  old.id = "other";
+  old.budget = "smoke";
+  ResultTable t = BuildTable(grid, {old}, {});
+  ASSERT_EQ(t.notes.size(), 1u);
+  EXPECT_NE(t.notes[0].find("budget 'smoke'"), std::string::npos);
+  EXPECT_NE(t.notes[0].find("--budget smoke"), std::string::npos);
+}
+
+TEST(RenderTable, MarkdownCsvAndLatexShowOursBesidePaper) {
+  Grid grid;
+  grid.name = "g";
+  grid.budget_name = "quick";
+  grid.cells.push_back(MakeCell("psl", "RS-Can", 0, 0));
+  PaperTable paper;
+  paper.numbers = {Paper("PSL", "psl", "RS-Can", 1.0), Paper("TAMP", "tamp", "RS-Can", 0.9)};
+  ResultTable t = BuildTable(grid, {Stored(grid.cells[0], {{0, 0.2}, {100, 0.5}})}, {paper});
+  std::string md = RenderTable(t, TableFormat::kMarkdown, {});
+  EXPECT_NE(md.find("| method | RS-Can ours | RS-Can paper |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| PSL | 0.50 ± 0.00 (n=1) | 1.00 ± 0.10 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| TAMP | not run | 0.90 ± 0.10 |"), std::string::npos) << md;
+  std::string with_max = RenderTable(t, TableFormat::kMarkdown, {.show_max = true});
+  EXPECT_NE(with_max.find("RS-Can ours max"), std::string::npos);
+  std::string csv = RenderTable(t, TableFormat::kCsv, {});
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "row,method,setting,column_key,column,ours_final_mean,ours_final_std,ours_max_mean,ours_max_std,ours_n,"
+            "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget");
+  EXPECT_NE(csv.find("PSL,psl,,task,RS-Can,0.5000,0.0000,0.5000,0.0000,1,1,0,"), std::string::npos) << csv;
+  std::string tex = RenderTable(t, TableFormat::kLatex, {});
+  EXPECT_NE(tex.find("PSL & $0.50 \\pm 0.00$ (n=1) & $1.00 \\pm 0.10$ \\\\"), std::string::npos) << tex;
+}
+
+}  // namespace
+}  // namespace harness
