@@ -38,6 +38,7 @@ std::vector<harness::ParamSpec> LlmParams() {
       harness::FloatParam("llm.timeout_s", d.timeout_s, 0.01, 3600.0, "per-attempt HTTP timeout, s"),
       harness::IntParam("llm.retries", d.retries, 0, 20, "HTTP retries on 429/5xx/timeout, exponential backoff"),
       harness::FloatParam("llm.backoff_s", d.backoff_s, 0.0, 60.0, "wait before the first retry, s (doubles each retry)"),
+      harness::StringParam("llm.ca_cert", d.ca_cert, "PEM file of CAs to trust for https (\"\": the system store)"),
       harness::BoolParam("llm.record", d.record, "with llm.backend=openai: write each answer into the recorded store"),
       harness::StringParam("llm.store", d.store_dir, "recorded answers folder (\"\": prompts/recorded of the source tree)"),
   };
@@ -53,6 +54,7 @@ LlmConfig LlmConfigFromParams(const harness::ParamSet& params) {
   c.timeout_s = params.GetFloat("llm.timeout_s");
   c.retries = static_cast<int>(params.GetInt("llm.retries"));
   c.backoff_s = params.GetFloat("llm.backoff_s");
+  c.ca_cert = params.GetString("llm.ca_cert");
   c.record = params.GetBool("llm.record");
   c.store_dir = params.GetString("llm.store");
   return c;
@@ -76,6 +78,7 @@ std::unique_ptr<Backend> MakeBackend(const LlmConfig& config) {
     oc.timeout_s = config.timeout_s;
     oc.retries = config.retries;
     oc.backoff_s = config.backoff_s;
+    oc.ca_cert_path = config.ca_cert;
     auto live = std::make_unique<OpenAiBackend>(oc);
     if (!config.record) return live;
     auto front = std::make_unique<RecordingBackend>(live.get(), store.get(), live->endpoint());

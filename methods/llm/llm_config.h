@@ -20,6 +20,7 @@ struct LlmConfig {
   double timeout_s = 60;                               // per-attempt timeout, s (openai only)
   int retries = 4;                                     // retries on 429/5xx/timeouts (openai only)
   double backoff_s = 1.0;                              // first retry wait, s, doubling (openai only)
+  std::string ca_cert;                                 // PEM CA file for https; "" = system store (openai only)
   bool record = false;                                 // write live answers into the store (openai only)
   std::string store_dir;                               // recorded answers folder; "" = <source>/prompts/recorded
 };

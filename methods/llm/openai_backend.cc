@@ -132,6 +132,7 @@ bool ParseChatResponse(const std::string& body, std::string* text, std::string* 
 
 Completion OpenAiBackend::Complete(const CompletionRequest& request) {
   httplib::Client client(origin_);
+  if (!config_.ca_cert_path.empty()) client.set_ca_cert_path(config_.ca_cert_path);
   const auto timeout = std::chrono::microseconds(static_cast<int64_t>(config_.timeout_s * 1e6));
   client.set_connection_timeout(timeout);
   client.set_read_timeout(timeout);

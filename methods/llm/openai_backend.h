@@ -17,6 +17,7 @@ struct OpenAiConfig {
   int retries = 4;            // extra attempts after the first on 408/409/429/5xx, timeouts, connection errors
   double backoff_s = 1.0;     // wait before the first retry, s; doubles each retry (a Retry-After header wins)
   double max_backoff_s = 30;  // cap on any single wait, s
+  std::string ca_cert_path;   // PEM file of CA certificates to trust for https; "" = the system's store
 };
 
 // Thread-safe: each Complete opens its own connection.
