@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include "methods/llm/prompt_library.h"
 
 namespace methods::psl {
 
@@ -65,14 +64,17 @@ PlanResult PlanFromAnswer(const envs::TaskInfo& task, const std::string& answer,
   return result;
 }
 
+std::string TaskDescription(const envs::TaskInfo& task, const llm::PromptLibrary& library) {
+  if (!task.description.empty()) return task.description;
+  const llm::PaperTask* paper = library.FindTask(task.name);
+  return paper == nullptr ? "" : paper->description;
+}
+
 PlanResult MakePlan(const envs::TaskInfo& task, const PlanConfig& config, llm::Backend& backend) {
   const llm::PromptLibrary library(config.prompts_dir.empty() ? llm::DefaultPromptsDir()
                                                               : std::filesystem::path(config.prompts_dir));
   // The task description: the env's own, else App. G's.
-  std::string description = task.description;
-  if (description.empty()) {
-    if (const llm::PaperTask* paper = library.FindTask(task.name)) description = paper->description;
-  }
+  const std::string description = TaskDescription(task, library);
   if (description.empty()) {
     PlanResult result;
     result.status = PlanStatus::kNoDescription;

@@ -10,6 +10,7 @@
 #include "envs/env.h"
 #include "harness/params.h"
 #include "methods/llm/backend.h"
+#include "methods/llm/prompt_library.h"
 #include "methods/psl/plan_filter.h"
 #include "methods/psl/plan_parse.h"
 
@@ -48,6 +49,9 @@ struct PlanResult {
   // plan.dropped.<reason> for every DropReason, plan.llm_attempts, plan.ok.
   std::map<std::string, double> Metrics() const;
 };
+
+// The task's description: TaskInfo::description, else App. G's (prompts/tasks.yaml), else "".
+std::string TaskDescription(const envs::TaskInfo& task, const llm::PromptLibrary& library);
 
 // Builds the prompt from the task description (TaskInfo::description; App. G's when that is empty), asks
 // the backend, parses, filters and grounds. Throws only for a broken prompts/ folder.

@@ -1,5 +1,7 @@
 #include "methods/psl/plan_skills.h"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <regex>
 #include <sstream>
@@ -84,6 +86,45 @@ SkillPlan ParseSkillPlan(const std::string& answer, const std::vector<std::strin
   }
   plan.status = plan.calls.empty() ? ParseStatus::kNoSteps : ParseStatus::kOk;
   return plan;
+}
+
+std::map<std::string, double> SkillPlanResult::Metrics() const {
+  return {{"saycan.plan_ok", status == PlanStatus::kOk ? 1.0 : 0.0},
+          {"saycan.plan_calls", static_cast<double>(plan.calls.size())},
+          {"saycan.plan_dropped", static_cast<double>(plan.dropped.size())},
+          {"saycan.llm_attempts", static_cast<double>(completion.attempts)}};
+}
+
+SkillPlanResult MakeSkillPlan(const envs::TaskInfo& task, const PlanConfig& config, llm::Backend& backend) {
+  const llm::PromptLibrary library(config.prompts_dir.empty() ? llm::DefaultPromptsDir()
+                                                              : std::filesystem::path(config.prompts_dir));
+  SkillPlanResult result;
+  const std::vector<std::string>& skills = library.SkillLibrary(task.suite);
+  const std::string description = TaskDescription(task, library);
+  if (description.empty()) {
+    result.status = PlanStatus::kNoDescription;
+    result.error = fmt::format("task {} has no description", task.name);
+    return result;
+  }
+  // Ask the LLM with the suite's skill library.
+  llm::CompletionRequest request{config.model, config.temperature, config.system,
+                                 library.SayCanPrompt(task.suite, description), 0};
+  result.prompt = request.prompt;
+  result.completion = backend.Complete(request);
+  if (!result.completion) {
+    result.status = PlanStatus::kLlmFailed;
+    result.error = fmt::format("SayCan plan for {} failed ({}): {}", task.name,
+                               llm::AsString(result.completion.status), result.completion.error);
+    return result;
+  }
+  // Match the answer's items to the library.
+  result.plan = ParseSkillPlan(result.completion.text, skills);
+  if (result.plan.calls.empty()) {
+    result.status = result.plan.dropped.empty() ? PlanStatus::kNoSteps : PlanStatus::kEmptyPlan;
+    result.error = fmt::format("the SayCan answer for {} names no skill of the {} library: {}", task.name, task.suite,
+                               result.completion.text.substr(0, 300));
+  }
+  return result;
 }
 
 }  // namespace methods::psl

@@ -4,9 +4,13 @@
 // like PSL's hallucination filter.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
+#include "envs/env.h"
+#include "methods/llm/backend.h"
+#include "methods/psl/plan_make.h"
 #include "methods/psl/plan_parse.h"
 
 namespace methods::psl {
@@ -38,5 +42,21 @@ struct SkillPlan {
 
 // Parses a SayCan answer against a skill library.
 SkillPlan ParseSkillPlan(const std::string& answer, const std::vector<std::string>& library);
+
+// SayCan's planning call: the App. E.4 prompt with the task suite's skill library, the backend, the parse.
+struct SkillPlanResult {
+  PlanStatus status = PlanStatus::kOk;  // kOk, kNoDescription, kLlmFailed, kNoSteps or kEmptyPlan
+  std::string error;                    // why, when status is not kOk
+  std::string prompt;                   // the prompt sent
+  llm::Completion completion;           // the backend's answer
+  SkillPlan plan;                       // calls and dropped items
+  explicit operator bool() const { return status == PlanStatus::kOk; }
+  // saycan.plan_ok, saycan.plan_calls, saycan.plan_dropped, saycan.llm_attempts.
+  std::map<std::string, double> Metrics() const;
+};
+
+// Builds the SayCan prompt for the task (TaskInfo::suite picks the skill library; throws std::logic_error for
+// a suite without one), asks the backend and parses the answer against the library.
+SkillPlanResult MakeSkillPlan(const envs::TaskInfo& task, const PlanConfig& config, llm::Backend& backend);
 
 }  // namespace methods::psl

@@ -99,3 +99,26 @@ TEST(PaperPlans, SayCanPromptListsTheSuitesSkillLibrary) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FillTemplate, MissingPlaceholderIsAnErrorNamingIt) {
+  EXPECT_EQ(llm::FillTemplate("a {x} b", {{"x", "1"}}), "a 1 b");
+  try {
+    llm::FillTemplate("no placeholder here", {{"description", "d"}});
+    FAIL() << "expected std::logic_error";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("{description}"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PromptLibrary, MissingFolderIsAnErrorNamingTheFile) {
+  try {
+    llm::PromptLibrary library("/nonexistent/prompts");
+    FAIL() << "expected std::logic_error";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/prompts/psl_prompt.txt"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace

@@ -59,6 +59,11 @@ std::vector<Case> Cases() {
       {"UnbalancedClosersAreIgnored", R"([("can", "grasp")), ("bin 1", "place")]])", ParseStatus::kOk, kCanBin},
       {"ApostropheInProseDoesNotOpenAQuote", "Here's the robot's plan: [('can', 'grasp')]", ParseStatus::kOk,
        {{"can", "grasp"}}},
+      {"JsonFenceEchoingThePromptsFieldNames",
+       "```json\n[\n  {\"object/region\": \"can\", \"stage termination condition\": \"grasp\"},\n"
+       "  {\"object/region\": \"bin 1\", \"stage termination condition\": \"place\"}\n]\n```",
+       ParseStatus::kOk, kCanBin},
+      {"AngleBracketsEchoedFromTheFormat", "[(<can>, <grasp>), (<bin 1>, <place>)]", ParseStatus::kOk, kCanBin},
       {"TripleIsNotAPair", R"([("can", "grasp", "fast")])", ParseStatus::kNoSteps, {}},
       {"EmptyRegionIsNotAPair", R"([("", "grasp")])", ParseStatus::kNoSteps, {}},
       {"EmptyAnswer", " \n\t", ParseStatus::kEmptyAnswer, {}},

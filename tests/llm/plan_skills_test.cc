@@ -71,3 +71,41 @@ TEST(ParseSkillPlan, DoorSkillsWithoutArguments) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(MakeSkillPlan, SendsTheSuitesSayCanPromptAndParsesTheAnswer) {
+  envs::TaskInfo task;
+  task.name = "RS-Can";
+  task.suite = "robosuite";  // description left empty: App. G's is used
+  llm::CompletionRequest seen;
+  llm::FunctionBackend backend([&](const llm::CompletionRequest& r) {
+    seen = r;
+    llm::Completion c;
+    c.text = "1. pick can\n2. put can in bin 1\n3. celebrate";
+    return c;
+  });
+  const auto result = methods::psl::MakeSkillPlan(task, methods::psl::PlanConfig(), backend);
+  ASSERT_TRUE(result) << result.error;
+  EXPECT_EQ(seen.prompt.rfind("Given the following library of robot skills: pick can, pick milk,", 0), 0u) << seen.prompt;
+  EXPECT_NE(seen.prompt.find("Task description: can goes into bin 1. Give me"), std::string::npos);
+  EXPECT_EQ(Calls(result.plan), kCanIntoBin1);
+  EXPECT_EQ(result.Metrics().at("saycan.plan_dropped"), 1);
+}
+
+TEST(MakeSkillPlan, AnswerWithNoLibrarySkillIsAnEmptyPlan) {
+  envs::TaskInfo task;
+  task.name = "RS-Lift";
+  task.suite = "robosuite";
+  llm::FunctionBackend backend([](const llm::CompletionRequest&) {
+    llm::Completion c;
+    c.text = "[\"lift red cube\"]";
+    return c;
+  });
+  EXPECT_EQ(methods::psl::MakeSkillPlan(task, methods::psl::PlanConfig(), backend).status,
+            methods::psl::PlanStatus::kEmptyPlan);
+  task.suite = "unknown-suite";
+  EXPECT_THROW(methods::psl::MakeSkillPlan(task, methods::psl::PlanConfig(), backend), std::logic_error);
+}
+
+}  // namespace
