@@ -56,9 +56,41 @@ test: deps ctest smoke
 bench: build
 	$(BIN) bench env --task RS-Lift
 
+# Paper reproductions (owner: results). Each runs its grid at $(BUDGET) (quick by default; BUDGET=smoke for a
+# minute-long check, BUDGET=paper needs GPUs or a cluster), then writes the table results/<grid>.md (ours beside
+# the paper, with the max-over-evaluations column) and the figures results/figures/<grid>/*.{png,pdf}. The table
+# and figures are written even when some cells failed; the exit status is then the run's.
+.PHONY: reproduce-table1 reproduce-table3 reproduce-camera reproduce-timeout plots
+define reproduce_grid
+	@rc=0; $(BIN) run experiments/$(1).yaml --budget $(BUDGET) --db $(DB) || rc=$$?; \
+	$(BIN) status experiments/$(1).yaml --budget $(BUDGET) --db $(DB) || true; \
+	$(BIN) table experiments/$(1).yaml --budget $(BUDGET) --db $(DB) --max --out results/$(1).md || rc=$$?; \
+	$(BIN) plot experiments/$(1).yaml --budget $(BUDGET) --db $(DB) --out results/figures/$(1) || rc=$$?; \
+	echo "reproduce $(1) (budget $(BUDGET)): table results/$(1).md, figures results/figures/$(1)/"; exit $$rc
+endef
+
+reproduce-table1: deps build
+	$(call reproduce_grid,table1)
+
 reproduce-table2: deps build
-	$(BIN) run experiments/table2.yaml --budget $(BUDGET) --db $(DB)
-	$(BIN) status experiments/table2.yaml --db $(DB)
+	$(call reproduce_grid,table2)
+
+reproduce-table3: deps build
+	$(call reproduce_grid,noise_ablation)
+
+reproduce-camera: deps build
+	$(call reproduce_grid,camera_ablation)
+
+reproduce-timeout: deps build
+	$(call reproduce_grid,timeout_ablation)
+
+# Tables and figures again from what the store holds (no running), for every paper grid with results.
+REPORT_GRIDS := table1 table2 noise_ablation camera_ablation timeout_ablation
+plots: build
+	@for g in $(REPORT_GRIDS); do \
+	  $(BIN) table experiments/$$g.yaml --budget $(BUDGET) --db $(DB) --max --out results/$$g.md && \
+	  $(BIN) plot experiments/$$g.yaml --budget $(BUDGET) --db $(DB) --out results/figures/$$g \
+	  || echo "plots: $$g skipped (no results at budget $(BUDGET) in $(DB))"; done
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -7,6 +7,7 @@ Planners (one evaluation point, no training) are drawn as a dashed horizontal li
 import math
 
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 import stats
 from figure_io import EPISODES_LABEL, SUCCESS_LABEL, group_colors, plt, save
@@ -39,7 +40,8 @@ def draw_panel(ax, task, groups, colors, reps, rng):
             ax.fill_between(x, lo, hi, color=colors[label], alpha=0.2, lw=0)
     seeds = sorted(set(len(cells) for cells in groups.values()))
     n = str(seeds[0]) if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}"
-    ax.set_title(f"{task} (n={n} seeds)")
+    ax.set_title(f"{task} (n={n} seed{'' if n == '1' else 's'})")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlim(0, x_max)
     ax.set_ylim(-0.03, 1.03)
     ax.grid(alpha=0.3)

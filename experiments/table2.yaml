@@ -1,0 +1,14 @@
+# Table 2 of the paper: multi-stage (long-horizon) tasks, success rate at convergence. Reproduce with
+# `make reproduce-table2` (BUDGET=quick by default).
+#
+# The paper's rows: E2E (e2e), RAPS (raps), TAMP (tamp), SayCan (saycan), PSL (psl); its columns add the
+# Kitchen tasks K-MS-3/5/7/10, which this project does not build yet. This grid lists the registered methods
+# and tasks (`psl-harness list methods|tasks`); `psl-harness table` shows the rest as "not run" beside the
+# paper's numbers (results/paper/table2.csv). Add a method here when it lands.
+name: table2
+description: "Table 2: multi-stage tasks (RS-CerealMilk, RS-CanBread, RS-NutAssembly; 4 stages each)"
+budget: quick
+grid:
+  method: [e2e, psl, scripted]
+  task: [RS-CerealMilk, RS-CanBread, RS-NutAssembly]
+  seed: budget
