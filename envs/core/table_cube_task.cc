@@ -4,7 +4,9 @@
 
 #include <cmath>
 
+#include "envs/core/mujoco_env.h"
 #include "envs/core/mujoco_util.h"
+#include "envs/registry.h"
 
 namespace envs {
 namespace {
@@ -77,5 +79,10 @@ class TableCubeTask final : public Task {
 }  // namespace
 
 std::unique_ptr<Task> MakeTableCubeTask() { return std::make_unique<TableCubeTask>(); }
+
+std::unique_ptr<Env> MakeEnvOrCoreTask(const std::string& name) {
+  if (name == kTableCubeTaskName) return MakeMujocoEnv(MakeTableCubeTask());
+  return MakeEnv(name);
+}
 
 }  // namespace envs

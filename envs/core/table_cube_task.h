@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "envs/core/task.h"
 
@@ -11,5 +12,9 @@ namespace envs {
 
 constexpr const char* kTableCubeTaskName = "Core-TableCube";
 std::unique_ptr<Task> MakeTableCubeTask();
+
+// A registered task (envs/registry.h) or the core reference task by name; throws std::invalid_argument for
+// an unknown name. For tools that must work before or without a suite (render, bench env).
+std::unique_ptr<Env> MakeEnvOrCoreTask(const std::string& name);
 
 }  // namespace envs

@@ -65,7 +65,12 @@ TEST_F(RenderTest, FixedCamerasMatchGoldenImages) {
     ASSERT_FALSE(golden.empty()) << "missing golden " << path << " (run with PSL_REGENERATE_GOLDEN=1)";
     cv::Mat diff;
     cv::absdiff(image, golden, diff);
-    EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << cam << " differs from " << path;
+    // Bit-identical on one machine (dependencies.md §2); the slack only absorbs llvmpipe rounding on other
+    // CPUs: any scene or camera change moves far more pixels, by far more than 3 levels.
+    double max_diff = 0;
+    cv::minMaxLoc(diff.reshape(1), nullptr, &max_diff);
+    EXPECT_LT(cv::countNonZero(diff.reshape(1)), diff.total() * 3 / 100) << cam << " differs from " << path;
+    EXPECT_LE(max_diff, 3.0) << cam << " differs from " << path;
   }
 }
 
