@@ -37,7 +37,7 @@ Snapshot Take(const mjModel* m, const mjData* d) {
 }
 
 // Env steps with random actions; resets at the horizon (reset time excluded). Records each step's start state.
-double TimeEnvSteps(envs::Env* env, const EnvBenchOptions& o, std::vector<Snapshot>* snapshots) {
+double TimeEnvSteps(envs::Env* env, const EnvBenchOptions& o, std::vector<Snapshot>* snapshots, int* warnings) {
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Eigen::VectorXd a(env->task().action_dim);
@@ -45,7 +45,10 @@ double TimeEnvSteps(envs::Env* env, const EnvBenchOptions& o, std::vector<Snapsh
   double seconds = 0;
   env->Reset(o.seed);
   for (int t = 0; t < o.steps; ++t) {
-    if (t > 0 && t % horizon == 0) env->Reset(o.seed + t);
+    if (t > 0 && t % horizon == 0) {
+      *warnings += env->sim_warnings();
+      env->Reset(o.seed + t);
+    }
     for (int i = 0; i < a.size(); ++i) a[i] = u(rng);
     snapshots->push_back(Take(env->model(), env->data()));
     const auto t0 = Clock::now();
@@ -53,6 +56,7 @@ double TimeEnvSteps(envs::Env* env, const EnvBenchOptions& o, std::vector<Snapsh
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     if (r.terminated) throw std::runtime_error(fmt::format("bench env: episode terminated: {}", r.error));
   }
+  *warnings += env->sim_warnings();
   return seconds;
 }
 
@@ -89,7 +93,8 @@ void RunEnvBench(const EnvBenchOptions& o) {
   }
   std::vector<Snapshot> snapshots;
   snapshots.reserve(o.steps);
-  const double env_s = TimeEnvSteps(env.get(), o, &snapshots);
+  int warnings = 0;
+  const double env_s = TimeEnvSteps(env.get(), o, &snapshots, &warnings);
   const double raw_s = TimeRawPhysics(env->model(), snapshots);
   const double wrist_fps = FramesPerSecond(env.get(), {"eye_in_hand", 84, 84, true, false, false}, o.frames);
   const double rgbd_fps = FramesPerSecond(env.get(), {"agentview", 128, 128, true, true, false}, o.frames);
@@ -101,6 +106,7 @@ void RunEnvBench(const EnvBenchOptions& o) {
                         {"raw_mj_steps_per_s", raw_steps_per_s},
                         {"raw_env_equivalent_steps_per_s", raw_steps_per_s / envs::kSubstepsPerStep},
                         {"env_over_raw_cost_ratio", env_s / raw_s},
+                        {"sim_warnings", warnings},
                         {"render_fps_wrist_rgb_84", wrist_fps},
                         {"render_fps_agentview_rgbd_128", rgbd_fps}};
   if (o.json) {
@@ -113,6 +119,7 @@ void RunEnvBench(const EnvBenchOptions& o) {
   fmt::print("  raw mj_step/s (same states) {:10.1f}  (= {:.1f} env steps/s of physics alone)\n", raw_steps_per_s,
              raw_steps_per_s / envs::kSubstepsPerStep);
   fmt::print("  env / raw cost per env step {:10.3f}\n", env_s / raw_s);
+  fmt::print("  MuJoCo warnings in the run  {:10d}\n", warnings);
   fmt::print("  render fps, 84x84 eye_in_hand RGB      {:8.1f}\n", wrist_fps);
   fmt::print("  render fps, 128x128 agentview RGB-D    {:8.1f}\n", rgbd_fps);
 }
