@@ -32,7 +32,7 @@ def paper_point(paper, method, tasks, key, value):
     return hits[0] if len(hits) == 1 else None
 
 
-def plot_sweep(cells, key, series_of, paper, out_dir, reps=20000, rng=None):
+def plot_sweep(cells, key, series_of, paper, out_dir, reps=20000, rng=None, experiment=""):
     """cells with a final score; series_of(cell) -> series label (method + the other ablation keys)."""
     rng = np.random.default_rng(0) if rng is None else rng
     cells = [c for c in cells if c.success and key in c.params]
@@ -82,7 +82,7 @@ def plot_sweep(cells, key, series_of, paper, out_dir, reps=20000, rng=None):
     ax.set_ylim(-0.03, 1.08)
     ax.grid(axis="y", alpha=0.3)
     tasks = sorted(set(c.task for c in cells))
-    ax.set_title(f"{key} on {', '.join(tasks)}: mean over seeds, 95% bootstrap CI", fontsize=10)
+    ax.set_title(f"{experiment}: {key} on {', '.join(tasks)}\nmean over seeds, 95% bootstrap CI", fontsize=10)
     fig.tight_layout()
     fig.legend(*ax.get_legend_handles_labels(), loc="upper center", bbox_to_anchor=(0.5, 0.0),
                ncol=min(3, len(series) + 1), frameon=False)

@@ -13,6 +13,10 @@ from figure_io import SUCCESS_LABEL, group_colors, plt, save
 MAX_POI_PAIRS = 12  # beyond this the probability-of-improvement figure stops being readable
 
 
+def tasks_text(n):
+    return f"{n} task" if n == 1 else f"{n} tasks"
+
+
 def final_strata(cells, label_of):
     """label -> {task: [final success of each seed]} over cells with at least one curve point."""
     out = {}
@@ -22,7 +26,7 @@ def final_strata(cells, label_of):
     return out
 
 
-def plot_aggregates(strata_by_label, out_dir, reps=50000, rng=None):
+def plot_aggregates(strata_by_label, out_dir, reps=50000, rng=None, experiment=""):
     """Two panels, IQM and mean, one interval per group."""
     rng = np.random.default_rng(0) if rng is None else rng
     labels = sorted(strata_by_label)
@@ -39,14 +43,14 @@ def plot_aggregates(strata_by_label, out_dir, reps=50000, rng=None):
         ax.set_xlabel(f"{SUCCESS_LABEL} (final evaluation)")
         ax.grid(axis="x", alpha=0.3)
     axes[0].set_yticks(range(len(labels)))
-    axes[0].set_yticklabels([f"{l} ({len(strata_by_label[l])} tasks)" for l in labels])
+    axes[0].set_yticklabels([f"{label} ({tasks_text(len(strata_by_label[label]))})" for label in labels])
     axes[0].set_ylim(-0.6, len(labels) - 0.4)
-    fig.suptitle(f"Aggregate success over tasks: 95% stratified bootstrap CIs ({reps} reps)")
+    fig.suptitle(f"{experiment}: aggregate success over tasks, 95% stratified bootstrap CIs ({reps} reps)")
     fig.tight_layout()
     return save(fig, out_dir, "aggregate")
 
 
-def plot_profiles(strata_by_label, out_dir, reps=2000, rng=None):
+def plot_profiles(strata_by_label, out_dir, reps=2000, rng=None, experiment=""):
     """Run-score distributions: fraction of runs (seeds x tasks) whose success rate exceeds tau."""
     rng = np.random.default_rng(0) if rng is None else rng
     taus = np.linspace(0.0, 1.0, 101)
@@ -64,7 +68,7 @@ def plot_profiles(strata_by_label, out_dir, reps=2000, rng=None):
     ax.set_xlim(0, 1)
     ax.set_ylim(-0.02, 1.02)
     ax.grid(alpha=0.3)
-    ax.set_title("Performance profile (95% stratified bootstrap band)")
+    ax.set_title(f"{experiment}: performance profile\n(95% stratified bootstrap band)")
     fig.tight_layout()
     fig.legend(*ax.get_legend_handles_labels(), loc="upper center", bbox_to_anchor=(0.5, 0.0),
                ncol=min(2, len(labels)), frameon=False)
@@ -81,13 +85,13 @@ def comparable_pairs(strata_by_label):
     return pairs[:MAX_POI_PAIRS]
 
 
-def plot_improvement(strata_by_label, out_dir, reps=2000, rng=None):
+def plot_improvement(strata_by_label, out_dir, reps=2000, rng=None, experiment=""):
     """P(A > B) with 95% CIs for each pair of groups on their common tasks; None if no pair exists."""
     rng = np.random.default_rng(0) if rng is None else rng
     pairs = comparable_pairs(strata_by_label)
     if not pairs:
         return None
-    names = [f"P({a} > {b}), {len(t)} tasks" for a, b, t in pairs]
+    names = [f"P({a} > {b}), {tasks_text(len(t))}" for a, b, t in pairs]
     fig, ax = plt.subplots(figsize=(4 + 0.075 * max(len(n) for n in names), 0.5 * len(pairs) + 1.5))
     for y, (a, b, tasks) in enumerate(pairs):
         xa = [strata_by_label[a][t] for t in tasks]
@@ -101,7 +105,7 @@ def plot_improvement(strata_by_label, out_dir, reps=2000, rng=None):
     ax.set_ylim(-0.6, len(pairs) - 0.4)
     ax.set_xlim(-0.02, 1.02)
     ax.set_xlabel("probability of improvement (final evaluation)")
-    ax.set_title("Probability of improvement\n(95% stratified independent bootstrap CIs)")
+    ax.set_title(f"{experiment}: probability of improvement\n(95% stratified independent bootstrap CIs)")
     ax.grid(axis="x", alpha=0.3)
     fig.tight_layout()
     return save(fig, out_dir, "improvement")

@@ -22,28 +22,29 @@ CREATE TABLE episodes(cell_id TEXT, phase TEXT, ep_index INTEGER, at_episode INT
 CREATE TABLE metrics(cell_id TEXT, key TEXT, step INTEGER, value REAL, PRIMARY KEY(cell_id, key, step));
 """
 
-EXPERIMENT = "fixture_noise"
-SIGMAS = [0.0, 0.1]
+EXPERIMENT = "synthetic_fixture"
+SIGMAS = [0.0, 0.025, 0.1, 0.5]
 SEEDS = [0, 1, 2]
 TASKS = ["RS-Can", "RS-Lift"]
 
 
 def learner_curve(seed, sigma):
     """Four evaluation points that rise to a level set by sigma and the seed."""
-    top = max(0.0, 1.0 - 3 * sigma - 0.1 * seed)
+    top = max(0.0, 1.0 - 2 * sigma - 0.1 * seed)
     return [(e, top * e / 300.0) for e in (0, 100, 200, 300)]
 
 
-def write(path):
+def write(path, tasks=TASKS, sigmas=SIGMAS, seeds=SEEDS):
+    """Writes the fixture store to `path` (a new file)."""
     con = sqlite3.connect(path)
     con.executescript(SCHEMA)
     con.execute("INSERT INTO schema_version VALUES (1)")
     con.execute("INSERT INTO experiments VALUES (?, 'plot test fixture', 'none.yaml', 'smoke', '', 0)", (EXPERIMENT,))
     index = 0
     for method in ("psl", "saycan"):
-        for task in TASKS:
-            for sigma in SIGMAS:
-                for seed in SEEDS:
+        for task in tasks:
+            for sigma in sigmas:
+                for seed in seeds:
                     cid = f"{method}-{task}-{sigma}-{seed}"
                     config = {"schema": 1, "method": method, "task": task, "seed": seed,
                               "params": {"seq.pose_noise_sigma": sigma, f"{method}.only": 1},
@@ -53,7 +54,7 @@ def write(path):
                                 (cid, EXPERIMENT, method, task, seed, json.dumps(config, sort_keys=True)))
                     con.execute("INSERT INTO experiment_cells VALUES (?, ?, ?)", (EXPERIMENT, cid, index))
                     index += 1
-                    points = learner_curve(seed, sigma) if method == "psl" else [(0, 0.5 if sigma else 0.9)]
+                    points = learner_curve(seed, sigma) if method == "psl" else [(0, max(0.0, 0.9 - 4 * sigma - 0.1 * seed))]
                     for episodes, success in points:
                         con.execute("INSERT INTO curve VALUES (?, ?, ?, 0, ?, 0, 0, 10)",
                                     (cid, episodes, episodes * 50, success))

@@ -34,7 +34,7 @@ class FiguresTest(unittest.TestCase):
 
     def test_store_reads_cells_curves_and_axes(self):
         cells = store.load_cells(self.db, fixture.EXPERIMENT)
-        self.assertEqual(len(cells), 2 * 2 * 2 * 3)
+        self.assertEqual(len(cells), 2 * len(fixture.TASKS) * len(fixture.SIGMAS) * len(fixture.SEEDS))
         psl = [c for c in cells if c.method == "psl"]
         self.assertEqual(psl[0].episodes, [0, 100, 200, 300])
         self.assertEqual(store.varying_keys(cells), ["seq.pose_noise_sigma"])
