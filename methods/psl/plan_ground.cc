@@ -42,6 +42,19 @@ std::set<std::string> CanonicalWords(const std::string& label, const SynonymTabl
   return words;
 }
 
+// The words before the first preposition ("cube in red bin" -> "cube"); "" when there is none or it comes first.
+std::string HeadPhrase(const std::vector<std::string>& tokens) {
+  static const std::set<std::string> kPrepositions = {"in", "on", "from", "inside", "with", "at", "near",
+                                                      "into", "onto", "under", "beside", "behind"};
+  for (size_t i = 1; i < tokens.size(); ++i) {
+    if (kPrepositions.count(tokens[i]) == 0) continue;
+    std::string head;
+    for (size_t j = 0; j < i; ++j) head += (j ? " " : "") + tokens[j];
+    return head;
+  }
+  return "";
+}
+
 std::set<std::string> Numbers(const std::set<std::string>& words) {
   std::set<std::string> out;
   for (const auto& w : words) {
@@ -137,28 +150,9 @@ Grounder::Grounder(const envs::TaskInfo& task, const SynonymTable& synonyms) : s
   }
 }
 
-Grounding Grounder::Ground(const std::string& label) const {
+// The first stage whose best score is positive decides: one distinct target is kGrounded, several kAmbiguous.
+Grounding Grounder::Decide(const std::vector<std::pair<MatchKind, Score>>& stages) const {
   Grounding out;
-  const std::vector<std::string> tokens = NormalizedTokens(label);
-  if (tokens.empty()) {
-    out.status = GroundStatus::kEmptyLabel;
-    return out;
-  }
-  const std::set<std::string> words = CanonicalWords(label, synonyms_);
-
-  // Each stage scores every scene label in [0, 1]; the first stage with a positive best score decides.
-  using Score = std::function<double(const Entry&)>;
-  const std::vector<std::pair<MatchKind, Score>> stages = {
-      {MatchKind::kExact, [&](const Entry& e) { return e.label == label ? 1.0 : 0.0; }},
-      {MatchKind::kNormalized, [&](const Entry& e) { return NormalizedTokens(e.label) == tokens ? 1.0 : 0.0; }},
-      {MatchKind::kSynonym,
-       [&](const Entry& e) { return !words.empty() && CanonicalWords(e.label, synonyms_) == words ? 1.0 : 0.0; }},
-      {MatchKind::kTokenOverlap,
-       [&](const Entry& e) {
-         const double s = Overlap(words, CanonicalWords(e.label, synonyms_));
-         return s >= kMinOverlap ? s : 0.0;
-       }},
-  };
   for (const auto& [kind, score] : stages) {
     double best = 0;
     for (const auto& e : entries_) best = std::max(best, score(e));
@@ -187,6 +181,36 @@ Grounding Grounder::Ground(const std::string& label) const {
     return out;
   }
   return out;
+}
+
+Grounding Grounder::Ground(const std::string& label) const {
+  const std::vector<std::string> tokens = NormalizedTokens(label);
+  if (tokens.empty()) {
+    Grounding empty;
+    empty.status = GroundStatus::kEmptyLabel;
+    return empty;
+  }
+  const std::set<std::string> words = CanonicalWords(label, synonyms_);
+
+  // The whole label: exact, normalized, synonyms.
+  Grounding whole = Decide({
+      {MatchKind::kExact, [&](const Entry& e) { return e.label == label ? 1.0 : 0.0; }},
+      {MatchKind::kNormalized, [&](const Entry& e) { return NormalizedTokens(e.label) == tokens ? 1.0 : 0.0; }},
+      {MatchKind::kSynonym,
+       [&](const Entry& e) { return !words.empty() && CanonicalWords(e.label, synonyms_) == words ? 1.0 : 0.0; }},
+  });
+  if (whole.status != GroundStatus::kNoMatch) return whole;
+  // The head of a phrase with a preposition names the thing: "cube in red bin" is the cube.
+  Grounding head;
+  const std::string head_phrase = HeadPhrase(tokens);
+  if (!head_phrase.empty()) head = Ground(head_phrase);
+  if (head.status == GroundStatus::kGrounded) return head;
+  // Token overlap of the whole label.
+  Grounding overlap = Decide({{MatchKind::kTokenOverlap, [&](const Entry& e) {
+                                 const double s = Overlap(words, CanonicalWords(e.label, synonyms_));
+                                 return s >= kMinOverlap ? s : 0.0;
+                               }}});
+  return overlap.status != GroundStatus::kNoMatch ? overlap : head;
 }
 
 }  // namespace methods::psl

@@ -1,10 +1,11 @@
 // Grounding a plan step's region label ("bin 1", "silver peg") to the scene's objects and regions through
 // their language labels (envs::TaskInfo). Stages, first match wins: exact label, normalized label (case,
-// punctuation, articles, plurals, "bin1" = "bin 1"), synonyms (prompts/synonyms.yaml), then token overlap.
-// Several distinct matches at the deciding stage are reported as kAmbiguous with the candidates, never
+// punctuation, articles, plurals, "bin1" = "bin 1"), synonyms (prompts/synonyms.yaml), the head of a phrase
+// with a preposition ("cube in red bin" -> "cube"), then token overlap. Several distinct matches at the deciding stage are reported as kAmbiguous with the candidates, never
 // resolved by a guess.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -68,6 +69,9 @@ class Grounder {
     std::string label;
     GroundTarget target;
   };
+  using Score = std::function<double(const Entry&)>;
+  Grounding Decide(const std::vector<std::pair<MatchKind, Score>>& stages) const;
+
   std::vector<Entry> entries_;
   const SynonymTable& synonyms_;
 };

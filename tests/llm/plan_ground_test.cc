@@ -59,11 +59,31 @@ TEST(Grounder, SynonymsGroundWordsTheSceneDoesNotUse) {
 
 TEST(Grounder, TokenOverlapGroundsLongerDescriptions) {
   const auto scene = test_llm::NutScene("RS-NutAssembly");
-  const auto g = Grounder(scene, Synonyms()).Ground("silver nut on the left");
+  const auto g = Grounder(scene, Synonyms()).Ground("shiny silver nut");
   ASSERT_EQ(g.status, GroundStatus::kGrounded);
   EXPECT_EQ(g.match, MatchKind::kTokenOverlap);
   EXPECT_EQ(g.target.object_index, 1);
   EXPECT_GE(g.score, Grounder::kMinOverlap);
+}
+
+TEST(Grounder, HeadOfAPrepositionalPhraseNamesTheThing) {
+  envs::TaskInfo bins;  // Meta-World bin picking: a cube in the red bin, to go into the blue bin
+  bins.name = "MW-Bin-Picking";
+  bins.objects = {test_llm::Object("cube", {"cube", "green cube"})};
+  bins.regions = {test_llm::Region("red_bin", {"red bin"}), test_llm::Region("blue_bin", {"blue bin"})};
+  const Grounder grounder(bins, Synonyms());
+  const auto cube = grounder.Ground("cube in red bin");
+  ASSERT_EQ(cube.status, GroundStatus::kGrounded);
+  EXPECT_EQ(cube.target.object_index, 0);
+  EXPECT_EQ(cube.target.region_index, -1);
+  const auto nut = Grounder(test_llm::NutScene("RS-NutAssembly"), Synonyms()).Ground("silver nut on the left");
+  ASSERT_EQ(nut.status, GroundStatus::kGrounded);
+  EXPECT_EQ(nut.match, MatchKind::kExact);
+  EXPECT_EQ(nut.target.object_index, 1);
+  // A head that names nothing falls back to the whole phrase's overlap.
+  const auto bin = grounder.Ground("thing in blue bin");
+  ASSERT_EQ(bin.status, GroundStatus::kGrounded);
+  EXPECT_EQ(bin.target.region_index, 1);
 }
 
 TEST(Grounder, AmbiguityIsReportedWithCandidatesNotGuessed) {

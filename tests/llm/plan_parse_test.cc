@@ -19,6 +19,9 @@ struct Case {
   Pairs steps;  // expected (region, condition), condition lower case as written
 };
 
+// gtest prints a case by its name.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 const Pairs kCanBin = {{"can", "grasp"}, {"bin 1", "place"}};
 
 std::vector<Case> Cases() {
