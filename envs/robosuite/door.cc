@@ -74,7 +74,7 @@ class DoorTask final : public Task {
 
   std::string SceneXml() const override {
     return FloorXml() + TableXml("table", G::kTableX, G::kTableY, G::kTableTopZ, G::kTableSizeX, G::kTableSizeY,
-                                 G::kTableThickness) +
+                                 G::kTableThickness, false) +
            DoorXml();
   }
 

@@ -27,7 +27,7 @@ class LiftTask final : public Task {
 
   std::string SceneXml() const override {
     std::string xml = FloorXml();
-    xml += TableXml("table", 0, 0, G::kTableTopZ, G::kTableSize, G::kTableSize, G::kTableThickness);
+    xml += TableXml("table", 0, 0, G::kTableTopZ, G::kTableSize, G::kTableSize, G::kTableThickness, true);
     xml += fmt::format("<body name=\"cube\" pos=\"0 0 {:.6g}\">\n<freejoint name=\"cube_joint\"/>\n",
                        G::kTableTopZ + G::kInitDrop + G::kCubeHalf);
     xml += BoxGeom("cube_geom", {0, 0, 0}, {G::kCubeHalf, G::kCubeHalf, G::kCubeHalf},

@@ -108,7 +108,7 @@ class NutAssemblyTask final : public Task {
   }
 
   std::string SceneXml() const override {
-    std::string xml = FloorXml() + TableXml("table", 0, 0, P::kTableTopZ, P::kTableSize, P::kTableSize, P::kTableThickness);
+    std::string xml = FloorXml() + TableXml("table", 0, 0, P::kTableTopZ, P::kTableSize, P::kTableSize, P::kTableThickness, true);
     xml += PegsXml();
     for (const Kind& k : kinds_) xml += NutXml(*k.kind, k.square);
     return xml;

@@ -46,7 +46,7 @@ std::string SourceBinXml() {
   const std::string rgba = "0.8 0.65 0.45 1";
   std::string xml = fmt::format("<body name=\"bin1\" pos=\"{}\">\n", Vec3(B::kBin1X, B::kBin1Y, B::kBinZ));
   xml += BoxGeom("bin1_floor", {0, 0, 0}, {B::kFloorHalfX, B::kFloorHalfY, B::kFloorHalfZ},
-                 fmt::format("friction=\"1 0.005 0.0001\" rgba=\"{}\"", rgba));
+                 fmt::format("rgba=\"{}\" {}", rgba, kVisualOnly));
   return xml + BinWallsXml(rgba) + BinLegsXml() + "</body>\n";
 }
 
@@ -62,7 +62,7 @@ std::string TargetBinXml() {
     xml += fmt::format("<body name=\"compartment{}\" pos=\"{}\">\n", id,
                        Vec3(std::copysign(B::kFloorHalfX / 2, cx), std::copysign(B::kFloorHalfY / 2, cy), 0));
     xml += BoxGeom(fmt::format("compartment{}_floor", id), {0, 0, 0}, {B::kFloorHalfX / 2, B::kFloorHalfY / 2, B::kFloorHalfZ},
-                   attrs);
+                   fmt::format("rgba=\"{}\" {}", rgba, kVisualOnly));
     xml += "</body>\n";
   }
   xml += BoxGeom("", {0, 0, B::kWallHalfZ}, {B::kFloorHalfX, B::kWallHalfT, B::kWallHalfZ}, attrs);
@@ -134,7 +134,8 @@ class PickPlaceTask final : public Task {
   }
 
   std::string SceneXml() const override {
-    std::string xml = FloorXml() + SourceBinXml() + TargetBinXml();
+    // Both bin floors are at the same height: one support plane carries the objects (rs_common.h says why).
+    std::string xml = FloorXml() + SupportPlaneXml("bins_support", B::kFloorTopZ) + SourceBinXml() + TargetBinXml();
     for (const PickTarget& t : spec_.targets) xml += ObjectXml(*t.object);
     return xml;
   }

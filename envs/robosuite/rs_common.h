@@ -61,9 +61,16 @@ std::string Vec3(double x, double y, double z);
 // A box geom; `extra` holds further attributes (friction, rgba, contype...).
 std::string BoxGeom(const std::string& name, const Eigen::Vector3d& pos, const Eigen::Vector3d& half,
                     const std::string& extra);
+// Attributes of a geom that is seen (and segmented) but never collides.
+inline constexpr const char* kVisualOnly = "contype=\"0\" conaffinity=\"0\"";
+// An invisible collision plane at height z that stands in for flat supports (table tops, bin floors).
+// Why: MuJoCo's box-box collider emits phantom contacts as deep as a box's width for boxes resting
+// face-to-face (google-deepmind/mujoco#3476; seen here with objects on bin floors), which launches them.
+std::string SupportPlaneXml(const std::string& name, double z);
 // A tabletop (top surface at top_z, full size x,y, thickness t) with four visual legs down to the floor.
+// With support_plane, the top is visual only and an invisible plane at top_z carries the objects.
 std::string TableXml(const std::string& name, double cx, double cy, double top_z, double size_x, double size_y,
-                     double thickness);
+                     double thickness, bool support_plane);
 // Ground plane at z = 0 (lights come from the model assembly).
 std::string FloorXml();
 
