@@ -3,7 +3,9 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "envs/env.h"
@@ -32,6 +34,9 @@ class AgentEnv {
   virtual AgentStep Step(const std::vector<float>& action) = 0;
   // Plan stages completed so far in this episode (0 for methods without stages).
   virtual int stages_completed() const { return 0; }
+  // Numbers about the episode that just ended (e.g. the sequencer's seq.* statistics); the trainer records
+  // their means over the training episodes between two evaluation points.
+  virtual std::map<std::string, double> EpisodeMetrics() const { return {}; }
   // The wrapped env (the evaluation protocol is handed this instance).
   virtual envs::Env& env() = 0;
 };

@@ -78,7 +78,8 @@ class Trainer {
   // This attempt only.
   Clock::time_point started_ = Clock::now();
   TrainSummary summary_;
-  MetricMeans means_;
+  MetricMeans means_;          // update metrics
+  MetricMeans episode_means_;  // AgentEnv::EpisodeMetrics of training episodes
   double sample_s_ = 0, update_s_ = 0;
 };
 
@@ -115,6 +116,7 @@ void Trainer::TrainEpisode() {
     done = step.terminated || step.truncated;
   }
   rec.stages_completed = train_env_->stages_completed();
+  episode_means_.Add(train_env_->EpisodeMetrics());
   rec_.Episode(rec);
   rec_.Heartbeat();
   ++episode_;
@@ -149,6 +151,9 @@ void Trainer::EvaluateNow() {
     rec_.Metric("time.update_s", agent_step_, update_s_ / static_cast<double>(means_.n));
     rec_.Metric("time.sample_s", agent_step_, sample_s_ / static_cast<double>(means_.n));
   }
+  for (const auto& [k, v] : episode_means_.sum)
+    rec_.Metric(k, agent_step_, v / static_cast<double>(episode_means_.n));
+  episode_means_ = {};
   rec_.Metric("rl.updates", agent_step_, static_cast<double>(updates_total_));
   rec_.Metric("rl.replay_transitions", agent_step_, static_cast<double>(replay_.transitions()));
   means_ = {};
