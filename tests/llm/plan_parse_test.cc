@@ -1,6 +1,7 @@
 // What LLMs actually emit, parsed (or rejected) as specified: one row per answer shape.
 #include <gtest/gtest.h>
 
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -115,6 +116,31 @@ TEST(CanonicalCondition, AcceptsTheSixConditionsAndTheirInflectionsOnly) {
   EXPECT_FALSE(CanonicalCondition("lift"));
   EXPECT_FALSE(CanonicalCondition("grasp and place"));
   EXPECT_FALSE(CanonicalCondition(""));
+}
+
+}  // namespace
+
+namespace {
+
+// Random mixes of brackets, quotes, separators, bullets and words: the parser never throws or crashes, and
+// every step it returns has a region and a condition.
+TEST(ParsePlan, NeverThrowsOnRandomBracketSoup) {
+  const std::vector<std::string> pieces = {"(", ")", "[", "]", "{", "}", "\"", "'", "\u201c", "\u201d", ",", ":",
+                                           "\n", "1. ", "- ", "```", "can", "grasp", "bin 1", "place", " ", "->",
+                                           "it's", "\u2019", "Step 2:", "\t", "*", "<", ">"};
+  std::mt19937 rng(20240501);
+  std::uniform_int_distribution<size_t> pick(0, pieces.size() - 1), length(0, 40);
+  for (int i = 0; i < 3000; ++i) {
+    std::string answer;
+    for (size_t n = length(rng); n > 0; --n) answer += pieces[pick(rng)];
+    methods::psl::ParsedPlan plan;
+    ASSERT_NO_THROW(plan = ParsePlan(answer)) << answer;
+    for (const auto& s : plan.steps) {
+      EXPECT_FALSE(s.region.empty()) << answer;
+      EXPECT_FALSE(s.condition.empty()) << answer;
+    }
+    ASSERT_NO_THROW(methods::psl::ParseItemList(answer)) << answer;
+  }
 }
 
 }  // namespace
