@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <thread>
+#include <unistd.h>
 
 #include "methods/llm/llm_config.h"
 #include "methods/llm/openai_backend.h"
@@ -249,7 +250,8 @@ TEST(RecordMode, LiveAnswersLandInTheStoreAndTheRecordedBackendServesThemOffline
   ChatServer server([](int, const httplib::Request&, httplib::Response* res) {
     res->set_content(ChatAnswer("[(\"red cube\", \"grasp\")]"), "application/json");
   });
-  const auto dir = std::filesystem::temp_directory_path() / ("psl_llm_record_" + std::to_string(std::random_device{}()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("psl_llm_record_" + std::to_string(getpid()) + "_" + std::to_string(std::random_device{}()));
   llm::LlmConfig config;
   config.backend = "openai";
   config.base_url = server.base_url();

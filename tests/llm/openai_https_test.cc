@@ -15,6 +15,7 @@
 #include <memory>
 #include <random>
 #include <thread>
+#include <unistd.h>
 
 namespace {
 
@@ -78,7 +79,8 @@ class HttpsChatServer {
 
 TEST(OpenAiHttps, TrustedCertificateGetsTheAnswerAndAnUntrustedOneIsRefused) {
   const SelfSigned tls = MakeCertificate();
-  const auto pem = std::filesystem::temp_directory_path() / ("psl_llm_ca_" + std::to_string(std::random_device{}()) + ".pem");
+  const auto pem = std::filesystem::temp_directory_path() / ("psl_llm_ca_" + std::to_string(getpid()) + "_" +
+                                                        std::to_string(std::random_device{}()) + ".pem");
   {
     FILE* f = std::fopen(pem.c_str(), "w");
     ASSERT_NE(f, nullptr);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <unistd.h>
 
 #include "methods/llm/llm_config.h"
 #include "methods/llm/recorded_backend.h"
@@ -17,8 +18,9 @@ namespace fs = std::filesystem;
 class TempDir {
  public:
   TempDir() {
-    std::mt19937_64 rng(std::hash<std::string>()(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    path_ = fs::temp_directory_path() / ("psl_llm_test_" + std::to_string(rng()));
+    // Unique per process and call: several engineers' test runs share this machine's temp folder.
+    path_ = fs::temp_directory_path() /
+            ("psl_llm_test_" + std::to_string(getpid()) + "_" + std::to_string(std::random_device{}()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
