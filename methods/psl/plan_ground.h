@@ -1,8 +1,8 @@
 // Grounding a plan step's region label ("bin 1", "silver peg") to the scene's objects and regions through
 // their language labels (envs::TaskInfo). Stages, first match wins: exact label, normalized label (case,
 // punctuation, articles, plurals, "bin1" = "bin 1"), synonyms (prompts/synonyms.yaml), the head of a phrase
-// with a preposition ("cube in red bin" -> "cube"), then token overlap. Several distinct matches at the deciding stage are reported as kAmbiguous with the candidates, never
-// resolved by a guess.
+// with a preposition ("cube in red bin" -> "cube"), then token overlap. Several distinct matches at the
+// deciding stage are reported as kAmbiguous with the candidates, never resolved by a guess.
 #pragma once
 
 #include <functional>
