@@ -54,6 +54,9 @@ struct Group {
   std::vector<int> children;
 };
 
+// Brackets nested deeper than this are read as text (bounds the recursion on adversarial input).
+constexpr size_t kMaxDepth = 32;
+
 char Closer(char open) { return open == '(' ? ')' : open == '[' ? ']' : '}'; }
 
 class TreeBuilder {
@@ -112,7 +115,7 @@ class TreeBuilder {
       std::string quoted;
       if (ReadQuoted(pos, &quoted)) {
         current.value += " " + quoted + " ";
-      } else if (c == '(' || c == '[' || c == '{') {
+      } else if ((c == '(' || c == '[' || c == '{') && stack->size() < kMaxDepth) {
         current.has_group = true;
         ParseGroup(pos, index, stack);
       } else if (c == ')' || c == ']' || c == '}') {

@@ -144,3 +144,17 @@ TEST(ParsePlan, NeverThrowsOnRandomBracketSoup) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ParsePlan, DeepNestingIsBoundedAndStillFindsTheSteps) {
+  const std::string deep = std::string(100000, '[') + "(\"can\", \"grasp\")" + std::string(100000, ']');
+  const auto plan = ParsePlan(deep);  // a recursion per bracket would overflow the stack here
+  // Below the depth limit brackets are text, so at most the one pair survives, its region mangled.
+  EXPECT_LE(plan.steps.size(), 1u);
+  const auto shallow = ParsePlan("[[[[(\"can\", \"grasp\")]]]]");
+  ASSERT_EQ(shallow.steps.size(), 1u);
+  EXPECT_EQ(shallow.steps[0].region, "can");
+}
+
+}  // namespace
