@@ -1,7 +1,78 @@
-// PLACEHOLDER until its owner lands it: registers nothing. Must be replaced before the issue closes.
+// `psl-harness list tasks|methods` and `psl-harness params METHOD`.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "envs/registry.h"
+#include "harness/budgets.h"
 #include "harness/cli.h"
+#include "methods/method.h"
 
 namespace harness::cli {
-void AddListCommand(CLI::App&) {}
-void AddParamsCommand(CLI::App&) {}
+namespace {
+
+void ListTasks() {
+  for (const std::string& name : envs::TaskNames()) {
+    const std::unique_ptr<envs::Env> env = envs::MakeEnv(name);
+    const envs::TaskInfo& t = env->task();
+    fmt::print("{:<16} {:<10} horizon {:>4}  action_dim {}  {}\n", t.name, t.suite, t.horizon, t.action_dim,
+               t.description);
+  }
+}
+
+void ListMethods() {
+  for (const methods::MethodInfo& m : methods::Methods())
+    fmt::print("{:<12} {:>3} params  {}\n", m.name, m.params.size(), m.doc);
+}
+
+std::string Range(const ParamSpec& p) {
+  if (!p.choices.empty()) {
+    std::string out;
+    for (const std::string& c : p.choices) out += (out.empty() ? "" : "|") + c;
+    return out;
+  }
+  if (!p.min && !p.max) return "-";
+  return fmt::format("[{}, {}]", p.min ? fmt::format("{}", *p.min) : "-inf", p.max ? fmt::format("{}", *p.max) : "inf");
+}
+
+void PrintParams(const std::vector<ParamSpec>& params) {
+  fmt::print("{:<32} {:<6} {:<12} {:<24} {}\n", "name", "type", "default", "range", "doc");
+  for (const ParamSpec& p : params)
+    fmt::print("{:<32} {:<6} {:<12} {:<24} {}\n", p.name, ParamTypeName(p.type), ParamValueToString(p.default_value),
+               Range(p), p.doc);
+}
+
+void Params(const std::string& name) {
+  if (name == "budget") {
+    PrintParams(BudgetKeys());
+    return;
+  }
+  const methods::MethodInfo* m = methods::FindMethod(name);
+  if (!m) {
+    std::string known;
+    for (const methods::MethodInfo& x : methods::Methods()) known += (known.empty() ? "" : ", ") + x.name;
+    throw UsageError(fmt::format("params: unknown method '{}' (known: {}; or 'budget')", name, known));
+  }
+  fmt::print("{}: {}\n", m->name, m->doc);
+  PrintParams(m->params);
+}
+
+}  // namespace
+
+void AddListCommand(CLI::App& app) {
+  auto what = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("list", "list registered tasks or methods");
+  cmd->add_option("what", *what, "tasks | methods")->required()->check(CLI::IsMember({"tasks", "methods"}));
+  cmd->callback([what] { *what == "tasks" ? ListTasks() : ListMethods(); });
+}
+
+void AddParamsCommand(CLI::App& app) {
+  auto name = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("params", "the parameters a method declares (name, type, default, range, doc); "
+                                               "`params budget` lists the budget keys");
+  cmd->add_option("method", *name, "method name, or 'budget'")->required();
+  cmd->callback([name] { Params(*name); });
+}
+
 }  // namespace harness::cli

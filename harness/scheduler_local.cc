@@ -162,8 +162,9 @@ void Pool::Launch(const Cell* cell, int attempt_in_run) {
 
 void Pool::Failed(const Child& child, const std::string& reason) {
   const std::string tail = LogTail(child.log_path, child.log_offset);
-  FinishCell(store_, child.cell->id, child.pid, "failed",
-             tail.empty() ? reason : fmt::format("{}\n--- stderr tail ---\n{}", reason, tail));
+  const std::string error = tail.empty() ? reason : fmt::format("{}\n--- stderr tail ---\n{}", reason, tail);
+  if (!FinishCell(store_, child.cell->id, child.pid, "failed", error))
+    FailUnclaimed(store_, child.cell->id, error + "\n(the worker died before it claimed the cell)");
   const bool retry = child.attempt_in_run <= o_.retries && g_signals == 0;
   progress_.Event(fmt::format("FAILED [{}] {}: {}{} (log: {})", child.cell->index, Describe(*child.cell), reason,
                               retry ? ", retrying" : "", child.log_path));

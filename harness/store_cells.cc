@@ -133,6 +133,17 @@ bool FinishCell(Store& store, const std::string& id, int64_t pid, const std::str
   return changed;
 }
 
+bool FailUnclaimed(Store& store, const std::string& id, const std::string& error) {
+  WriteTxn txn(store);
+  Stmt q(store.db(),
+         "UPDATE cells SET status = 'failed', attempts = attempts + 1, error = ?, ended_at = ? "
+         "WHERE id = ? AND status NOT IN ('done', 'running')");
+  q.Bind(1, error).Bind(2, NowSeconds()).Bind(3, id).Run();
+  const bool changed = store.Changes() > 0;
+  txn.Commit();
+  return changed;
+}
+
 void TouchHeartbeat(Store& store, const std::string& id, int64_t pid) {
   WriteTxn txn(store);
   Stmt q(store.db(), "UPDATE cells SET heartbeat = ? WHERE id = ? AND pid = ? AND status = 'running'");

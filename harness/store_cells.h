@@ -61,6 +61,10 @@ Claim ClaimCell(Store& store, const std::string& id, const std::string& code_ver
 bool FinishCell(Store& store, const std::string& id, int64_t pid, const std::string& status,
                 const std::string& error);
 
+// Marks a cell failed whose worker died before claiming it (exec failure, crash or timeout during start-up):
+// counts the attempt, unless the row is done or running (then it is someone else's and nothing is written).
+bool FailUnclaimed(Store& store, const std::string& id, const std::string& error);
+
 // Heartbeat of the claimant `pid`.
 void TouchHeartbeat(Store& store, const std::string& id, int64_t pid);
 
