@@ -26,7 +26,8 @@ std::vector<std::string> Legend(const ResultTable& t, const TableOptions& o) {
                   BudgetLine(t)),
       "paper: the printed number (the paper trains 10K episodes, 7 seeds, 10 evaluation episodes; Sec. 4.3).",
       "not run: the project has no cell for this row and column (method or task not available yet); "
-      "pending (k/N): k of N cells finished; failed: cells failed before any evaluation point; —: not printed."};
+      "pending (k/N): k of N cells finished; failed: cells failed before any evaluation point; done, no evaluation "
+      "point: cells marked done that stored no curve (see psl-harness status); —: not printed."};
   if (o.show_max)
     lines.push_back("ours max: the maximum over evaluation points per seed, then mean ± std (optimistic; what the "
                     "official code logs as 'Max overall success rate').");
@@ -159,9 +160,9 @@ TableFormat ParseTableFormat(const std::string& name) {
 
 std::string OursText(const TableEntry& e, bool max_over_evals) {
   if (e.expected == 0) return "not run";
-  if (e.finished == 0)
-    return e.failed > 0 ? fmt::format("failed ({}/{})", e.failed, e.expected)
-                        : fmt::format("pending (0/{})", e.expected);
+  if (e.finished == 0 && e.failed > 0) return fmt::format("failed ({}/{})", e.failed, e.expected);
+  if (e.finished == 0 && e.done_empty > 0) return fmt::format("done, no evaluation point ({}/{})", e.done_empty, e.expected);
+  if (e.finished == 0) return fmt::format("pending (0/{})", e.expected);
   const SeedSummary& s = max_over_evals ? e.max_success : e.final_success;
   std::string n = e.finished == e.expected ? fmt::format("n={}", s.n) : fmt::format("n={}/{}", s.n, e.expected);
   if (e.failed > 0) n += fmt::format(", {} failed", e.failed);

@@ -111,6 +111,7 @@ void AddCell(const Cell& cell, const StoredCell* stored, Collected* out) {
   if (stored == nullptr) return;
   if (stored->curve.empty()) {
     if (stored->status == "failed") out->entry.failed++;
+    if (stored->status == "done") out->entry.done_empty++;
     return;
   }
   out->entry.finished++;

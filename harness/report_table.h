@@ -27,6 +27,7 @@ struct TableEntry {
   int expected = 0;            // cells of the grid that fall here (0: the project does not run this)
   int finished = 0;            // of those, stored with at least one evaluation point
   int failed = 0;              // of those, stored with status "failed" and no evaluation point
+  int done_empty = 0;          // of those, stored as "done" but with no evaluation point (a method or resume bug)
   SeedSummary final_success;   // success at each finished cell's last evaluation point (the headline)
   SeedSummary max_success;     // maximum over each finished cell's evaluation points (what the official code logs)
   std::optional<PaperNumber> paper;

@@ -11,12 +11,12 @@ from store import format_value, same_value
 
 
 def sweep_values(cells, key):
-    """The axis values, numeric ones in numeric order."""
+    """The axis values: numbers in numeric order, other values in the grid's order (cells come in cell order)."""
     values = {json_key(c.params[key]): c.params[key] for c in cells if key in c.params}
     items = list(values.values())
     if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in items):
         return sorted(items)
-    return sorted(items, key=str)
+    return items
 
 
 def json_key(value):

@@ -134,6 +134,15 @@ TEST(BuildTable, OneTaskSweepPutsTheParameterInTheColumns) {
   EXPECT_EQ(OursText(t.entries[1][0], false), "pending (0/1)");
 }
 
+TEST(BuildTable, ADoneCellWithoutEvaluationPointsIsNotPending) {
+  Grid grid;
+  grid.name = "g";
+  grid.budget_name = "quick";
+  grid.cells.push_back(MakeCell("psl", "RS-Can", 0, 0));
+  ResultTable t = BuildTable(grid, {Stored(grid.cells[0], {}, "done")}, {});
+  EXPECT_EQ(OursText(t.entries[0][0], false), "done, no evaluation point (1/1)");
+}
+
 TEST(BuildTable, CellsOfAnotherBudgetAreNamedInANote) {
   Grid grid;
   grid.name = "g";
