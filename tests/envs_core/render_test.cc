@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -115,6 +116,26 @@ TEST_F(RenderTest, SegmentationLabelsObjectRobotAndBackground) {
   int cube_pixels = 0;
   for (int s : f.seg) cube_pixels += s == 0;
   EXPECT_GT(cube_pixels, 10);
+}
+
+TEST_F(RenderTest, FramesOnlyWhenRequestedAndLargeFramesGrowTheBuffer) {
+  EXPECT_TRUE(env_->Step(Eigen::VectorXd::Zero(7)).obs.frames.empty());
+  EXPECT_THROW(env_->SetObservationCameras({{"no_such_camera"}}), std::invalid_argument);
+  env_->SetObservationCameras({{"eye_in_hand", 84, 84, true, false, false}, {"agentview", 300, 200, true, true, true}});
+  const Obs obs = env_->Step(Eigen::VectorXd::Zero(7)).obs;
+  ASSERT_EQ(obs.frames.size(), 2u);
+  const Frame& wrist = obs.frames.at("eye_in_hand");
+  EXPECT_EQ(wrist.rgb.size(), 84u * 84u * 3u);
+  EXPECT_TRUE(wrist.depth_m.empty());
+  EXPECT_TRUE(wrist.seg.empty());
+  const Frame& big = obs.frames.at("agentview");  // larger than the model's 256x256 offscreen buffer
+  EXPECT_EQ(big.width, 300);
+  EXPECT_EQ(big.depth_m.size(), 300u * 200u);
+  EXPECT_EQ(big.seg.size(), 300u * 200u);
+  EXPECT_GT(std::count(big.seg.begin(), big.seg.end(), 0), 50);  // the cube is drawn in the regrown buffer
+  EXPECT_THROW(env_->Render({"agentview", 0, 10}), std::invalid_argument);
+  env_->SetObservationCameras({});
+  EXPECT_TRUE(env_->Step(Eigen::VectorXd::Zero(7)).obs.frames.empty());
 }
 
 TEST(Intrinsics, FovyGivesFocalLengthAndCentre) {
