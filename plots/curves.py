@@ -56,7 +56,7 @@ def plot_curves(cells, label_of, out_dir, reps=2000, rng=None, title=None):
     colors = group_colors(labels)
     ncols = min(3, len(tasks))
     nrows = math.ceil(len(tasks) / ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(4.2 * ncols, 3.2 * nrows), squeeze=False)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(max(7.5, 4.2 * ncols), 3.2 * nrows), squeeze=False)
     for ax, task in zip(axes.flat, tasks):
         groups = {}
         for c in cells:
