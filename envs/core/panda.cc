@@ -31,26 +31,26 @@ constexpr const char* kArmXml = R"(
         <inertial pos="-0.03 0 0.07" mass="4" diaginertia="0.4 0.4 0.4"/>
         <geom name="robot0_link0_collision" type="cylinder" size="0.07 0.07" pos="-0.02 0 0.07"/>
         <body name="robot0_link1" pos="0 0 0.333">
-          <inertial pos="0 -0.02 -0.1" mass="3" diaginertia="0.3 0.3 0.3"/>
+          <inertial pos="0 0 -0.07" mass="3" diaginertia="0.3 0.3 0.3"/>
           <joint name="robot0_joint1" range="-2.8973 2.8973" damping="0.1" armature="5.0"/>
           <geom name="robot0_link1_collision" type="capsule" size="0.06" fromto="0 0 -0.2 0 0 -0.05"/>
           <body name="robot0_link2" pos="0 0 0" quat="0.7071068 -0.7071068 0 0">
-            <inertial pos="0 -0.07 0.02" mass="3" diaginertia="0.3 0.3 0.3"/>
+            <inertial pos="0 -0.1 0" mass="3" diaginertia="0.3 0.3 0.3"/>
             <joint name="robot0_joint2" range="-1.7628 1.7628" damping="0.1" armature="2.5"/>
             <geom name="robot0_link2_collision0" type="capsule" size="0.06" fromto="0 0 -0.06 0 0 0.06"/>
             <geom name="robot0_link2_collision1" type="capsule" size="0.06" fromto="0 0 0 0 -0.2 0"/>
             <body name="robot0_link3" pos="0 -0.316 0" quat="0.7071068 0.7071068 0 0">
-              <inertial pos="0.04 0.02 -0.07" mass="2" diaginertia="0.2 0.2 0.2"/>
+              <inertial pos="0.04 0 -0.05" mass="2" diaginertia="0.2 0.2 0.2"/>
               <joint name="robot0_joint3" range="-2.8973 2.8973" damping="0.1" armature="1.667"/>
               <geom name="robot0_link3_collision0" type="capsule" size="0.06" fromto="0 0 -0.15 0 0 -0.02"/>
               <geom name="robot0_link3_collision1" type="capsule" size="0.055" fromto="0 0 0 0.0825 0 0"/>
               <body name="robot0_link4" pos="0.0825 0 0" quat="0.7071068 0.7071068 0 0">
-                <inertial pos="-0.04 0.05 0.02" mass="2" diaginertia="0.2 0.2 0.2"/>
+                <inertial pos="-0.04 0.05 0" mass="2" diaginertia="0.2 0.2 0.2"/>
                 <joint name="robot0_joint4" range="-3.0718 -0.0698" damping="0.1" armature="1.25"/>
                 <geom name="robot0_link4_collision0" type="capsule" size="0.055" fromto="0 0 -0.055 0 0 0.055"/>
                 <geom name="robot0_link4_collision1" type="capsule" size="0.055" fromto="0 0 0 -0.0825 0.08 0"/>
                 <body name="robot0_link5" pos="-0.0825 0.384 0" quat="0.7071068 -0.7071068 0 0">
-                  <inertial pos="0 0.04 -0.15" mass="2" diaginertia="0.2 0.2 0.2"/>
+                  <inertial pos="0 0 -0.15" mass="2" diaginertia="0.2 0.2 0.2"/>
                   <joint name="robot0_joint5" range="-2.8973 2.8973" damping="0.1" armature="1.0"/>
                   <geom name="robot0_link5_collision0" type="capsule" size="0.05" fromto="0 0 -0.30 0 0 -0.06"/>
                   <geom name="robot0_link5_collision1" type="capsule" size="0.04" fromto="0 0.07 -0.24 0 0.07 -0.09"/>
