@@ -58,6 +58,39 @@ TEST(MujocoEnv, SameSeedSameTrajectory) {
   EXPECT_NE(run(3), run(4));
 }
 
+TEST(MujocoEnv, ResetAfterAnEpisodeEqualsAFreshReset) {
+  auto used = MakeEnv();
+  used->Reset(1);
+  Eigen::VectorXd a = Eigen::VectorXd::Constant(7, 0.7);
+  for (int t = 0; t < 10; ++t) used->Step(a);
+  const Obs again = used->Reset(8);
+  const Obs fresh = MakeEnv()->Reset(8);
+  EXPECT_EQ(again.joint_pos, fresh.joint_pos);
+  EXPECT_EQ(again.ee_pos_w, fresh.ee_pos_w);
+  EXPECT_EQ(used->steps(), 0);
+  auto other = MakeEnv();
+  other->Reset(8);
+  EXPECT_EQ(used->Step(a).obs.ee_pos_w, other->Step(a).obs.ee_pos_w);  // gripper and OSC state reset too
+}
+
+TEST(MujocoEnv, TorquesStayWithinMotorLimits) {
+  auto env = MakeEnv();
+  env->Reset(9);
+  const mjModel* m = env->model();
+  std::mt19937_64 rng(1);
+  std::bernoulli_distribution coin;
+  Eigen::VectorXd a(7);
+  for (int t = 0; t < 20; ++t) {
+    for (int i = 0; i < 7; ++i) a[i] = coin(rng) ? 1.0 : -1.0;
+    env->Step(a);
+    for (int i = 0; i < 7; ++i) {
+      const int act = mj_name2id(m, mjOBJ_ACTUATOR, panda::ArmActuatorName(i).c_str());
+      const double limit = i < 5 ? 80.0 : 12.0;
+      EXPECT_LE(std::abs(env->data()->ctrl[act]), limit + 1e-9) << "joint " << i + 1;
+    }
+  }
+}
+
 TEST(MujocoEnv, RejectsWrongSizeAndNonFiniteActions) {
   auto env = MakeEnv();
   env->Reset(0);
