@@ -42,9 +42,12 @@ smoke:
   cell_timeout_s: 300
 
 quick:
-  doc: one 2-core machine, state observations; curves in hours, not days (numbers to be tuned by the rl module)
-  train_episodes: 300
-  eval_every: 50
+  # Sized by the rl module (README section "rl"): a two-stage RS `psl` cell (RS-Can, 50 env steps per episode,
+  # state_local, hidden 256, batch 256, one update every 2 steps) costs about 0.29 s of one core per training
+  # episode, so 4000 episodes plus 21 evaluation points take about 20 minutes on one core.
+  doc: one 2-core machine, state observations; about 20 min per two-stage psl cell on one core
+  train_episodes: 4000
+  eval_every: 200
   eval_episodes: 10
   seeds: 3
   cell_timeout_s: 7200

@@ -1,0 +1,14 @@
+# Learning-module check (issue 5): PSL with the CPU learner setting (state_local observations, oracle poses,
+# teleport between stages, no motion planning: the official training setup, psl_official_code.md §3.1) and the
+# E2E baseline (state_global) on a one-stage and a two-stage robosuite task, at the quick budget.
+# Target: psl >= 90% final eval success on RS-Lift and RS-Can on at least 2 of 3 seeds.
+# Run: psl-harness run experiments/learn_rs.yaml --jobs 1   (results: README section "rl").
+name: learn_rs
+description: "psl (state_local, oracle, teleport) and e2e (state_global) on RS-Lift and RS-Can, quick budget"
+budget: quick
+grid:
+  method: [psl, e2e]
+  task: [RS-Lift, RS-Can]
+  seed: budget
+methods:
+  psl: {psl.obs: state_local, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
