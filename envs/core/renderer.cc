@@ -94,6 +94,48 @@ static void EnsureContext(mjModel* model, std::unique_ptr<Renderer::Gl>* gl_ptr,
   if (gl->con.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo offscreen buffer unavailable");
 }
 
+// Colour pass: RGB and/or metric depth into `frame`.
+static void RenderColorDepth(const mjModel* model, Renderer::Gl* gl, const mjrRect& viewport, bool rgb, bool depth,
+                             Frame* frame) {
+  const int w = viewport.width, h = viewport.height;
+  SetObservationFlags(&gl->scene, false);
+  mjr_render(viewport, &gl->scene, &gl->con);
+  gl->rgb.resize(static_cast<size_t>(w) * h * 3);
+  gl->depth.resize(static_cast<size_t>(w) * h);
+  mjr_readPixels(rgb ? gl->rgb.data() : nullptr, depth ? gl->depth.data() : nullptr, viewport, &gl->con);
+  if (rgb) FlipRowsInto(gl->rgb, w, h, 3, &frame->rgb);
+  if (depth) {
+    const double near_m = model->vis.map.znear * model->stat.extent;
+    const double far_m = model->vis.map.zfar * model->stat.extent;
+    for (float& z : gl->depth) z = static_cast<float>(LinearizeDepth(z, near_m, far_m));
+    FlipRowsInto(gl->depth, w, h, 1, &frame->depth_m);
+  }
+}
+
+// Segmentation pass: every visual geom is drawn flat in colour segid+1 (0 = background), then mapped through
+// the scene's geom list to model geoms and on to segmentation ids.
+static void RenderSegmentation(const std::vector<int32_t>& seg_of_geom, Renderer::Gl* gl, const mjrRect& viewport,
+                               Frame* frame) {
+  const int w = viewport.width, h = viewport.height;
+  gl->seg_of_segid.assign(gl->scene.ngeom + 1, -1);
+  for (int i = 0; i < gl->scene.ngeom; ++i) {
+    const mjvGeom& g = gl->scene.geoms[i];
+    if (g.segid < 0 || g.segid >= gl->scene.ngeom) continue;
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0) gl->seg_of_segid[g.segid + 1] = seg_of_geom[g.objid];
+  }
+  SetObservationFlags(&gl->scene, true);
+  mjr_render(viewport, &gl->scene, &gl->con);
+  SetObservationFlags(&gl->scene, false);
+  gl->rgb.resize(static_cast<size_t>(w) * h * 3);
+  mjr_readPixels(gl->rgb.data(), nullptr, viewport, &gl->con);
+  std::vector<int32_t> ids(static_cast<size_t>(w) * h);
+  for (size_t p = 0; p < ids.size(); ++p) {
+    const int color = gl->rgb[3 * p] | (gl->rgb[3 * p + 1] << 8) | (gl->rgb[3 * p + 2] << 16);
+    ids[p] = color > 0 && color < static_cast<int>(gl->seg_of_segid.size()) ? gl->seg_of_segid[color] : -1;
+  }
+  FlipRowsInto(ids, w, h, 1, &frame->seg);
+}
+
 Frame Renderer::Render(mjData* data, const CameraRequest& request) {
   const int cam_id = mj_name2id(model_, mjOBJ_CAMERA, request.camera.c_str());
   if (cam_id < 0) throw std::invalid_argument(fmt::format("unknown camera '{}'", request.camera));
@@ -102,57 +144,21 @@ Frame Renderer::Render(mjData* data, const CameraRequest& request) {
                                             request.width, request.height, kMaxSize));
   }
   EnsureContext(model_, &gl_, request.width, request.height);
-  Gl* gl = gl_.get();
-  const int w = request.width, h = request.height;
-  const mjrRect viewport = {0, 0, w, h};
   mjvCamera cam;
   mjv_defaultCamera(&cam);
   cam.type = mjCAMERA_FIXED;
   cam.fixedcamid = cam_id;
+  mjv_updateScene(model_, data, &gl_->option, nullptr, &cam, mjCAT_ALL, &gl_->scene);
 
   Frame frame;
   frame.camera = request.camera;
-  frame.width = w;
-  frame.height = h;
-  frame.K = IntrinsicsFromFovy(model_->cam_fovy[cam_id], w, h);
+  frame.width = request.width;
+  frame.height = request.height;
+  frame.K = IntrinsicsFromFovy(model_->cam_fovy[cam_id], request.width, request.height);
   frame.T_world_cam = CameraPoseOpenCv(data, cam_id);
-  mjv_updateScene(model_, data, &gl->option, nullptr, &cam, mjCAT_ALL, &gl->scene);
-
-  if (request.rgb || request.depth) {
-    SetObservationFlags(&gl->scene, false);
-    mjr_render(viewport, &gl->scene, &gl->con);
-    gl->rgb.resize(static_cast<size_t>(w) * h * 3);
-    gl->depth.resize(static_cast<size_t>(w) * h);
-    mjr_readPixels(request.rgb ? gl->rgb.data() : nullptr, request.depth ? gl->depth.data() : nullptr, viewport,
-                   &gl->con);
-    if (request.rgb) FlipRowsInto(gl->rgb, w, h, 3, &frame.rgb);
-    if (request.depth) {
-      const double near_m = model_->vis.map.znear * model_->stat.extent;
-      const double far_m = model_->vis.map.zfar * model_->stat.extent;
-      for (float& z : gl->depth) z = static_cast<float>(LinearizeDepth(z, near_m, far_m));
-      FlipRowsInto(gl->depth, w, h, 1, &frame.depth_m);
-    }
-  }
-  if (request.seg) {
-    // Segmentation pass: every visual geom is drawn flat in colour segid+1 (0 = background).
-    gl->seg_of_segid.assign(gl->scene.ngeom + 1, -1);
-    for (int i = 0; i < gl->scene.ngeom; ++i) {
-      const mjvGeom& g = gl->scene.geoms[i];
-      if (g.segid < 0 || g.segid >= gl->scene.ngeom) continue;
-      if (g.objtype == mjOBJ_GEOM && g.objid >= 0) gl->seg_of_segid[g.segid + 1] = seg_of_geom_[g.objid];
-    }
-    SetObservationFlags(&gl->scene, true);
-    mjr_render(viewport, &gl->scene, &gl->con);
-    gl->rgb.resize(static_cast<size_t>(w) * h * 3);
-    mjr_readPixels(gl->rgb.data(), nullptr, viewport, &gl->con);
-    std::vector<int32_t> ids(static_cast<size_t>(w) * h);
-    for (size_t p = 0; p < ids.size(); ++p) {
-      const int color = gl->rgb[3 * p] | (gl->rgb[3 * p + 1] << 8) | (gl->rgb[3 * p + 2] << 16);
-      ids[p] = color > 0 && color < static_cast<int>(gl->seg_of_segid.size()) ? gl->seg_of_segid[color] : -1;
-    }
-    FlipRowsInto(ids, w, h, 1, &frame.seg);
-    SetObservationFlags(&gl->scene, false);
-  }
+  const mjrRect viewport = {0, 0, request.width, request.height};
+  if (request.rgb || request.depth) RenderColorDepth(model_, gl_.get(), viewport, request.rgb, request.depth, &frame);
+  if (request.seg) RenderSegmentation(seg_of_geom_, gl_.get(), viewport, &frame);
   return frame;
 }
 
