@@ -29,6 +29,7 @@ std::string Decide(const std::optional<CellRow>& row, const SchedulerOptions& o,
     selection->failed += 1;
     return "";
   }
+  if (row->status == "pending" && row->attempts == 0) return "new";  // registered, never started
   return row->status;  // pending | interrupted
 }
 

@@ -3,9 +3,9 @@
 // database goes through the same steps, so fresh and migrated files have identical layouts.
 //   v1: the first layout: a cell belonged to exactly one grid (cells.experiment + cells.cell_index), no
 //       liveness heartbeat, no code version, no stage counts on curve points, no eval point on episodes.
-//   v2: a cell may belong to several grids (experiment_cells, which keeps every cell ever registered under an
-//       experiment name, e.g. at several budgets; registered_at tells the latest registration apart), heartbeat + code_version on cells,
-//       curve.stages_mean, episodes.at_episode; column order as documented in the README.
+//   v2: a cell may belong to several grids (experiment_cells keeps every cell ever registered under an
+//       experiment name, e.g. at several budgets; registered_at tells the latest registration apart),
+//       heartbeat + code_version on cells, curve.stages_mean, episodes.at_episode; column order as in the README.
 #include <fmt/format.h>
 
 #include <stdexcept>
