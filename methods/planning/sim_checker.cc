@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -31,6 +32,8 @@ struct SimChecker::Impl {
     if (model) mj_deleteModel(model);
   }
   bool Counts(int body1, int body2) const {
+    for (int b : config.ignored_bodies)
+      if (b == body1 || b == body2) return false;
     const bool r1 = robot->IsRobotBody(body1), r2 = robot->IsRobotBody(body2);
     const bool h1 = body1 == config.held_body && body1 >= 0, h2 = body2 == config.held_body && body2 >= 0;
     if ((r1 && h2) || (r2 && h1)) return false;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 #include "methods/planning/collision_checker.h"
 #include "methods/planning/robot_spheres.h"
@@ -16,6 +17,7 @@ struct SimCheckerConfig {
   double margin_m = 0.0;  // a contact counts when its distance is below this, m (0: penetration only); robot and
                           // held-object geoms get this margin in a private model copy so MuJoCo reports them
   int held_body = -1;     // body of a grasped free object carried with the hand, or -1
+  std::vector<int> ignored_bodies;  // contacts touching these bodies never count (e.g. the object about to be grasped)
 };
 
 // Not thread-safe (scratch mjData); see collision_checker.h.

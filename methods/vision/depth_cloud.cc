@@ -31,7 +31,7 @@ Points BackProject(const envs::Frame& frame, const Mask* mask, double max_depth_
       if (mask && !mask->pixels[i]) continue;
       const double z = frame.depth_m[i];
       if (!std::isfinite(z) || z <= 0 || z >= max_depth_m) continue;
-      points.push_back(frame.T_world_cam * PixelToCamera(frame.K, u + 0.5, v + 0.5, z));
+      points.push_back(frame.T_world_cam * PixelToCamera(frame.K, u, v, z));
     }
   }
   return points;

@@ -13,8 +13,9 @@ namespace vision {
 // A point set, world frame, m. Kept as plain Eigen so headers stay free of PCL.
 using Points = std::vector<Eigen::Vector3d>;
 
-// Pixel convention: pixel (u, v) (column u, row v) covers [u, u+1) x [v, v+1) in the continuous image plane that
-// K maps to, so its centre is at (u + 0.5, v + 0.5). Depth is z along the optical axis (envs::Frame::depth_m).
+// Pixel convention (as envs/core/renderer.cc builds K, with cx = (width - 1) / 2): K maps a camera-frame point to
+// the image coordinates of pixel centres, so pixel (u, v) (column u, row v) is at (u, v). Depth is z along the
+// optical axis (envs::Frame::depth_m).
 // Returns the world point of every pixel with finite depth in (0, max_depth_m) and, when `mask` is given, a
 // nonzero mask value. Throws std::invalid_argument when the frame has no depth or sizes disagree.
 Points BackProject(const envs::Frame& frame, const Mask* mask = nullptr, double max_depth_m = 10.0);

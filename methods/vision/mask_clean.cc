@@ -24,14 +24,19 @@ Mask FromMat(const cv::Mat& mat) {
   return mask;
 }
 
-// Background pixels reachable from the border stay background; every other background pixel is a hole.
-cv::Mat FillHoles(const cv::Mat& mat) {
+// Background pixels not reachable from the border are holes; holes up to max_hole_fraction of the mask's area
+// are filled (segmentation speckle), larger ones are real openings (a nut's ring) and stay.
+cv::Mat FillHoles(const cv::Mat& mat, double max_hole_fraction) {
   cv::Mat padded;
   cv::copyMakeBorder(mat, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(128));
-  cv::Mat inner = padded(cv::Rect(1, 1, mat.cols, mat.rows));
+  const cv::Mat holes = padded(cv::Rect(1, 1, mat.cols, mat.rows)) == 0;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(holes, labels, stats, centroids, 4, CV_32S);
+  const double max_area = max_hole_fraction * cv::countNonZero(mat);
   cv::Mat filled = mat.clone();
-  filled.setTo(255, inner == 0);
+  for (int i = 1; i < n; ++i)
+    if (stats.at<int>(i, cv::CC_STAT_AREA) <= max_area) filled.setTo(255, labels == i);
   return filled;
 }
 
@@ -59,10 +64,10 @@ Mask MaskOfId(const std::vector<int32_t>& seg, int width, int height, int32_t id
   return mask;
 }
 
-Mask CleanMask(const Mask& mask) {
+Mask CleanMask(const Mask& mask, double max_hole_fraction) {
   cv::Mat mat = ToMat(mask);
   if (cv::countNonZero(mat) == 0) return mask;
-  return FromMat(LargestComponent(FillHoles(mat)));
+  return FromMat(LargestComponent(FillHoles(mat, max_hole_fraction)));
 }
 
 Mask DilateMask(const Mask& mask, int radius_px) {

@@ -18,9 +18,10 @@ struct Mask {
 
 // Pixels whose segmentation id equals `id` (seg is height x width, as envs::Frame::seg).
 Mask MaskOfId(const std::vector<int32_t>& seg, int width, int height, int32_t id);
-// Fills holes (background regions not connected to the image border) and keeps only the largest
-// 8-connected component. An empty mask stays empty.
-Mask CleanMask(const Mask& mask);
+// Fills holes (background regions not connected to the image border) of at most max_hole_fraction of the mask's
+// area (larger ones are real openings, e.g. a nut's ring) and keeps only the largest 8-connected component.
+// An empty mask stays empty.
+Mask CleanMask(const Mask& mask, double max_hole_fraction = 0.02);
 // Grows the mask by `radius_px` pixels (square structuring element); 0 returns the mask unchanged.
 Mask DilateMask(const Mask& mask, int radius_px);
 

@@ -1,5 +1,7 @@
 #include "methods/vision/scene_estimate.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <map>
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/point_cloud.h>
@@ -67,6 +69,19 @@ LabelledCloud RemoveOutliersLabelled(const LabelledCloud& in, const CloudFilterC
   return out;
 }
 
+// Midpoint of the 2nd and 98th percentile per axis: a bounding-box centre that ignores stray points.
+Eigen::Vector3d BoxCenter(const Points& points) {
+  Eigen::Vector3d center;
+  std::vector<double> v(points.size());
+  for (int k = 0; k < 3; ++k) {
+    for (size_t i = 0; i < points.size(); ++i) v[i] = points[i][k];
+    std::sort(v.begin(), v.end());
+    const size_t lo = static_cast<size_t>(0.02 * (v.size() - 1)), hi = static_cast<size_t>(0.98 * (v.size() - 1) + 0.5);
+    center[k] = 0.5 * (v[lo] + v[hi]);
+  }
+  return center;
+}
+
 }  // namespace
 
 Points LabelledCloud::PointsWithLabel(int label) const {
@@ -103,7 +118,8 @@ SceneEstimate EstimateScene(const std::vector<envs::Frame>& frames, int num_obje
   for (int i = 0; i < num_objects; ++i) {
     const Points object = estimate.scene.PointsWithLabel(i);
     estimate.object_num_points[i] = static_cast<int>(object.size());
-    if (static_cast<int>(object.size()) >= config.min_object_points) estimate.object_pos_w[i] = Centroid(object);
+    if (static_cast<int>(object.size()) < config.min_object_points) continue;
+    estimate.object_pos_w[i] = config.estimator == PositionEstimator::kMean ? Centroid(object) : BoxCenter(object);
   }
   return estimate;
 }

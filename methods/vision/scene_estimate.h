@@ -15,8 +15,16 @@ namespace vision {
 
 constexpr int kLabelScene = -1;  // a scene point that belongs to no task object (table, bins, walls, pegs)
 
+// How an object's points become one position.
+enum class PositionEstimator {
+  kMean,       // the paper's: mean of the object's points (biased toward the cameras by the visible surface)
+  kBoxCenter,  // centre of the points' axis-aligned bounding box (2nd-98th percentile per axis): unbiased for
+               // objects whose extremes are visible from the views (silhouettes), unlike the mean
+};
+
 // Settings of the estimate.
 struct VisionConfig {
+  PositionEstimator estimator = PositionEstimator::kMean;
   CloudFilterConfig filter;     // crop box, voxel size, outlier removal
   int robot_dilate_px = 2;      // robot mask grown by this many pixels before removal (mixed edge pixels)
   int min_object_points = 5;    // fewer filtered points than this: the object counts as not seen

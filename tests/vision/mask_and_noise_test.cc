@@ -15,12 +15,21 @@ void Fill(vision::Mask* m, int u0, int v0, int u1, int v1, uint8_t value) {
 TEST(MaskClean, FillsHolesAndKeepsTheLargestComponent) {
   vision::Mask m = Empty(40, 30);
   Fill(&m, 5, 5, 25, 25, 1);   // big square
-  Fill(&m, 10, 10, 14, 14, 0); // hole inside it
+  Fill(&m, 10, 10, 12, 12, 0); // speckle hole inside it (1% of the area)
   Fill(&m, 32, 2, 35, 5, 1);   // small fragment
   const vision::Mask clean = vision::CleanMask(m);
   EXPECT_EQ(clean.Count(), 20 * 20);
-  EXPECT_EQ(clean.pixels[12 * 40 + 12], 1);  // hole filled
+  EXPECT_EQ(clean.pixels[11 * 40 + 11], 1);  // hole filled
   EXPECT_EQ(clean.pixels[3 * 40 + 33], 0);   // fragment dropped
+}
+
+TEST(MaskClean, LargeOpeningsStayOpen) {
+  vision::Mask ring = Empty(40, 40);
+  Fill(&ring, 5, 5, 35, 35, 1);
+  Fill(&ring, 12, 12, 28, 28, 0);  // a nut's hole: 256 of 644 pixels
+  const vision::Mask clean = vision::CleanMask(ring);
+  EXPECT_EQ(clean.pixels[20 * 40 + 20], 0);
+  EXPECT_EQ(clean.Count(), ring.Count());
 }
 
 TEST(MaskClean, EmptyMaskStaysEmpty) { EXPECT_EQ(vision::CleanMask(Empty(8, 8)).Count(), 0); }

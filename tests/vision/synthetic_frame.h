@@ -31,20 +31,20 @@ inline Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3
   return T;
 }
 
-// Renders the scene by ray casting each pixel centre.
+// Renders the scene by ray casting each pixel centre (the convention of envs/core/renderer.cc).
 inline envs::Frame RenderSynthetic(const SyntheticScene& scene, const Eigen::Isometry3d& T_world_cam, int w, int h) {
   envs::Frame f;
   f.camera = "synthetic";
   f.width = w;
   f.height = h;
-  f.K << 0.9 * w, 0, 0.5 * w, 0, 0.9 * w, 0.5 * h, 0, 0, 1;
+  f.K << 0.9 * w, 0, 0.5 * (w - 1), 0, 0.9 * w, 0.5 * (h - 1), 0, 0, 1;  // pixel centres at integers
   f.T_world_cam = T_world_cam;
   f.depth_m.assign(w * h, 0.f);
   f.seg.assign(w * h, -1);
   const Eigen::Vector3d o = T_world_cam.translation();
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
-      const Eigen::Vector3d ray_cam((u + 0.5 - f.K(0, 2)) / f.K(0, 0), (v + 0.5 - f.K(1, 2)) / f.K(1, 1), 1.0);
+      const Eigen::Vector3d ray_cam((u - f.K(0, 2)) / f.K(0, 0), (v - f.K(1, 2)) / f.K(1, 1), 1.0);
       const Eigen::Vector3d d = T_world_cam.linear() * ray_cam;  // z-depth = parameter t along this ray
       double best = 1e9;
       int id = -1;

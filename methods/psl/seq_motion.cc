@@ -1,0 +1,146 @@
+#include "methods/psl/seq_motion.h"
+
+#include <cmath>
+#include <mujoco/mujoco.h>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "methods/planning/pointcloud_checker.h"
+#include "methods/planning/sim_checker.h"
+
+namespace methods::psl {
+namespace {
+
+constexpr double kTrackStepRad = 0.12;     // joint-space spacing of tracked waypoints (inf-norm), rad per env step
+constexpr int kTrackSettleSteps = 8;       // at most this many extra steps at the goal
+constexpr double kTrackSettledRad = 0.01;  // |q - goal|_inf below this ends settling
+constexpr double kStartEscapeRad = 0.2;    // joint-space radius around a start in contact that counts as free
+
+// Resamples so that consecutive waypoints differ by at most max_step in every joint.
+std::vector<Eigen::VectorXd> ResampleInf(const std::vector<Eigen::VectorXd>& path, double max_step) {
+  std::vector<Eigen::VectorXd> out{path.front()};
+  for (size_t i = 1; i < path.size(); ++i) {
+    const int n = std::max(1, static_cast<int>(std::ceil((path[i] - path[i - 1]).cwiseAbs().maxCoeff() / max_step)));
+    for (int k = 1; k <= n; ++k) out.push_back(path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / n));
+  }
+  return out;
+}
+
+void Accumulate(const envs::StepResult& r, MotionOutcome* out) {
+  out->last = r;
+  out->reward += r.reward;
+  out->success = out->success || r.success;
+  ++out->env_steps;
+}
+
+}  // namespace
+
+planning::JointLimits ArmLimits(const envs::Env& env) {
+  const mjModel* m = env.model();
+  const std::vector<int> adr = env.arm_qpos_adr();
+  planning::JointLimits limits{Eigen::VectorXd(adr.size()), Eigen::VectorXd(adr.size())};
+  for (size_t i = 0; i < adr.size(); ++i) {
+    int joint = -1;
+    for (int j = 0; j < m->njnt; ++j)
+      if (m->jnt_qposadr[j] == adr[i]) joint = j;
+    if (joint < 0 || !m->jnt_limited[joint])
+      throw std::logic_error(fmt::format("task {}: arm joint at qpos {} has no limits", env.task().name, adr[i]));
+    limits.lower[i] = m->jnt_range[2 * joint];
+    limits.upper[i] = m->jnt_range[2 * joint + 1];
+  }
+  return limits;
+}
+
+Eigen::VectorXd ArmJoints(const envs::Env& env) {
+  const std::vector<int> adr = env.arm_qpos_adr();
+  Eigen::VectorXd q(adr.size());
+  for (size_t i = 0; i < adr.size(); ++i) q[i] = env.data()->qpos[adr[i]];
+  return q;
+}
+
+ArmMotion::ArmMotion(envs::Env* env, SeqConfig config, uint64_t seed)
+    : env_(env),
+      config_(std::move(config)),
+      seed_(seed),
+      robot_(std::make_unique<planning::RobotSpheres>(env->model(), env->arm_qpos_adr())),
+      limits_(ArmLimits(*env)) {}
+
+std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionContext& c) const {
+  const envs::TaskInfo& task = env_->task();
+  if (config_.collision == "sim") {
+    planning::SimCheckerConfig sim;
+    sim.margin_m = 0.005;
+    if (c.held_object >= 0) sim.held_body = task.objects.at(c.held_object).body_id;
+    if (c.target_object >= 0) sim.ignored_bodies.push_back(task.objects.at(c.target_object).body_id);
+    return std::make_unique<planning::SimChecker>(*robot_, env_->data(), sim);
+  }
+  if (config_.collision != "pointcloud")
+    throw std::logic_error(fmt::format("seq.collision = '{}' (valid: pointcloud, sim)", config_.collision));
+  if (!c.cloud) throw std::logic_error("seq.collision = pointcloud needs a scene cloud (vision snapshot)");
+  // The held and the target object leave the scene; the held one travels with the hand.
+  std::vector<Eigen::Vector3d> scene;
+  for (size_t i = 0; i < c.cloud->points.size(); ++i) {
+    const int label = c.cloud->labels[i];
+    if (label != c.held_object && label != c.target_object) scene.push_back(c.cloud->points[i]);
+  }
+  auto checker = std::make_unique<planning::PointCloudChecker>(*robot_, env_->data(), scene);
+  if (c.held_object >= 0) checker->AttachPoints(c.cloud->PointsWithLabel(c.held_object));
+  return checker;
+}
+
+MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context) {
+  const Eigen::VectorXd q_start = ArmJoints(*env_);
+  if (!config_.use_planner) return Execute({q_start, q_goal}, context.held_object);
+  const std::unique_ptr<planning::CollisionChecker> checker = MakeChecker(context);
+  // A start in contact (fingers still around an object after a stage) is left through a small joint-space ball
+  // that counts as free, as the official code treats its start state as always valid.
+  const bool start_free = checker->IsValid(q_start);
+  const planning::FunctionChecker escape([&](const Eigen::VectorXd& q) {
+    return checker->IsValid(q) || (q - q_start).norm() < kStartEscapeRad;
+  });
+  const planning::CollisionChecker& used = start_free ? *checker : static_cast<const planning::CollisionChecker&>(escape);
+  planning::JointPlannerConfig pc;
+  pc.planner = config_.planner;
+  pc.time_s = config_.plan_time;
+  pc.seed = seed_;
+  const planning::JointPath path = planning::PlanJointPath(used, limits_, q_start, q_goal, pc);
+  if (path.status != planning::PlanStatus::kSolved) {
+    MotionOutcome failed;
+    failed.status = path.status;
+    failed.plan_time_s = path.plan_time_s;
+    return failed;
+  }
+  MotionOutcome out = Execute(path.waypoints, context.held_object);
+  out.plan_time_s = path.plan_time_s;
+  out.start_escaped = !start_free;
+  return out;
+}
+
+MotionOutcome ArmMotion::Execute(const std::vector<Eigen::VectorXd>& path, int held_object) {
+  MotionOutcome out;
+  out.status = planning::PlanStatus::kSolved;
+  const double gripper = held_object >= 0 ? 1.0 : -1.0;  // keep holding, or keep the fingers open
+  const Eigen::VectorXd& goal = path.back();
+  if (config_.exec == "teleport") {
+    for (const Eigen::VectorXd& q : planning::Densify(path, 0.05)) env_->TeleportArm(q, held_object);
+    // One settling step produces the observation (the official code also steps to let objects settle).
+    Eigen::VectorXd hold = Eigen::VectorXd::Zero(env_->task().action_dim);
+    hold[hold.size() - 1] = gripper;
+    Accumulate(env_->Step(hold), &out);
+  } else if (config_.exec == "track") {
+    const std::vector<Eigen::VectorXd> waypoints = ResampleInf(path, kTrackStepRad);
+    for (size_t i = 1; i < waypoints.size() && !out.last.terminated; ++i)
+      Accumulate(env_->StepJointTarget(waypoints[i], gripper), &out);
+    for (int i = 0; i < kTrackSettleSteps && !out.last.terminated; ++i) {
+      if (out.env_steps > 0 && (ArmJoints(*env_) - goal).cwiseAbs().maxCoeff() < kTrackSettledRad) break;
+      Accumulate(env_->StepJointTarget(goal, gripper), &out);
+    }
+  } else {
+    throw std::logic_error(fmt::format("seq.exec = '{}' (valid: teleport, track)", config_.exec));
+  }
+  out.goal_error_rad = (ArmJoints(*env_) - goal).cwiseAbs().maxCoeff();
+  return out;
+}
+
+}  // namespace methods::psl

@@ -1,0 +1,65 @@
+// Moving the arm to a stage's joint goal (paper Sec. 3.4, App. D.2): build the collision checker (seq.collision),
+// plan with OMPL (seq.planner, seq.plan_time) and execute (seq.exec): `teleport` sets the joints along the path
+// (Env::TeleportArm, a held object carried, as the official code), `track` follows it with the joint controller
+// (Env::StepJointTarget, one waypoint per env step, then a few settling steps).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "envs/env.h"
+#include "methods/planning/collision_checker.h"
+#include "methods/planning/joint_planner.h"
+#include "methods/planning/robot_spheres.h"
+#include "methods/psl/seq_params.h"
+#include "methods/vision/scene_estimate.h"
+
+namespace methods::psl {
+
+// One motion's inputs besides the goal.
+struct MotionContext {
+  int held_object = -1;                         // TaskInfo object carried with the hand, or -1
+  int target_object = -1;                       // object about to be grasped: allowed to be touched, or -1
+  const vision::LabelledCloud* cloud = nullptr; // robot-free scene cloud (required for seq.collision=pointcloud)
+};
+
+struct MotionOutcome {
+  planning::PlanStatus status = planning::PlanStatus::kTimeout;
+  double plan_time_s = 0;           // planner wall time, s
+  int env_steps = 0;                // env steps the execution took (track; teleport adds one settling step)
+  double goal_error_rad = 0;        // |q - q_goal|_inf after execution, rad
+  envs::StepResult last;            // the last env step's result (obs after the motion)
+  double reward = 0;                // sum of rewards over those steps
+  bool success = false;             // env success at any of those steps
+  bool start_escaped = false;       // the start was in contact and was left through the escape ball
+};
+
+class ArmMotion {
+ public:
+  // env must outlive this. Reads seq.planner/plan_time/collision/exec/motion_plan from config.
+  ArmMotion(envs::Env* env, SeqConfig config, uint64_t seed);
+
+  const planning::RobotSpheres& robot() const { return *robot_; }
+  const planning::JointLimits& limits() const { return limits_; }
+  // The checker seq.collision names, for the env's current state.
+  std::unique_ptr<planning::CollisionChecker> MakeChecker(const MotionContext& context) const;
+  // Plans from the current arm joints to q_goal and executes; a failed plan leaves the robot where it was.
+  MotionOutcome MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context);
+  // Executes a given path (first waypoint = current joints) with seq.exec.
+  MotionOutcome Execute(const std::vector<Eigen::VectorXd>& path, int held_object);
+
+ private:
+  envs::Env* env_;
+  SeqConfig config_;
+  uint64_t seed_;
+  std::unique_ptr<planning::RobotSpheres> robot_;
+  planning::JointLimits limits_;
+};
+
+// Joint limits of the arm joints (jnt_range) of an env.
+planning::JointLimits ArmLimits(const envs::Env& env);
+// The arm joints now.
+Eigen::VectorXd ArmJoints(const envs::Env& env);
+
+}  // namespace methods::psl

@@ -1,0 +1,50 @@
+// Where Seq's positions come from (seq.pose): `oracle` reads the simulator (body origins, sites, region boxes);
+// `vision` renders two fixed RGB-D views with segmentation and runs vision::EstimateScene (App. D.2). Both give
+// clean positions; the pose-noise layer is applied by the caller (STYLE.md rule 7).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "envs/env.h"
+#include "methods/vision/scene_estimate.h"
+
+namespace methods::psl {
+
+// The fixed views and the estimator. Defaults measured with `psl-harness bench pose` (README, seq section): the
+// official code pairs agentview with sideview or birdview; the union of the three and the bounding-box centre
+// keep the visible-surface bias of the paper's mean below 1 cm on the robosuite objects.
+struct VisionViews {
+  std::vector<std::string> cameras = {"agentview", "sideview", "birdview"};
+  int width = 256;
+  int height = 256;
+  vision::VisionConfig estimate = BoxCenterConfig();
+  static vision::VisionConfig BoxCenterConfig() {
+    vision::VisionConfig c;
+    c.estimator = vision::PositionEstimator::kBoxCenter;
+    return c;
+  }
+};
+
+// One snapshot of the scene as Seq sees it.
+struct SceneSnapshot {
+  std::vector<std::optional<Eigen::Vector3d>> object_pos_w;  // per TaskInfo object; nullopt: not seen (vision)
+  vision::LabelledCloud cloud;                               // robot-free scene cloud (vision only; empty in oracle)
+};
+
+// Renders the views (depth + segmentation) and estimates every object's position. Throws std::invalid_argument
+// for a camera the task cannot render.
+SceneSnapshot VisionSnapshot(envs::Env& env, const VisionViews& views);
+// Sim truth: the origin of each object's body (world frame).
+SceneSnapshot OracleSnapshot(const envs::Env& env);
+
+// Position of a site by name from the simulator, or nullopt when the model has no such site.
+std::optional<Eigen::Vector3d> SitePosition(const envs::Env& env, const std::string& site);
+// Origin of a TaskInfo object's body from the simulator.
+Eigen::Vector3d BodyPosition(const envs::Env& env, int object_index);
+// Yaw of a TaskInfo object's body about world z (from the simulator; both pose modes, as the official code).
+double BodyYaw(const envs::Env& env, int object_index);
+
+}  // namespace methods::psl

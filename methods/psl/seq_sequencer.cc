@@ -1,0 +1,233 @@
+#include "methods/psl/seq_sequencer.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "methods/psl/seq_ik.h"
+#include "methods/vision/pose_noise.h"
+
+namespace methods::psl {
+namespace {
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool HasLabel(const std::vector<std::string>& labels, const std::string& name, const std::string& label) {
+  if (Lower(name) == label) return true;
+  for (const std::string& l : labels)
+    if (Lower(l) == label) return true;
+  return false;
+}
+
+// The first articulated reading (door hinge, ...), 0 when the task has none.
+double FirstJointReading(const envs::Env& env) {
+  const envs::State state = env.GetState();
+  return state.joints.empty() ? 0.0 : state.joints.begin()->second;
+}
+
+}  // namespace
+
+std::vector<SeqStep> GroundPlanExact(const envs::TaskInfo& task) {
+  std::vector<SeqStep> steps;
+  for (const envs::PlanStep& p : task.plan) {
+    SeqStep s;
+    s.condition = ConditionFromString(Lower(p.condition));
+    s.label = p.region;
+    const std::string label = Lower(p.region);
+    for (size_t r = 0; r < task.regions.size() && s.region < 0; ++r)
+      if (HasLabel(task.regions[r].labels, task.regions[r].name, label)) s.region = static_cast<int>(r);
+    for (size_t o = 0; o < task.objects.size() && s.object < 0; ++o)
+      if (HasLabel(task.objects[o].labels, task.objects[o].name, label)) s.object = static_cast<int>(o);
+    if (s.object < 0 && s.region >= 0) s.object = task.regions[s.region].object_index;
+    if (s.object < 0 && s.region < 0)
+      throw std::invalid_argument(fmt::format("task {}: plan label '{}' matches no object or region label",
+                                              task.name, p.region));
+    steps.push_back(s);
+  }
+  return steps;
+}
+
+Sequencer::Sequencer(envs::Env* env, std::vector<SeqStep> plan, SeqConfig config, StageEndMode mode,
+                     StageThresholds thresholds)
+    : env_(env), plan_(std::move(plan)), config_(std::move(config)), mode_(mode), thresholds_(thresholds) {
+  if (plan_.empty()) throw std::invalid_argument(fmt::format("task {}: the Sequencer needs a non-empty plan", env_->task().name));
+  if (config_.pose != "oracle" && config_.pose != "vision")
+    throw std::invalid_argument(fmt::format("seq.pose = '{}' (valid: oracle, vision)", config_.pose));
+  motion_ = std::make_unique<ArmMotion>(env_, config_, 1);
+}
+
+Sequencer::~Sequencer() = default;
+
+envs::Obs Sequencer::Reset(uint64_t seed) {
+  envs::StepResult fold;
+  fold.obs = env_->Reset(seed);
+  rng_.seed(seed ^ 0x5e9a11ce5eedULL);
+  stage_ = 0;
+  last_stage_ended_ = false;
+  last_grasped_ = -1;
+  reset_q_ = fold.obs.joint_pos;
+  reset_ee_quat_ = fold.obs.ee_quat_w;
+  cached_pos_.assign(env_->task().objects.size(), std::nullopt);
+  stats_.assign(plan_.size(), StageStats{});
+  BeginStage(&fold);
+  return fold.obs;
+}
+
+envs::StepResult Sequencer::Step(const Eigen::VectorXd& action) {
+  envs::StepResult r = env_->Step(action);
+  ++stage_steps_;
+  StageStats& st = stats_[stage_];
+  ++st.steps;
+  const StageView view = MakeView(r.obs);
+  const bool condition = mode_ == StageEndMode::kConditionOrTimeout &&
+                         ConditionEnd(plan_[stage_].condition, thresholds_)(view);
+  const bool timeout = Timeout(config_.stage_timeout)(view);
+  if (condition && !st.condition_met) st.condition_met = true;
+  const bool last = stage_ + 1 >= num_stages();
+  if (last || r.terminated || !(condition || timeout)) return r;
+  st.timed_out = !condition;
+  if (plan_[stage_].condition == Condition::kGrasp) last_grasped_ = plan_[stage_].object;
+  ++stage_;
+  BeginStage(&r);
+  return r;
+}
+
+int Sequencer::stages_completed() const {
+  return static_cast<int>(std::count_if(stats_.begin(), stats_.end(), [](const StageStats& s) { return s.condition_met; }));
+}
+
+int Sequencer::StageObject() const {
+  const SeqStep& step = plan_[stage_];
+  if (step.condition == Condition::kPlace && last_grasped_ >= 0) return last_grasped_;
+  return step.object;
+}
+
+std::optional<Eigen::Vector3d> Sequencer::ObjectPosition(const SceneSnapshot& snap, int object) {
+  if (object < 0) return std::nullopt;
+  if (snap.object_pos_w[object]) cached_pos_[object] = snap.object_pos_w[object];
+  return cached_pos_[object];
+}
+
+Eigen::Vector3d Sequencer::StageTargetPosition(const SeqStep& step, const SceneSnapshot& snap) {
+  const envs::TaskInfo& task = env_->task();
+  if (step.condition == Condition::kPlace && step.region >= 0) {
+    const envs::RegionInfo& region = task.regions[step.region];
+    Eigen::Vector3d p = region.center_w;
+    // Vision: the region's object (compartment floor, peg) gives x, y; the height stays the region box's
+    // (the official code hard-codes bin centres).
+    if (config_.pose == "vision" && region.object_index >= 0)
+      if (auto est = ObjectPosition(snap, region.object_index)) p.head<2>() = est->head<2>();
+    return p;
+  }
+  const ApproachRule rule = RuleFor(task.name, step.condition);
+  const int object = step.object;
+  Eigen::Vector3d body = BodyPosition(*env_, object);
+  Eigen::Vector3d p = body;
+  if (config_.pose == "vision")
+    if (auto est = ObjectPosition(snap, object)) p = *est;
+  if (!rule.site_suffix.empty())
+    if (auto site = SitePosition(*env_, task.objects[object].name + rule.site_suffix)) p += *site - body;
+  return p;
+}
+
+void Sequencer::BeginStage(envs::StepResult* fold) {
+  const SeqStep& step = plan_[stage_];
+  StageStats& st = stats_[stage_];
+  stage_steps_ = 0;
+  const bool need_cloud = config_.pose == "vision" || (config_.use_planner && config_.collision == "pointcloud");
+  const SceneSnapshot snap = need_cloud ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
+  // Target: position (+ noise layer) -> approach rule -> IK from the reset configuration.
+  const Eigen::Vector3d clean = StageTargetPosition(step, snap);
+  const Eigen::Vector3d noisy = vision::PositionNoise(config_.pose_noise_sigma).Apply(clean, &rng_);
+  const int yaw_object = step.object >= 0 ? step.object : StageObject();
+  const double yaw = yaw_object >= 0 && env_->task().objects[yaw_object].body_id >= 0 ? BodyYaw(*env_, yaw_object) : 0.0;
+  target_ = ApplyRule(RuleFor(env_->task().name, step.condition), noisy, yaw, reset_ee_quat_);
+  MotionContext context;
+  context.held_object = step.condition == Condition::kPlace && last_grasped_ >= 0 && env_->IsGrasped(last_grasped_)
+                            ? last_grasped_ : -1;
+  context.target_object = step.condition == Condition::kGrasp ? step.object : -1;
+  context.cloud = &snap.cloud;
+  const std::unique_ptr<planning::CollisionChecker> checker =
+      config_.use_planner ? motion_->MakeChecker(context) : nullptr;
+  const IkArm arm{env_->model(), env_->arm_qpos_adr(), env_->arm_dof_adr(), env_->ee_site_id()};
+  const IkResult ik = SolveIk(arm, env_->data(), target_.pos_w, target_.quat_w, reset_q_, IkConfig{},
+                              [&](const Eigen::VectorXd& q) { return !checker || checker->IsValid(q); });
+  if (!ik.ok) {
+    st.ik_failures = 1;
+    st.failure = planning::AsString(planning::PlanStatus::kNoIk);
+  } else {
+    // Move, and fold the motion's env steps into the caller's result.
+    const MotionOutcome m = motion_->MoveTo(ik.q, context);
+    st.plan_time_s = m.plan_time_s;
+    st.motion_steps = m.env_steps;
+    if (m.status != planning::PlanStatus::kSolved) {
+      st.mp_failures = 1;
+      st.failure = planning::AsString(m.status);
+    } else if (m.env_steps > 0) {
+      const double reward = fold->reward + m.reward;
+      const bool success = fold->success || m.success;
+      *fold = m.last;
+      fold->reward = reward;
+      fold->success = success;
+    }
+  }
+  st.reach_error_m = (fold->obs.ee_pos_w - target_.pos_w).norm();
+  st.reached = st.failure.empty() && st.reach_error_m < kReachTolerance;
+  // The stage's reference state for its condition.
+  const int object = StageObject();
+  const SceneSnapshot now = config_.pose == "vision" ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
+  if (auto p = ObjectPosition(now, object)) object_start_w_ = *p;
+  joint_start_ = FirstJointReading(*env_);
+}
+
+StageView Sequencer::MakeView(const envs::Obs& obs) {
+  StageView v;
+  v.stage_steps = stage_steps_;
+  v.grip_pos_w = obs.ee_pos_w;
+  const int object = StageObject();
+  if (object >= 0) {
+    const SceneSnapshot snap = config_.pose == "vision" ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
+    if (auto p = ObjectPosition(snap, object)) v.object_pos_w = *p;
+    v.object_caged = env_->IsGrasped(object);
+  }
+  v.object_start_w = object_start_w_;
+  const SeqStep& step = plan_[stage_];
+  if (step.region >= 0) {
+    const envs::RegionInfo& region = env_->task().regions[step.region];
+    v.region_center_w = region.center_w;
+    v.region_half_extent = region.half_extent;
+  }
+  v.joint_angle = FirstJointReading(*env_);
+  v.joint_start = joint_start_;
+  return v;
+}
+
+std::map<std::string, double> Sequencer::Metrics() const {
+  std::map<std::string, double> m;
+  int ik = 0, mp = 0;
+  for (size_t k = 0; k < stats_.size(); ++k) {
+    const StageStats& s = stats_[k];
+    const std::string p = fmt::format("seq.stage{}.", k);
+    m[p + "steps"] = s.steps;
+    m[p + "motion_steps"] = s.motion_steps;
+    m[p + "reached"] = s.reached;
+    m[p + "condition"] = s.condition_met;
+    m[p + "timed_out"] = s.timed_out;
+    m[p + "plan_time_s"] = s.plan_time_s;
+    if (std::isfinite(s.reach_error_m)) m[p + "reach_error_m"] = s.reach_error_m;
+    ik += s.ik_failures;
+    mp += s.mp_failures;
+    if (!s.failure.empty()) m["seq.fail." + s.failure] += 1;
+  }
+  m["seq.ik_failures"] = ik;
+  m["seq.mp_failures"] = mp;
+  return m;
+}
+
+}  // namespace methods::psl

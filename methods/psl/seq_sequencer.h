@@ -1,0 +1,122 @@
+// The Sequencer: PSL's Sequencing Module wrapped around an Env, as the official code wraps its envs (mp_env.py).
+// On Reset, and whenever the current stage's termination condition holds, it moves the robot to the next
+// stage's target (target position from seq.pose + noise layer -> approach rule -> IK -> OMPL path -> teleport
+// or track) before returning the observation. A learner steps it like an Env and reads stage(), stage_steps()
+// and the per-stage statistics. Header free of torch; the `psl` method (methods/psl/learn_*) builds on it.
+//
+// Per env step: Env::Step(action) -> StageView from the pose source -> StageEnd (default Or(condition,
+// Timeout(seq.stage_timeout))) -> if it holds and this is not the last stage: stage + 1 and move. The last
+// stage's condition is only recorded: the episode then runs to the horizon, as in the official code.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "envs/env.h"
+#include "methods/psl/seq_motion.h"
+#include "methods/psl/seq_params.h"
+#include "methods/psl/seq_pose_source.h"
+#include "methods/psl/seq_stage_end.h"
+#include "methods/psl/seq_target.h"
+
+namespace methods::psl {
+
+// One grounded plan step: what the stage acts on and how it ends.
+struct SeqStep {
+  Condition condition = Condition::kGrasp;
+  int object = -1;    // TaskInfo object the stage aims at (grasp: the object; place: the region's object, or -1)
+  int region = -1;    // TaskInfo region (place targets), or -1
+  std::string label;  // the plan's region label
+};
+
+// Grounds TaskInfo::plan by exact (case-insensitive) label match against objects' and regions' labels; the
+// llm grounding (plan_ground.h) is the general path. Throws std::invalid_argument naming a label that matches
+// nothing or a condition that is unknown.
+std::vector<SeqStep> GroundPlanExact(const envs::TaskInfo& task);
+
+// What one stage did in the current episode.
+struct StageStats {
+  int steps = 0;                  // env steps the caller took in this stage
+  int motion_steps = 0;           // env steps the move to this stage's target took (track, teleport settling)
+  bool condition_met = false;     // the stage's own condition held
+  bool timed_out = false;         // the stage ended by timeout
+  bool reached = false;           // the move succeeded and the grip site ended within kReachTolerance of the target
+  double reach_error_m = std::numeric_limits<double>::quiet_NaN();  // grip site to target position after the move, m
+  double plan_time_s = 0;         // planner wall time of the move, s
+  int ik_failures = 0;            // 1 when IK found no collision-free goal
+  int mp_failures = 0;            // 1 when the planner returned no path
+  std::string failure;            // "" or planning::AsString of the status (no_ik, start_invalid, goal_invalid, timeout)
+};
+
+enum class StageEndMode {
+  kConditionOrTimeout,  // the paper's default: condition OR Timeout(H_l)
+  kTimeoutOnly,         // the Sec. 5.2 ablation: Timeout(H_l) alone
+};
+
+class Sequencer {
+ public:
+  // Reach tolerance for StageStats::reached, m.
+  static constexpr double kReachTolerance = 0.02;
+
+  // env must outlive the sequencer. plan must be non-empty (std::invalid_argument otherwise).
+  Sequencer(envs::Env* env, std::vector<SeqStep> plan, SeqConfig config,
+            StageEndMode mode = StageEndMode::kConditionOrTimeout, StageThresholds thresholds = {});
+  ~Sequencer();
+
+  // Resets the env with `seed` and moves to stage 0's target. The noise layer's RNG is seeded from `seed` too.
+  envs::Obs Reset(uint64_t seed);
+  // One env step with the caller's action; a stage change moves the robot before returning. The motion's env
+  // steps (track mode, teleport settling) are folded into the result: rewards summed, success OR-ed, the
+  // returned obs is the one after the motion.
+  envs::StepResult Step(const Eigen::VectorXd& action);
+
+  int stage() const { return stage_; }
+  int num_stages() const { return static_cast<int>(plan_.size()); }
+  int stage_steps() const { return stage_steps_; }
+  // Stages whose own condition held so far in this episode.
+  int stages_completed() const;
+  const std::vector<StageStats>& stats() const { return stats_; }
+  const std::vector<SeqStep>& plan() const { return plan_; }
+  // The current stage's target pose (after noise and approach rule).
+  const TargetPose& target() const { return target_; }
+  // This episode's numbers: seq.stage<k>.{steps,reached,condition,timed_out,plan_time_s,reach_error_m},
+  // seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
+  std::map<std::string, double> Metrics() const;
+  envs::Env& env() { return *env_; }
+
+ private:
+  void BeginStage(envs::StepResult* fold);
+  std::optional<Eigen::Vector3d> ObjectPosition(const SceneSnapshot& snap, int object);
+  Eigen::Vector3d StageTargetPosition(const SeqStep& step, const SceneSnapshot& snap);
+  StageView MakeView(const envs::Obs& obs);
+  int StageObject() const;
+
+  envs::Env* env_;
+  std::vector<SeqStep> plan_;
+  SeqConfig config_;
+  StageEndMode mode_;
+  StageThresholds thresholds_;
+  VisionViews views_;
+  std::unique_ptr<ArmMotion> motion_;
+  std::mt19937_64 rng_;
+  int stage_ = 0;
+  int stage_steps_ = 0;
+  bool last_stage_ended_ = false;
+  int last_grasped_ = -1;                          // object of the most recent grasp stage
+  Eigen::VectorXd reset_q_;                        // arm joints at reset (IK seed, as the official code)
+  Eigen::Quaterniond reset_ee_quat_ = Eigen::Quaterniond::Identity();
+  TargetPose target_;
+  Eigen::Vector3d object_start_w_ = Eigen::Vector3d::Zero();
+  double joint_start_ = 0;
+  std::vector<std::optional<Eigen::Vector3d>> cached_pos_;  // last seen estimate per object (vision occlusion)
+  std::vector<StageStats> stats_;
+};
+
+}  // namespace methods::psl

@@ -1,0 +1,71 @@
+#include "methods/psl/seq_target.h"
+
+#include <cmath>
+
+namespace methods::psl {
+namespace {
+
+bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+// Wraps an angle to (-pi/2, pi/2]: a parallel-jaw gripper is symmetric under a half turn.
+double WrapHalfTurn(double a) {
+  while (a > M_PI / 2) a -= M_PI;
+  while (a <= -M_PI / 2) a += M_PI;
+  return a;
+}
+
+}  // namespace
+
+double YawOf(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d x = q.toRotationMatrix().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+ApproachRule RuleFor(const std::string& task, Condition condition) {
+  ApproachRule rule;
+  const bool pick_place = task == "RS-Can" || task == "RS-Milk" || task == "RS-Bread" || task == "RS-Cereal" ||
+                          task == "RS-CanBread" || task == "RS-CerealMilk";
+  if (condition == Condition::kGrasp) {
+    if (task == "RS-Cereal" || task == "RS-CanBread" || task == "RS-CerealMilk") {
+      rule.offset_w = {0, 0, 0.08};  // official: object + 0.08 z, "perpendicular top grasp"
+      rule.orientation = Orientation::kTopGrasp;
+    } else if (StartsWith(task, "RS-Nut")) {
+      rule.offset_w = {0, 0, 0.03};  // official: nut handle site + 0.03 z, top grasp
+      rule.orientation = Orientation::kTopGrasp;
+      rule.site_suffix = "_handle_site";
+    } else if (task == "RS-Door") {
+      rule.offset_w = {0, 0.10, -0.10};  // official: handle site + [0, 0.10, -0.10], side grasp
+      rule.orientation = Orientation::kSideGrasp;
+      rule.site_suffix = "_site";  // object "door_handle" -> site "door_handle_site"
+    }
+  } else if (condition == Condition::kPlace) {
+    // Official: bin centre (z 0.80) + 0.125; our region centre is the in-bin box centre (z 0.85): +0.075.
+    if (pick_place) rule.offset_w = {0, 0, 0.075};
+    // Official: peg body + [-0.065, 0, 0.15]; the peg region centre is the peg body position.
+    if (StartsWith(task, "RS-Nut")) rule.offset_w = {-0.065, 0, 0.15};
+  }
+  return rule;
+}
+
+TargetPose ApplyRule(const ApproachRule& rule, const Eigen::Vector3d& target_pos_w, double object_yaw,
+                     const Eigen::Quaterniond& reset_ee_quat_w) {
+  TargetPose pose;
+  pose.pos_w = target_pos_w + rule.offset_w;
+  switch (rule.orientation) {
+    case Orientation::kResetEe:
+      pose.quat_w = reset_ee_quat_w;
+      break;
+    case Orientation::kTopGrasp: {
+      const double turn = WrapHalfTurn(object_yaw + M_PI / 2 - YawOf(reset_ee_quat_w));
+      pose.quat_w = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * reset_ee_quat_w;
+      break;
+    }
+    case Orientation::kSideGrasp:
+      pose.quat_w = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()) * reset_ee_quat_w;
+      break;
+  }
+  pose.quat_w.normalize();
+  return pose;
+}
+
+}  // namespace methods::psl

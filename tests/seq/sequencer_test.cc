@@ -1,0 +1,86 @@
+// The Sequencer on real robosuite tasks (oracle poses, MuJoCo collision, teleport: the fast configuration).
+#include "methods/psl/seq_sequencer.h"
+
+#include <gtest/gtest.h>
+
+#include <mujoco/mujoco.h>
+
+#include "envs/registry.h"
+#include "methods/psl/seq_ik.h"
+#include "methods/psl/seq_motion.h"
+
+namespace {
+
+methods::psl::SeqConfig FastConfig() {
+  methods::psl::SeqConfig c;
+  c.pose = "oracle";
+  c.collision = "sim";
+  c.exec = "teleport";
+  c.plan_time = 2.0;
+  return c;
+}
+
+TEST(GroundPlanExact, CanPlanGroundsToTheCanAndItsCompartment) {
+  const auto env = envs::MakeEnv("RS-Can");
+  const std::vector<methods::psl::SeqStep> steps = methods::psl::GroundPlanExact(env->task());
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0].condition, methods::psl::Condition::kGrasp);
+  EXPECT_EQ(env->task().objects[steps[0].object].name, "can");
+  EXPECT_EQ(steps[1].condition, methods::psl::Condition::kPlace);
+  ASSERT_GE(steps[1].region, 0);
+  EXPECT_EQ(env->task().regions[steps[1].region].object_index, steps[1].object);
+}
+
+TEST(GroundPlanExact, UnknownLabelIsAnErrorNamingIt) {
+  envs::TaskInfo task;
+  task.name = "T";
+  task.plan = {{"teapot", "grasp"}};
+  EXPECT_THROW(
+      {
+        try {
+          methods::psl::GroundPlanExact(task);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("teapot"), std::string::npos);
+          throw;
+        }
+      },
+      std::invalid_argument);
+}
+
+TEST(SeqIk, ReachesAPoseInFrontOfTheRobot) {
+  const auto env = envs::MakeEnv("RS-Lift");
+  const envs::Obs obs = env->Reset(3);
+  const methods::psl::IkArm arm{env->model(), env->arm_qpos_adr(), env->arm_dof_adr(), env->ee_site_id()};
+  const Eigen::Vector3d target = obs.ee_pos_w + Eigen::Vector3d(0.05, -0.08, -0.1);
+  const methods::psl::IkResult ik = methods::psl::SolveIk(arm, env->data(), target, obs.ee_quat_w, obs.joint_pos);
+  ASSERT_TRUE(ik.ok);
+  env->TeleportArm(ik.q);
+  const Eigen::Vector3d site = Eigen::Map<const Eigen::Vector3d>(env->data()->site_xpos + 3 * env->ee_site_id());
+  EXPECT_LT((site - target).norm(), 0.003);
+}
+
+TEST(Sequencer, ResetMovesTheGripToTheCanAndTimeoutMovesItToTheBin) {
+  const auto env = envs::MakeEnv("RS-Can");
+  methods::psl::Sequencer seq(env.get(), methods::psl::GroundPlanExact(env->task()), FastConfig());
+  const envs::Obs obs = seq.Reset(0);
+  ASSERT_EQ(seq.stage(), 0);
+  EXPECT_TRUE(seq.stats()[0].reached) << seq.stats()[0].failure << " err " << seq.stats()[0].reach_error_m;
+  const Eigen::Vector3d can = methods::psl::BodyPosition(*env, seq.plan()[0].object);
+  EXPECT_LT((obs.ee_pos_w - can).norm(), 0.03);
+  Eigen::VectorXd open = Eigen::VectorXd::Zero(7);
+  open[6] = -1;
+  for (int i = 0; i < 25; ++i) seq.Step(open);
+  EXPECT_EQ(seq.stage(), 1);  // stage 0 timed out after H_l = 25 steps
+  EXPECT_TRUE(seq.stats()[0].timed_out);
+  EXPECT_TRUE(seq.stats()[1].reached) << seq.stats()[1].failure << " err " << seq.stats()[1].reach_error_m;
+  const auto m = seq.Metrics();
+  EXPECT_EQ(m.at("seq.stage0.steps"), 25);
+  EXPECT_EQ(m.at("seq.ik_failures"), 0);
+}
+
+TEST(Sequencer, EmptyPlanIsRejected) {
+  const auto env = envs::MakeEnv("RS-Lift");
+  EXPECT_THROW(methods::psl::Sequencer(env.get(), {}, FastConfig()), std::invalid_argument);
+}
+
+}  // namespace
