@@ -11,15 +11,16 @@ namespace {
 
 using Setting = std::map<std::string, std::string>;
 
-// The swept keys: parameters whose (normalized) value differs between the grid's cells, sorted.
+// The swept keys: parameters that take more than one (normalized) value within one method, sorted. A key
+// whose value differs only between methods (two defaults of a shared key) is no axis.
 std::vector<std::string> SweptKeys(const Grid& grid) {
-  std::map<std::string, std::set<std::string>> values;
+  std::map<std::pair<std::string, std::string>, std::set<std::string>> values;
   for (const Cell& c : grid.cells)
-    for (const auto& [key, value] : c.params.values()) values[key].insert(NormalizeValue(value));
-  std::vector<std::string> keys;
-  for (const auto& [key, seen] : values)
-    if (seen.size() > 1) keys.push_back(key);
-  return keys;
+    for (const auto& [key, value] : c.params.values()) values[{c.method, key}].insert(NormalizeValue(value));
+  std::set<std::string> keys;
+  for (const auto& [method_key, seen] : values)
+    if (seen.size() > 1) keys.insert(method_key.second);
+  return {keys.begin(), keys.end()};
 }
 
 bool IsNumber(const std::string& text) {

@@ -74,12 +74,13 @@ def stored_budgets(db_path, experiment):
 
 
 def varying_keys(cells):
-    """Parameter keys whose value differs between cells (the grid's ablation axes), sorted."""
+    """The grid's ablation axes: keys that take more than one value within one method, sorted. A key whose
+    value differs only between methods (two defaults of a shared key) is no axis."""
     values = {}
     for c in cells:
         for k, v in c.params.items():
-            values.setdefault(k, set()).add(json.dumps(v))
-    return sorted(k for k, vs in values.items() if len(vs) > 1)
+            values.setdefault((c.method, k), set()).add(json.dumps(v))
+    return sorted(set(k for (_, k), vs in values.items() if len(vs) > 1))
 
 
 def group_label(cell, keys):

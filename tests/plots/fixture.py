@@ -47,7 +47,8 @@ def write(path, tasks=TASKS, sigmas=SIGMAS, seeds=SEEDS):
                 for seed in seeds:
                     cid = f"{method}-{task}-{sigma}-{seed}"
                     config = {"schema": 1, "method": method, "task": task, "seed": seed,
-                              "params": {"seq.pose_noise_sigma": sigma, f"{method}.only": 1},
+                              "params": {"seq.pose_noise_sigma": sigma, f"{method}.only": 1,
+                                         "rl.hidden_dim": 256 if method == "psl" else 1024},
                               "budget": {"name": "smoke"}}
                     con.execute("INSERT INTO cells (id, experiment, method, task, seed, config, status) "
                                 "VALUES (?, ?, ?, ?, ?, ?, 'done')",

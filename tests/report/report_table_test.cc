@@ -76,7 +76,8 @@ TEST(BuildTable, TasksAsColumnsKeepPaperRowsAndColumnsThatDoNotRun) {
   grid.budget_name = "quick";
   for (const char* task : {"RS-Can", "RS-Lift"})
     for (uint64_t seed : {0, 1}) grid.cells.push_back(MakeCell("psl", task, seed, 0));
-  grid.cells.push_back(MakeCell("random", "RS-Can", 0, 0));
+  // A shared key with another value in another method only (two defaults) is no ablation axis.
+  grid.cells.push_back(MakeCell("random", "RS-Can", 0, 0.3));
   std::vector<StoredCell> stored = {
       Stored(grid.cells[0], {{0, 0.0}, {50, 0.9}, {100, 0.6}}),  // final 0.6, max 0.9
       Stored(grid.cells[1], {{0, 0.0}, {50, 0.5}, {100, 1.0}}),  // final 1.0, max 1.0
