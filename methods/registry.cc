@@ -5,7 +5,9 @@
 #include <algorithm>
 
 #include "methods/e2e/e2e_method.h"
+#include "methods/psl/method_psl.h"
 #include "methods/random/random_method.h"
+#include "methods/scripted/scripted_method.h"
 
 namespace methods {
 
@@ -13,7 +15,9 @@ const std::vector<MethodInfo>& Methods() {
   static const std::vector<MethodInfo> methods = [] {
     std::vector<MethodInfo> all = {
         E2EMethod(),
+        PslMethod(),
         RandomMethod(),
+        ScriptedMethod(),
     };
     std::sort(all.begin(), all.end(), [](const MethodInfo& a, const MethodInfo& b) { return a.name < b.name; });
     return all;

@@ -1,0 +1,5 @@
+# psl_scripted: the `scripted` oracle (privileged-state pick/place/door scripts through the OSC), evaluated with
+# the shared protocol. Like psl_random it calls methods/evaluation.cc in psl_methods; CMake resolves the cycle.
+file(GLOB PSL_SCRIPTED_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(psl_scripted STATIC ${PSL_SCRIPTED_SRC})
+target_link_libraries(psl_scripted PUBLIC psl_params psl_envs psl_methods fmt::fmt)

@@ -1,0 +1,296 @@
+#include "methods/scripted/pick_place_script.h"
+
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "envs/core/panda.h"
+#include "methods/scripted/pose_control.h"
+
+namespace methods::scripted {
+namespace {
+
+constexpr double kHoverHeight = 0.06;        // grip site above the grasp point before descending, m
+constexpr double kTopClearance = 0.05;       // grip site above the object top while hovering, m
+constexpr double kTravelZ = 0.985;           // grip-site height for long moves (fingertips clear 0.90 walls, 0.95 pegs), m
+constexpr double kTravelXY = 0.05;           // "long move": xy distance above this, m
+constexpr double kMaxTurn = 0.45;            // largest commanded hand turn per step while carrying, rad
+// Joint 7 (q0 = pi/4, range +-2.9) turns the downward hand against world yaw: it leaves world-yaw turns of
+// about [-2.1, +3.7] rad from reset. Carry turns stay inside [-kMaxWristTurn, kMaxWristTurnUp].
+constexpr double kMaxWristTurn = 1.8;
+constexpr double kMaxWristTurnUp = 3.2;
+constexpr double kRetreatHeight = 0.12;      // rise after releasing, m
+constexpr double kReachedPos = 0.012;        // "at the pose", m
+constexpr double kReachedRot = 0.10;         // rad
+constexpr double kFunnelXY = 0.01;          // descend once the xy error is below this (start sinking at 2x), m
+constexpr double kCloseAbove = 0.008;        // start closing this close to the grasp point (fingers take ~2 steps), m
+constexpr double kOverTarget = 0.004;        // object origin within this of the place point (xy), m
+constexpr double kWallMargin = 0.02;         // keep objects this far inside compartment walls, m
+constexpr int kCloseSteps = 10;              // at most this many steps closing (a full stroke is 8)
+constexpr int kReleaseSteps = 4;
+constexpr int kPhaseTimeout = 60;            // any phase: move on after this many steps
+constexpr int kLostGraspSteps = 3;           // carried object not held this long: grasp it again
+
+int FindByLabel(const std::vector<envs::ObjectInfo>& objects, const std::string& label) {
+  for (size_t i = 0; i < objects.size(); ++i)
+    if (std::find(objects[i].labels.begin(), objects[i].labels.end(), label) != objects[i].labels.end())
+      return static_cast<int>(i);
+  return -1;
+}
+
+int FindRegion(const std::vector<envs::RegionInfo>& regions, const std::string& label) {
+  for (size_t i = 0; i < regions.size(); ++i)
+    if (std::find(regions[i].labels.begin(), regions[i].labels.end(), label) != regions[i].labels.end())
+      return static_cast<int>(i);
+  return -1;
+}
+
+Eigen::Vector3d BodyPosition(const envs::Env& env, const char* body) {
+  const int id = mj_name2id(env.model(), mjOBJ_BODY, body);
+  if (id < 0) throw std::logic_error(fmt::format("scripted: the model has no body '{}'", body));
+  return Eigen::Map<const Eigen::Vector3d>(env.data()->xpos + 3 * id);
+}
+
+// Where an object's origin should go in a region: a peg's center, or the point of a compartment nearest to
+// the robot base (keeps far compartments within the arm's reach) kept off the walls.
+Eigen::Vector2d PlacePoint(const envs::Env& env, const envs::RegionInfo& region, double footprint) {
+  const Eigen::Vector2d c = region.center_w.head<2>();
+  if (region.name.rfind("compartment", 0) != 0) return c;
+  const Eigen::Vector2d base = BodyPosition(env, envs::panda::kBaseBody).head<2>();
+  const Eigen::Vector2d inner = region.half_extent.head<2>().array() - footprint - kWallMargin;
+  return base.cwiseMax(c - inner).cwiseMin(c + inner);
+}
+
+}  // namespace
+
+const GraspSpec& GraspSpecFor(const std::string& object_name) {
+  // grip_dz keeps the hand (0.043 m above the grip site) off tall objects and the fingertips off the floor.
+  static const std::map<std::string, GraspSpec> specs = {
+      // grip_dz  top   handle sym footprint carry_z release_z handle_to_robot square
+      {"cube", {0.0, 0.021, false, 2, 0.03, 0.88, 0.0, false}},
+      {"milk", {0.038, 0.072, false, 2, 0.03, 1.0, 0.907, false}},
+      {"bread", {0.0, 0.024, false, 2, 0.032, 0.955, 0.86, false}},
+      {"cereal", {0.045, 0.075, false, 1, 0.053, 1.005, 0.91, false}},
+      {"can", {0.01, 0.04, false, 0, 0.025, 0.97, 0.875, false}},
+      {"square_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, true, true}},
+      {"round_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, true, false}},
+  };
+  auto it = specs.find(object_name);
+  if (it == specs.end()) throw std::invalid_argument(fmt::format("scripted: no grasp spec for object '{}'", object_name));
+  return it->second;
+}
+
+PickPlaceScript::PickPlaceScript(const envs::Env& env, const envs::Obs& reset_obs) {
+  const envs::TaskInfo& info = env.task();
+  for (size_t k = 0; k < info.plan.size(); ++k) {
+    if (info.plan[k].condition != "grasp") continue;
+    Pick pick;
+    pick.object = FindByLabel(info.objects, info.plan[k].region);
+    if (pick.object < 0)
+      throw std::invalid_argument(fmt::format("scripted: '{}' in {}'s plan names no object", info.plan[k].region, info.name));
+    const std::string& name = info.objects[pick.object].name;
+    const GraspSpec& spec = GraspSpecFor(name);
+    if (spec.at_handle) pick.handle_site = mj_name2id(env.model(), mjOBJ_SITE, (name + "_handle_site").c_str());
+    if (k + 1 < info.plan.size() && info.plan[k + 1].condition == "place") {
+      const int region = FindRegion(info.regions, info.plan[k + 1].region);
+      if (region < 0)
+        throw std::invalid_argument(fmt::format("scripted: '{}' in {}'s plan names no region", info.plan[k + 1].region, info.name));
+      pick.place = true;
+      pick.place_xy = PlacePoint(env, info.regions[region], spec.footprint);
+    }
+    picks_.push_back(pick);
+  }
+  reset_rot_ = reset_obs.ee_quat_w.toRotationMatrix();
+  const Eigen::Vector3d closing = ClosingAxis(env);
+  reset_closing_yaw_ = std::atan2(closing.y(), closing.x());
+  closing_yaw_prev_ = reset_closing_yaw_;
+  base_xy_ = BodyPosition(env, envs::panda::kBaseBody).head<2>();
+}
+
+double PickPlaceScript::ChooseCarryYaw(const envs::Env& env, const Pick& pick) const {
+  const GraspSpec& spec = GraspSpecFor(env.task().objects[pick.object].name);
+  const double yaw = AxisYaw(env.GetState().objects[pick.object].quat_w, 0);  // handle direction
+  const Eigen::Vector2d to_base = base_xy_ - pick.place_xy;
+  const double toward = std::atan2(to_base.y(), to_base.x());
+  // Candidate turns: the square nut only turns to square yaws; the round nut turns toward the base by up
+  // to a quarter turn. Each must leave the hand inside the wrist's range.
+  std::vector<double> turns;
+  if (spec.square) {
+    for (int k = -2; k <= 2; ++k) turns.push_back(WrapAngle(-yaw, M_PI / 2) + k * M_PI / 2);
+  } else {
+    turns = {0.0, std::clamp(WrapAngle(toward - yaw, 2 * M_PI), -M_PI / 2, M_PI / 2)};
+  }
+  double best_turn = turns.front();
+  double best_cost = 1e9;
+  for (double turn : turns) {
+    const double goal = ee_yaw_rel_ + turn;
+    if (goal < -kMaxWristTurn || goal > kMaxWristTurnUp) continue;
+    const double cost = std::abs(WrapAngle(yaw + turn - toward, 2 * M_PI)) + 0.3 * std::abs(turn);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best_turn = turn;
+    }
+  }
+  return yaw + best_turn;
+}
+
+Eigen::Matrix3d PickPlaceScript::CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error) const {
+  const GraspSpec& spec = GraspSpecFor(env.task().objects[pick.object].name);
+  *yaw_error = 0;
+  if (!spec.handle_to_robot) return held_rot_;
+  const double yaw = AxisYaw(env.GetState().objects[pick.object].quat_w, 0);
+  *yaw_error = WrapAngle(carry_yaw_ - yaw, 2 * M_PI);
+  const double step = std::clamp(*yaw_error, -kMaxTurn, kMaxTurn);
+  return RotZ(ee_yaw_rel_ + step) * reset_rot_;
+}
+
+Eigen::Vector3d PickPlaceScript::GraspPoint(const envs::Env& env, const Pick& pick) const {
+  const envs::ObjectInfo& object = env.task().objects[pick.object];
+  const GraspSpec& spec = GraspSpecFor(object.name);
+  Eigen::Vector3d p = env.GetState().objects[pick.object].pos_w;
+  if (spec.at_handle) p = Eigen::Map<const Eigen::Vector3d>(env.data()->site_xpos + 3 * pick.handle_site);
+  p.z() += spec.grip_dz;
+  return p;
+}
+
+// The reset orientation turned about world z so the closing axis lies across the object's grasp faces,
+// choosing the equivalent turn closest to the reset pose (keeps the wrist inside its range).
+Eigen::Matrix3d PickPlaceScript::GraspRotation(const envs::Env& env, const Pick& pick) const {
+  const envs::ObjectInfo& object = env.task().objects[pick.object];
+  const GraspSpec& spec = GraspSpecFor(object.name);
+  if (spec.symmetry == 0) return reset_rot_;
+  const Eigen::Quaterniond q = env.GetState().objects[pick.object].quat_w;
+  const double face_yaw = AxisYaw(q, spec.symmetry == 1 ? 1 : 0);
+  const double period = spec.symmetry == 1 ? M_PI : M_PI / 2;
+  return RotZ(WrapAngle(face_yaw - reset_closing_yaw_, period)) * reset_rot_;
+}
+
+void PickPlaceScript::Enter(Phase phase) {
+  phase_ = phase;
+  phase_steps_ = 0;
+}
+
+Eigen::VectorXd PickPlaceScript::Act(const envs::Env& env, const envs::Obs& obs) {
+  if (current_ >= picks_.size()) {
+    return PoseAction(obs.ee_pos_w, obs.ee_quat_w.toRotationMatrix(), hold_pos_, held_rot_,
+                      picks_.empty() || picks_.back().place ? kGripperOpen : kGripperClose);
+  }
+  ++phase_steps_;
+  const Eigen::Vector3d closing = ClosingAxis(env);
+  const double closing_yaw = std::atan2(closing.y(), closing.x());
+  ee_yaw_rel_ += WrapAngle(closing_yaw - closing_yaw_prev_, 2 * M_PI);
+  closing_yaw_prev_ = closing_yaw;
+  return Step(env, obs, picks_[current_]);
+}
+
+Eigen::VectorXd PickPlaceScript::Step(const envs::Env& env, const envs::Obs& obs, const Pick& pick) {
+  const GraspSpec& spec = GraspSpecFor(env.task().objects[pick.object].name);
+  const Eigen::Vector3d ee = obs.ee_pos_w;
+  const Eigen::Matrix3d ee_rot = obs.ee_quat_w.toRotationMatrix();
+  const Eigen::Vector3d obj = env.GetState().objects[pick.object].pos_w;
+  const bool grasped = env.IsGrasped(pick.object);
+  const bool timeout = phase_steps_ > kPhaseTimeout;
+  switch (phase_) {
+    case Phase::kHover: {  // over the grasp point (fingertips clear of the object top), turned, gripper open; sink as the xy error shrinks
+      const Eigen::Vector3d grasp = GraspPoint(env, pick);
+      const Eigen::Matrix3d rot = GraspRotation(env, pick);
+      const double xy_error = (grasp - ee).head<2>().norm();
+      const double sink = std::clamp(1.0 - (xy_error - kFunnelXY) / kFunnelXY, 0.0, 1.0);
+      const Eigen::Vector3d obj_pos = env.GetState().objects[pick.object].pos_w;
+      const double hover = std::max(kHoverHeight, obj_pos.z() + spec.top + kTopClearance - grasp.z());
+      Eigen::Vector3d target = grasp + Eigen::Vector3d(0, 0, hover * (1.0 - sink));
+      if (xy_error > kTravelXY) {  // far away: travel above walls and pegs, rising first if below that height
+        if (ee.z() < kTravelZ - kReachedPos) target = Eigen::Vector3d(ee.x(), ee.y(), kTravelZ);
+        else target.z() = std::max(target.z(), kTravelZ);
+      }
+      if ((xy_error < kFunnelXY && RotationError(rot, ee_rot).norm() < kReachedRot) || timeout) Enter(Phase::kDescend);
+      return PoseAction(ee, ee_rot, target, rot, kGripperOpen);
+    }
+    case Phase::kDescend: {  // straight down onto the grasp point; start closing just above it
+      const Eigen::Vector3d target = GraspPoint(env, pick);
+      const Eigen::Matrix3d rot = GraspRotation(env, pick);
+      if ((target - ee).norm() < kCloseAbove || timeout) {
+        Enter(Phase::kClose);
+        held_rot_ = rot;
+        hold_pos_ = target;
+      }
+      return PoseAction(ee, ee_rot, target, rot, kGripperOpen);
+    }
+    case Phase::kClose:  // close the fingers in place
+      if ((grasped && phase_steps_ >= 3) || phase_steps_ >= kCloseSteps) {
+        Enter(Phase::kLift);
+        lift_start_z_ = obj.z();
+        lift_counted_ = false;
+        lost_grasp_steps_ = 0;
+      }
+      return PoseAction(ee, ee_rot, hold_pos_, held_rot_, kGripperClose);
+    default:
+      break;
+  }
+  // Carrying phases: lose the object and the script goes back to grasping it.
+  if (phase_ == Phase::kLift || phase_ == Phase::kCarry || phase_ == Phase::kLower) {
+    lost_grasp_steps_ = grasped ? 0 : lost_grasp_steps_ + 1;
+    if (lost_grasp_steps_ >= kLostGraspSteps) {
+      Enter(Phase::kHover);
+      return PoseAction(ee, ee_rot, ee + Eigen::Vector3d(0, 0, 0.03), ee_rot, kGripperOpen);
+    }
+  }
+  switch (phase_) {
+    case Phase::kLift: {  // straight up until the object origin is at carry height
+      if (!lift_counted_ && grasped && obj.z() > lift_start_z_ + 0.01) {
+        lift_counted_ = true;
+        ++stages_completed_;
+      }
+      const Eigen::Vector3d target(hold_pos_.x(), hold_pos_.y(), ee.z() + spec.carry_z - obj.z());
+      if (pick.place && (obj.z() > spec.carry_z - 0.015 || timeout)) {
+        Enter(Phase::kCarry);
+        carry_yaw_ = ChooseCarryYaw(env, pick);
+      }
+      return PoseAction(ee, ee_rot, target, held_rot_, kGripperClose);
+    }
+    case Phase::kCarry: {  // object origin over the place point at carry height (nuts: handle turned to the base)
+      const Eigen::Vector3d target = ee + Eigen::Vector3d(pick.place_xy.x() - obj.x(), pick.place_xy.y() - obj.y(),
+                                                          spec.carry_z - obj.z());
+      double yaw_error = 0;
+      const Eigen::Matrix3d rot = CarryRotation(env, pick, &yaw_error);
+      const double xy_error = (pick.place_xy - obj.head<2>()).norm();
+      if ((xy_error < kOverTarget && std::abs(yaw_error) < 0.03) || timeout) {
+        Enter(Phase::kLower);
+        held_rot_ = rot;
+      }
+      return PoseAction(ee, ee_rot, target, rot, kGripperClose);
+    }
+    case Phase::kLower: {  // down to the release height, still centred
+      const Eigen::Vector3d target = ee + Eigen::Vector3d(pick.place_xy.x() - obj.x(), pick.place_xy.y() - obj.y(),
+                                                          spec.release_z - obj.z());
+      if (obj.z() < spec.release_z + 0.006 || timeout) {
+        Enter(Phase::kRelease);
+        hold_pos_ = ee;
+      }
+      return PoseAction(ee, ee_rot, target, held_rot_, kGripperClose);
+    }
+    case Phase::kRelease:  // open in place
+      if (phase_steps_ >= kReleaseSteps) {
+        Enter(Phase::kRetreat);
+        ++stages_completed_;
+      }
+      return PoseAction(ee, ee_rot, hold_pos_, held_rot_, kGripperOpen);
+    case Phase::kRetreat: {  // straight up, away from the placed object
+      const Eigen::Vector3d target = hold_pos_ + Eigen::Vector3d(0, 0, kRetreatHeight);
+      if ((target - ee).norm() < kReachedPos * 2 || timeout) {
+        hold_pos_ = target;
+        ++current_;
+        Enter(Phase::kHover);
+      }
+      return PoseAction(ee, ee_rot, target, held_rot_, kGripperOpen);
+    }
+    default:
+      return PoseAction(ee, ee_rot, hold_pos_, held_rot_, kGripperClose);
+  }
+}
+
+}  // namespace methods::scripted

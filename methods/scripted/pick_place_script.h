@@ -1,0 +1,74 @@
+// The grasp-and-place script for RS-Lift, the PickPlace family and the NutAssembly family. It walks the
+// task's App. G plan: each ("object", "grasp") step is hover -> descend -> close -> lift, each following
+// ("region", "place") step is carry -> lower -> release -> retreat. Positions are closed-loop on the object's
+// privileged pose, so what matters is where the object is, not where the hand thinks it is.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "methods/scripted/oracle_policy.h"
+
+namespace methods::scripted {
+
+// How to pick one kind of object (privileged geometry of the robosuite stand-ins).
+struct GraspSpec {
+  double grip_dz = 0;          // grip-site height above the grasp reference point (object origin or handle), m
+  double top = 0;              // object top above its origin, m (the hover pose clears it)
+  bool at_handle = false;      // grasp reference = the object's "<name>_handle_site" (nuts)
+  int symmetry = 0;            // closing-axis alignment: 0 none (can), 1 along local y mod pi, 2 local x or y mod pi/2
+  double footprint = 0;        // horizontal radius, m (keeps placements off compartment walls)
+  double carry_z = 0;          // object origin height while carrying, m (clears bin walls / pegs)
+  double release_z = 0;        // object origin height at release, m
+  bool handle_to_robot = false; // nuts: turn the handle toward the robot base while carrying (keeps the arm off
+                                // full stretch over the far pegs)
+  bool square = false;          // square nut: the carried yaw must be 0 mod pi/2 to slide over the square peg
+};
+// The spec of a TaskInfo object name ("cube", "milk", "square_nut", ...). Throws std::invalid_argument.
+const GraspSpec& GraspSpecFor(const std::string& object_name);
+
+class PickPlaceScript final : public OraclePolicy {
+ public:
+  PickPlaceScript(const envs::Env& env, const envs::Obs& reset_obs);
+  Eigen::VectorXd Act(const envs::Env& env, const envs::Obs& obs) override;
+  int stages_completed() const override { return stages_completed_; }
+
+ private:
+  enum class Phase { kHover, kDescend, kClose, kLift, kCarry, kLower, kRelease, kRetreat, kHold };
+  // One grasp step and its optional place step.
+  struct Pick {
+    int object = -1;             // TaskInfo object index
+    int handle_site = -1;        // MuJoCo site id of the grasp reference when at_handle
+    bool place = false;          // followed by a place step
+    Eigen::Vector2d place_xy = Eigen::Vector2d::Zero();  // where the object origin goes, world, m
+  };
+
+  Eigen::Vector3d GraspPoint(const envs::Env& env, const Pick& pick) const;
+  Eigen::Matrix3d GraspRotation(const envs::Env& env, const Pick& pick) const;
+  Eigen::VectorXd Step(const envs::Env& env, const envs::Obs& obs, const Pick& pick);
+  // Picks the object yaw to carry at (set once when the carry starts) within the wrist's range.
+  double ChooseCarryYaw(const envs::Env& env, const Pick& pick) const;
+  // Carry orientation: level, turning the hand (at most kMaxTurn a step) toward carry_yaw_.
+  Eigen::Matrix3d CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error) const;
+  void Enter(Phase phase);
+
+  std::vector<Pick> picks_;
+  Eigen::Matrix3d reset_rot_ = Eigen::Matrix3d::Identity();  // grip-site orientation at reset (points down)
+  double reset_closing_yaw_ = 0;                             // closing-axis yaw at reset, rad
+  size_t current_ = 0;                                       // index into picks_
+  Phase phase_ = Phase::kHover;
+  int phase_steps_ = 0;                                      // steps spent in phase_
+  int lost_grasp_steps_ = 0;                                 // consecutive carried steps without a grasp
+  double lift_start_z_ = 0;                                  // object z when the lift began, m
+  bool lift_counted_ = false;
+  Eigen::Matrix3d held_rot_ = Eigen::Matrix3d::Identity();   // commanded orientation while holding
+  Eigen::Vector3d hold_pos_ = Eigen::Vector3d::Zero();       // commanded position for release/hold phases
+  int stages_completed_ = 0;
+  double closing_yaw_prev_ = 0;                              // closing-axis yaw at the previous step, rad
+  double ee_yaw_rel_ = 0;                                    // hand yaw relative to reset, unwrapped, rad
+  Eigen::Vector2d base_xy_ = Eigen::Vector2d::Zero();         // robot base position, world, m
+  double carry_yaw_ = 0;                                     // object yaw to carry at (handle_to_robot), rad
+};
+
+}  // namespace methods::scripted
