@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 
@@ -162,6 +163,9 @@ int RunWorker(const WorkerOptions& o) {
       break;
   }
   fmt::print(stderr, "worker: cell {} attempt {} pid {} code {}\n", id, attempt, getpid(), CodeVersion());
+  // A first attempt starts from nothing: a checkpoint left by an older database at the same path (e.g. one
+  // deleted and recreated) belongs to rows that no longer exist.
+  if (attempt == 1) std::filesystem::remove_all(CheckpointDirFor(o.db_path, id));
   return RunClaimed(store, o, *LoadCell(store, id), attempt);
 }
 

@@ -196,6 +196,15 @@ TEST_F(Launcher, SigtermStopsCleanlyAndTheNextRunResumes) {
   EXPECT_GE(Count("SELECT COUNT(*) FROM metrics WHERE key = 'random.resumed_at_episode'"), 1);
 }
 
+// `make smoke` deletes the database but not the checkpoints beside it; a fresh database must not resume from them.
+TEST_F(Launcher, RecreatedDatabaseIgnoresOldCheckpoints) {
+  const std::string grid = WriteGrid("recreate", "  seed: [0]\n");
+  ASSERT_EQ(Harness({"run", grid, "--db", db_}), 0) << output_;
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db_ + suffix);
+  ASSERT_EQ(Harness({"run", grid, "--db", db_}), 0) << output_;
+  ExpectCompleteAndUnique(1, 2, 2, 2);
+}
+
 TEST_F(Launcher, WorkerByIndexAndOneRowForACellOfTwoGrids) {
   const std::string first = WriteGrid("first", "  seed: [0, 1]\n");
   EXPECT_EQ(Harness({"run", first, "--db", db_, "--filter", "seed=0"}), 0) << output_;
