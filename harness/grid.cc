@@ -209,7 +209,7 @@ void GridBuilder::CheckAxes() {
       seen.emplace_back(value, LineOf(v, e->key_node));
     }
   }
-  if (spec_.seed_entry) kinds_["seed"] = KeyKind::kSeed;
+  kinds_["seed"] = KeyKind::kSeed;  // also when seeds come from the budget (exclude terms may name them)
 }
 
 void GridBuilder::CheckFixed() {
@@ -232,12 +232,12 @@ void GridBuilder::CheckExcludes() {
   for (const Entry* e : grid_spec::AxisEntries(spec_)) axes[e->key] = e;
   for (const grid_spec::Exclude& x : spec_.excludes) {
     for (const Entry& term : x.terms) {
-      bool rule_seed = term.key == "seed" && spec_.seed_entry;
+      bool rule_seed = term.key == "seed" && spec_.seed_rule.kind != grid_spec::SeedRule::Kind::kList;
       auto axis = axes.find(term.key);
       if (axis == axes.end() && !rule_seed) {
         std::vector<std::string> names;
         for (const auto& [k, e] : axes) names.push_back(k);
-        if (spec_.seed_entry) names.push_back("seed");
+        if (spec_.seed_rule.kind != grid_spec::SeedRule::Kind::kList) names.push_back("seed");
         Fail(file_, term.key_node, term.path,
              fmt::format("not an axis of this grid{}; axes: {}", grid_yaml::DidYouMean(term.key, names),
                          grid_yaml::JoinNames(names)));
@@ -387,6 +387,8 @@ Grid GridBuilder::Build() {
   grid.name = spec_.name;
   grid.description = spec_.description;
   grid.budget_name = budget_name_;
+  for (const Entry* e : grid_spec::AxisEntries(spec_)) grid.axes.push_back(e->key);
+  if (spec_.seed_rule.kind != grid_spec::SeedRule::Kind::kList) grid.axes.push_back("seed");
   std::set<std::string> ids;
   for (const std::vector<size_t>& combo : Combinations()) AddCells(combo, &grid, &ids);
   if (grid.cells.empty()) Fail(file_, 1, "exclude", "every combination is excluded; the grid has no cells");

@@ -45,6 +45,8 @@ struct Grid {
   std::string description;
   std::string budget_name;    // after --budget override
   std::string yaml_text;      // the file's text, stored with the experiment
+  std::vector<std::string> axes;  // keys that vary, in file order (grid: axes, then zip: keys; "seed" when
+                                  // seeds come from `seed: budget`/{count: N} or no seed is given)
   std::vector<Cell> cells;    // in expansion order; cell.index == position; ids are unique
   int merged_duplicates = 0;  // combinations that resolved to an earlier cell (e.g. a method that does not
                               // declare an axis's key) and were dropped

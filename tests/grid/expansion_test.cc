@@ -61,6 +61,7 @@ zip:
   EXPECT_EQ(g.cells[1].task, "RS-Lift");
   EXPECT_EQ(g.cells[1].params.GetString("psl.obs"), "rgb_wrist");
   EXPECT_EQ(g.cells[2].params.GetString("psl.obs"), "rgb_global");
+  EXPECT_EQ(g.axes, (std::vector<std::string>{"task", "psl.obs"}));
 }
 
 TEST(GridExpansion, SeveralZipGroupsMultiplyWithTheAxes) {
@@ -162,6 +163,7 @@ grid: {method: [psl], task: [RS-Can], seed: budget}
   EXPECT_EQ(Describe(Load(yaml)), (std::vector<std::string>{"psl/RS-Can/0", "psl/RS-Can/1", "psl/RS-Can/2"}));
   EXPECT_EQ(Load(yaml, "paper").cells.size(), 7u);
   EXPECT_EQ(Load(yaml, "smoke").cells.size(), 1u);
+  EXPECT_EQ(Load(yaml).axes, (std::vector<std::string>{"method", "task", "seed"}));
 }
 
 TEST(GridExpansion, NoSeedMeansBudgetSeeds) {
@@ -196,6 +198,11 @@ grid: {method: [psl], task: [RS-Lift, RS-Can], seed: budget}
 exclude: [{task: RS-Can, seed: [1, 2]}]
 )");
   EXPECT_EQ(Describe(g), (std::vector<std::string>{"psl/RS-Lift/0", "psl/RS-Lift/1", "psl/RS-Lift/2", "psl/RS-Can/0"}));
+}
+
+TEST(GridExpansion, ExcludeOnSeedsWhenNoSeedIsGiven) {
+  harness::Grid g = Load("name: s\nbudget: quick\nfixed: {method: random, task: RS-Lift}\nexclude: [{seed: 0}]\n");
+  EXPECT_EQ(Describe(g), (std::vector<std::string>{"random/RS-Lift/1", "random/RS-Lift/2"}));
 }
 
 TEST(GridExpansion, BudgetValuesAndFixedBudgetKeys) {
