@@ -1,0 +1,68 @@
+#include "methods/psl/learn_env.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "methods/rl/env_obs.h"
+
+namespace methods::psl {
+
+std::vector<float> LocalState(const TargetPose& target, const envs::Obs& obs) {
+  const Eigen::Quaterniond q_ee = obs.ee_quat_w.normalized();
+  const Eigen::Vector3d p_rel = q_ee.conjugate() * (target.pos_w - obs.ee_pos_w);
+  const Eigen::Quaterniond q_rel = q_ee.conjugate() * target.quat_w.normalized();
+  std::vector<float> out;
+  out.reserve(kStateLocalDim);
+  rl::AppendPose(p_rel, q_rel, &out);
+  rl::AppendProprio(obs, &out);
+  return out;
+}
+
+PslAgentEnv::PslAgentEnv(std::unique_ptr<envs::Env> env, std::vector<SeqStep> plan, const SeqConfig& seq,
+                         const PslEnvOptions& options)
+    : env_(std::move(env)), options_(options) {
+  if (options.action_repeat < 1) throw std::invalid_argument("psl.action_repeat must be >= 1");
+  const envs::TaskInfo& task = env_->task();
+  if (options.obs == "state_local") {
+    spec_.state_dim = kStateLocalDim;
+  } else if (options.obs == "state_global") {
+    spec_.state_dim = rl::GlobalStateDim(task, env_->GetState());
+  } else {
+    cameras_ = rl::CamerasForObs(options.obs, task);
+    if (cameras_.empty())
+      throw std::invalid_argument(fmt::format(
+          "psl.obs '{}': valid values are wrist, fixed, wrist+fixed, state_local, state_global", options.obs));
+    spec_ = rl::PixelSpec(static_cast<int>(cameras_.size()), options.image_size, options.frame_stack);
+  }
+  rl::RequestCameras(env_.get(), cameras_, options.image_size);
+  seq_ = std::make_unique<Sequencer>(env_.get(), std::move(plan), seq, options.stage_end);
+}
+
+rl::Observation PslAgentEnv::Observe(const envs::Obs& obs) const {
+  if (spec_.pixels()) return {{}, rl::CameraFrame(obs, cameras_, spec_)};
+  if (options_.obs == "state_local") return {LocalState(seq_->target(), obs), {}};
+  return {rl::GlobalState(env_->GetState(), obs), {}};
+}
+
+rl::Observation PslAgentEnv::Reset(uint64_t seed) { return Observe(seq_->Reset(seed)); }
+
+rl::AgentStep PslAgentEnv::Step(const std::vector<float>& action) {
+  const Eigen::VectorXd a = Eigen::Map<const Eigen::VectorXf>(action.data(), action.size()).cast<double>();
+  rl::AgentStep out;
+  envs::StepResult r;
+  const int before = env_->steps();
+  for (int k = 0; k < options_.action_repeat; ++k) {
+    r = seq_->Step(a);
+    out.reward += r.reward;
+    out.success = out.success || r.success;
+    out.terminated = r.terminated;  // a simulation fault: a true end
+    out.truncated = !r.terminated && r.truncated;  // the task horizon: bootstraps
+    if (out.terminated || out.truncated) break;
+  }
+  out.env_steps = env_->steps() - before;  // includes motion steps in track mode
+  out.obs = Observe(r.obs);
+  return out;
+}
+
+}  // namespace methods::psl
