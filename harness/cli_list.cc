@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "envs/registry.h"
@@ -36,11 +37,21 @@ std::string Range(const ParamSpec& p) {
   return fmt::format("[{}, {}]", p.min ? fmt::format("{}", *p.min) : "-inf", p.max ? fmt::format("{}", *p.max) : "inf");
 }
 
+// Columns as wide as their longest entry, so long choice lists stay aligned.
 void PrintParams(const std::vector<ParamSpec>& params) {
-  fmt::print("{:<32} {:<6} {:<12} {:<24} {}\n", "name", "type", "default", "range", "doc");
+  size_t name_w = 4, default_w = 7, range_w = 5;
+  for (const ParamSpec& p : params) {
+    name_w = std::max(name_w, p.name.size());
+    default_w = std::max(default_w, ParamValueToString(p.default_value).size());
+    range_w = std::max(range_w, Range(p).size());
+  }
+  auto row = [&](const std::string& name, const std::string& type, const std::string& def, const std::string& range,
+                 const std::string& doc) {
+    fmt::print("{:<{}}  {:<6}  {:<{}}  {:<{}}  {}\n", name, name_w, type, def, default_w, range, range_w, doc);
+  };
+  row("name", "type", "default", "range", "doc");
   for (const ParamSpec& p : params)
-    fmt::print("{:<32} {:<6} {:<12} {:<24} {}\n", p.name, ParamTypeName(p.type), ParamValueToString(p.default_value),
-               Range(p), p.doc);
+    row(p.name, ParamTypeName(p.type), ParamValueToString(p.default_value), Range(p), p.doc);
 }
 
 void Params(const std::string& name) {
