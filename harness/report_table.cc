@@ -204,9 +204,13 @@ ResultTable BuildTable(const Grid& grid, const std::vector<StoredCell>& stored, 
   std::map<std::string, const StoredCell*> by_id;
   for (const StoredCell& s : stored) by_id[s.id] = &s;
   std::map<std::pair<size_t, std::string>, Collected> collected;
+  std::map<std::string, int> without_column_key;  // method -> cells not shown
   for (const Cell& cell : grid.cells) {
     std::optional<std::string> column = CellColumn(cell, t.column_key);
-    if (!column) continue;
+    if (!column) {
+      without_column_key[cell.method]++;
+      continue;
+    }
     size_t r = RowIndex(&t.rows, cell.method, CellSetting(cell, row_keys), "");
     ColumnIndex(&t.columns, *column);
     auto it = by_id.find(cell.id);
@@ -228,6 +232,9 @@ ResultTable BuildTable(const Grid& grid, const std::vector<StoredCell>& stored, 
       if (r < placed.size() && pc < placed[r].size()) t.entries[r][c].paper = placed[r][pc];
     }
   }
+  for (const auto& [method, count] : without_column_key)
+    t.notes.push_back(fmt::format("{} cells of '{}' are not shown: the method does not declare {}", count, method,
+                                  t.column_key));
   NoteStaleCells(grid, stored, &t);
   return t;
 }

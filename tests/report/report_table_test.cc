@@ -135,6 +135,20 @@ TEST(BuildTable, OneTaskSweepPutsTheParameterInTheColumns) {
   EXPECT_EQ(OursText(t.entries[1][0], false), "pending (0/1)");
 }
 
+TEST(BuildTable, CellsWithoutTheColumnKeyAreNamedInANote) {
+  Grid grid;
+  grid.name = "noise";
+  grid.budget_name = "quick";
+  for (double sigma : {0.0, 0.1}) grid.cells.push_back(MakeCell("psl", "RS-Can", 0, sigma));
+  Cell oracle = MakeCell("scripted", "RS-Can", 0, 0);
+  oracle.params = ParamSet();
+  grid.cells.push_back(oracle);
+  ResultTable t = BuildTable(grid, {}, {});
+  EXPECT_EQ(t.column_key, "seq.pose_noise_sigma");
+  ASSERT_EQ(t.notes.size(), 1u);
+  EXPECT_EQ(t.notes[0], "1 cells of 'scripted' are not shown: the method does not declare seq.pose_noise_sigma");
+}
+
 TEST(BuildTable, ADoneCellWithoutEvaluationPointsIsNotPending) {
   Grid grid;
   grid.name = "g";
