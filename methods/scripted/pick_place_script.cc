@@ -76,8 +76,8 @@ const GraspSpec& GraspSpecFor(const std::string& object_name) {
       {"bread", {0.0, 0.024, false, 2, 0.032, 0.955, 0.86, false}},
       {"cereal", {0.045, 0.075, false, 1, 0.053, 1.005, 0.91, false}},
       {"can", {0.01, 0.04, false, 0, 0.025, 0.97, 0.875, false}},
-      {"square_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, true, true}},
-      {"round_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, true, false}},
+      {"square_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, false, true}},
+      {"round_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, false, false}},
   };
   auto it = specs.find(object_name);
   if (it == specs.end()) throw std::invalid_argument(fmt::format("scripted: no grasp spec for object '{}'", object_name));
@@ -104,6 +104,7 @@ PickPlaceScript::PickPlaceScript(const envs::Env& env, const envs::Obs& reset_ob
     }
     picks_.push_back(pick);
   }
+  plan_steps_ = static_cast<int>(info.plan.size());
   reset_rot_ = reset_obs.ee_quat_w.toRotationMatrix();
   const Eigen::Vector3d closing = ClosingAxis(env);
   reset_closing_yaw_ = std::atan2(closing.y(), closing.x());
@@ -119,7 +120,9 @@ double PickPlaceScript::ChooseCarryYaw(const envs::Env& env, const Pick& pick) c
   // Candidate turns: the square nut only turns to square yaws; the round nut turns toward the base by up
   // to a quarter turn. Each must leave the hand inside the wrist's range.
   std::vector<double> turns;
-  if (spec.square) {
+  if (!spec.handle_to_robot) {
+    turns = {spec.square ? WrapAngle(-yaw, M_PI / 2) : 0.0};  // square nut: nearest square yaw
+  } else if (spec.square) {
     for (int k = -2; k <= 2; ++k) turns.push_back(WrapAngle(-yaw, M_PI / 2) + k * M_PI / 2);
   } else {
     turns = {0.0, std::clamp(WrapAngle(toward - yaw, 2 * M_PI), -M_PI / 2, M_PI / 2)};
@@ -141,7 +144,7 @@ double PickPlaceScript::ChooseCarryYaw(const envs::Env& env, const Pick& pick) c
 Eigen::Matrix3d PickPlaceScript::CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error) const {
   const GraspSpec& spec = GraspSpecFor(env.task().objects[pick.object].name);
   *yaw_error = 0;
-  if (!spec.handle_to_robot) return held_rot_;
+  if (!spec.handle_to_robot && !spec.square) return held_rot_;
   const double yaw = AxisYaw(env.GetState().objects[pick.object].quat_w, 0);
   *yaw_error = WrapAngle(carry_yaw_ - yaw, 2 * M_PI);
   const double step = std::clamp(*yaw_error, -kMaxTurn, kMaxTurn);
@@ -172,6 +175,10 @@ Eigen::Matrix3d PickPlaceScript::GraspRotation(const envs::Env& env, const Pick&
 void PickPlaceScript::Enter(Phase phase) {
   phase_ = phase;
   phase_steps_ = 0;
+}
+
+int PickPlaceScript::stages_completed() const {
+  return std::min(stages_completed_, plan_steps_);  // a re-grasp after a drop does not count twice
 }
 
 Eigen::VectorXd PickPlaceScript::Act(const envs::Env& env, const envs::Obs& obs) {

@@ -32,7 +32,7 @@ class PickPlaceScript final : public OraclePolicy {
  public:
   PickPlaceScript(const envs::Env& env, const envs::Obs& reset_obs);
   Eigen::VectorXd Act(const envs::Env& env, const envs::Obs& obs) override;
-  int stages_completed() const override { return stages_completed_; }
+  int stages_completed() const override;
 
  private:
   enum class Phase { kHover, kDescend, kClose, kLift, kCarry, kLower, kRelease, kRetreat, kHold };
@@ -65,6 +65,7 @@ class PickPlaceScript final : public OraclePolicy {
   Eigen::Matrix3d held_rot_ = Eigen::Matrix3d::Identity();   // commanded orientation while holding
   Eigen::Vector3d hold_pos_ = Eigen::Vector3d::Zero();       // commanded position for release/hold phases
   int stages_completed_ = 0;
+  int plan_steps_ = 0;                                       // length of the plan (caps stages_completed)
   double closing_yaw_prev_ = 0;                              // closing-axis yaw at the previous step, rad
   double ee_yaw_rel_ = 0;                                    // hand yaw relative to reset, unwrapped, rad
   Eigen::Vector2d base_xy_ = Eigen::Vector2d::Zero();         // robot base position, world, m
