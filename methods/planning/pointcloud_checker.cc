@@ -1,6 +1,7 @@
 #include "methods/planning/pointcloud_checker.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <mujoco/mujoco.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
@@ -18,6 +19,15 @@ struct PointCloudChecker::Impl {
   std::vector<Sphere> carried;  // on robot->hand_body()
   Eigen::VectorXd q_ref;        // arm joints of the reference data
   mutable std::vector<Eigen::Vector3d> centers;  // world centres of robot spheres at the last checked q
+  // Per body with spheres: a bounding sphere of its spheres (body frame); a body whose bound touches no point
+  // skips its spheres' queries.
+  struct Bound {
+    int body;
+    Eigen::Vector3d center_b;
+    double radius;
+    std::vector<int> spheres;
+  };
+  std::vector<Bound> bounds;
 
   ~Impl() {
     if (scratch) mj_deleteData(scratch);
@@ -45,6 +55,19 @@ PointCloudChecker::PointCloudChecker(const RobotSpheres& robot, const mjData* re
     impl_->tree.setInputCloud(cloud);
     impl_->has_scene = true;
   }
+  const std::vector<Sphere>& all = robot.spheres();
+  for (size_t i = 0; i < all.size(); ++i) {
+    auto it = std::find_if(impl_->bounds.begin(), impl_->bounds.end(), [&](const Impl::Bound& b) { return b.body == all[i].body; });
+    if (it == impl_->bounds.end()) {
+      impl_->bounds.push_back({all[i].body, Eigen::Vector3d::Zero(), 0, {}});
+      it = impl_->bounds.end() - 1;
+    }
+    it->spheres.push_back(static_cast<int>(i));
+  }
+  for (Impl::Bound& b : impl_->bounds) {
+    for (int i : b.spheres) b.center_b += all[i].center_b / b.spheres.size();
+    for (int i : b.spheres) b.radius = std::max(b.radius, (all[i].center_b - b.center_b).norm() + all[i].radius);
+  }
   impl_->q_ref.resize(robot.arm_qpos_adr().size());
   for (int i = 0; i < impl_->q_ref.size(); ++i) impl_->q_ref[i] = reference->qpos[robot.arm_qpos_adr()[i]];
   if (config.self_collision) impl_->self_pairs = robot.SelfCollisionPairs(impl_->q_ref, impl_->scratch);
@@ -67,9 +90,13 @@ bool PointCloudChecker::IsValid(const Eigen::VectorXd& q) const {
   const double margin = s.config.margin_m;
   const std::vector<Sphere>& all = s.robot->spheres();
   s.centers.resize(all.size());
-  for (size_t i = 0; i < all.size(); ++i) {
-    s.centers[i] = s.robot->WorldCenter(all[i], s.scratch);
-    if (s.Touches(s.centers[i], all[i].radius + margin)) return false;
+  for (const Impl::Bound& b : s.bounds) {
+    const Sphere bound{b.body, -1, b.center_b, b.radius};
+    const bool near = s.Touches(s.robot->WorldCenter(bound, s.scratch), b.radius + margin);
+    for (int i : b.spheres) {
+      s.centers[i] = s.robot->WorldCenter(all[i], s.scratch);
+      if (near && s.Touches(s.centers[i], all[i].radius + margin)) return false;
+    }
   }
   for (const Sphere& sphere : s.carried)
     if (s.Touches(s.robot->WorldCenter(sphere, s.scratch), sphere.radius + margin)) return false;

@@ -60,6 +60,7 @@ Sequencer::Sequencer(envs::Env* env, std::vector<SeqStep> plan, SeqConfig config
   if (config_.pose != "oracle" && config_.pose != "vision")
     throw std::invalid_argument(fmt::format("seq.pose = '{}' (valid: oracle, vision)", config_.pose));
   motion_ = std::make_unique<ArmMotion>(env_, config_, 1);
+  condition_views_.width = condition_views_.height = 128;
 }
 
 Sequencer::~Sequencer() = default;
@@ -75,6 +76,7 @@ envs::Obs Sequencer::Reset(uint64_t seed) {
   reset_ee_quat_ = fold.obs.ee_quat_w;
   cached_pos_.assign(env_->task().objects.size(), std::nullopt);
   stats_.assign(plan_.size(), StageStats{});
+  static_scene_.clear();
   BeginStage(&fold);
   return fold.obs;
 }
@@ -141,7 +143,14 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   StageStats& st = stats_[stage_];
   stage_steps_ = 0;
   const bool need_cloud = config_.pose == "vision" || (config_.use_planner && config_.collision == "pointcloud");
-  const SceneSnapshot snap = need_cloud ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
+  SceneSnapshot snap = need_cloud ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
+  // The table, bins and pegs don't move: the first cloud's scene points stay in the planner's scene, so that
+  // what the arm hides later is still an obstacle.
+  if (need_cloud && static_scene_.empty()) static_scene_ = snap.cloud.PointsWithLabel(vision::kLabelScene);
+  for (const Eigen::Vector3d& p : static_scene_) {
+    snap.cloud.points.push_back(p);
+    snap.cloud.labels.push_back(vision::kLabelScene);
+  }
   // Target: position (+ noise layer) -> approach rule -> IK from the reset configuration.
   const Eigen::Vector3d clean = StageTargetPosition(step, snap);
   const Eigen::Vector3d noisy = vision::PositionNoise(config_.pose_noise_sigma).Apply(clean, &rng_);
@@ -192,7 +201,7 @@ StageView Sequencer::MakeView(const envs::Obs& obs) {
   v.grip_pos_w = obs.ee_pos_w;
   const int object = StageObject();
   if (object >= 0) {
-    const SceneSnapshot snap = config_.pose == "vision" ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
+    const SceneSnapshot snap = config_.pose == "vision" ? VisionSnapshot(*env_, condition_views_) : OracleSnapshot(*env_);
     if (auto p = ObjectPosition(snap, object)) v.object_pos_w = *p;
     v.object_caged = env_->IsGrasped(object);
   }

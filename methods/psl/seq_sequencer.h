@@ -103,7 +103,8 @@ class Sequencer {
   SeqConfig config_;
   StageEndMode mode_;
   StageThresholds thresholds_;
-  VisionViews views_;
+  VisionViews views_;            // stage transitions: targets and the planner's cloud
+  VisionViews condition_views_;  // every env step's condition check (vision): same cameras, 128 x 128
   std::unique_ptr<ArmMotion> motion_;
   std::mt19937_64 rng_;
   int stage_ = 0;
@@ -115,6 +116,8 @@ class Sequencer {
   TargetPose target_;
   Eigen::Vector3d object_start_w_ = Eigen::Vector3d::Zero();
   double joint_start_ = 0;
+  vision::Points static_scene_;  // scene (non-object) points seen at reset, before the arm moved: fills what the arm
+                                 // occludes later (vision collision checking)
   std::vector<std::optional<Eigen::Vector3d>> cached_pos_;  // last seen estimate per object (vision occlusion)
   std::vector<StageStats> stats_;
 };
