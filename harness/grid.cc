@@ -76,7 +76,18 @@ class GridBuilder {
   void CheckExcludes();
   void ResolveBudget();
   // Expansion.
+  // One point of the product: the axis values chosen, and the method, task and seed they (or fixed:) set.
+  struct Combination {
+    std::vector<std::pair<const Entry*, YAML::Node>> axis_settings;
+    std::map<std::string, ParamValue> values;  // axis key -> canonical value (plus "seed"), for exclude:
+    std::string method;
+    std::string task;
+    std::optional<uint64_t> listed_seed;       // from a seed list or fixed.seed
+  };
   std::vector<std::vector<size_t>> Combinations() const;
+  Combination At(const std::vector<size_t>& combo) const;
+  void Resolve(const Combination& c, const methods::MethodInfo& info, ParamSet* params, methods::Budget* budget) const;
+  std::vector<uint64_t> SeedsFor(const Combination& c, const methods::Budget& budget) const;
   void AddCells(const std::vector<size_t>& combo, Grid* grid, std::set<std::string>* ids) const;
   bool Excluded(const std::map<std::string, ParamValue>& values) const;
 
@@ -311,60 +322,71 @@ bool GridBuilder::Excluded(const std::map<std::string, ParamValue>& values) cons
   return false;
 }
 
-void GridBuilder::AddCells(const std::vector<size_t>& combo, Grid* grid, std::set<std::string>* ids) const {
-  // The entries that set this combination, later ones winning: fixed, then per-method, then axes.
-  std::vector<std::pair<const Entry*, YAML::Node>> axis_values;
-  std::map<std::string, ParamValue> values;  // axis key -> canonical value, for exclude matching
+GridBuilder::Combination GridBuilder::At(const std::vector<size_t>& combo) const {
+  Combination c;
   for (size_t f = 0; f < combo.size(); ++f)
     for (const Entry& e : spec_.factors[f].axes) {
-      axis_values.emplace_back(&e, e.value[combo[f]]);
-      values[e.key] = Canonical(e, e.value[combo[f]]);
+      c.axis_settings.emplace_back(&e, e.value[combo[f]]);
+      c.values[e.key] = Canonical(e, e.value[combo[f]]);
     }
-  std::string method, task;
-  std::optional<uint64_t> listed_seed;
   auto take_special = [&](const Entry& e, const YAML::Node& v) {
-    if (e.key == "method") method = v.Scalar();
-    if (e.key == "task") task = v.Scalar();
-    if (e.key == "seed") listed_seed = std::get<int64_t>(Canonical(e, v));
+    if (e.key == "method") c.method = v.Scalar();
+    if (e.key == "task") c.task = v.Scalar();
+    if (e.key == "seed") c.listed_seed = std::get<int64_t>(Canonical(e, v));
   };
   for (const Entry& e : spec_.fixed) take_special(e, e.value);
-  for (const auto& [e, v] : axis_values) take_special(*e, v);
-  const methods::MethodInfo& info = *schema_.FindMethod(method);
+  for (const auto& [e, v] : c.axis_settings) take_special(*e, v);
+  return c;
+}
 
-  ParamSet params;
-  for (const ParamSpec& p : info.params) params.Set(p.name, p.default_value);
-  methods::Budget budget = preset_;
+// Defaults, then fixed, then the method's overrides, then the axes; keys the method does not declare are skipped.
+void GridBuilder::Resolve(const Combination& c, const methods::MethodInfo& info, ParamSet* params,
+                          methods::Budget* budget) const {
+  for (const ParamSpec& p : info.params) params->Set(p.name, p.default_value);
+  *budget = preset_;
   auto apply = [&](const Entry& e, const YAML::Node& v) {
     if (const ParamSpec* p = FindParam(info, e.key)) {
-      params.Set(e.key, grid_yaml::ConvertScalar(v, *p, file_, e.path, e.key_node));
+      params->Set(e.key, grid_yaml::ConvertScalar(v, *p, file_, e.path, e.key_node));
     } else if (const ParamSpec* b = FindBudgetKey(e.key); b && !override_) {
-      SetBudgetValue(e.key, grid_yaml::ConvertScalar(v, *b, file_, e.path, e.key_node), &budget);
+      SetBudgetValue(e.key, grid_yaml::ConvertScalar(v, *b, file_, e.path, e.key_node), budget);
     }
   };
   for (const Entry& e : spec_.fixed) apply(e, e.value);
   for (const grid_spec::MethodOverrides& m : spec_.per_method)
-    if (m.method == method)
+    if (m.method == c.method)
       for (const Entry& e : m.entries) apply(e, e.value);
-  for (const auto& [e, v] : axis_values) apply(*e, v);
+  for (const auto& [e, v] : c.axis_settings) apply(*e, v);
+}
 
+std::vector<uint64_t> GridBuilder::SeedsFor(const Combination& c, const methods::Budget& budget) const {
   std::vector<uint64_t> seeds;
-  if (listed_seed) seeds = {*listed_seed};
-  else if (spec_.seed_rule.kind == grid_spec::SeedRule::Kind::kCount)
+  if (c.listed_seed) {
+    seeds = {*c.listed_seed};
+  } else if (spec_.seed_rule.kind == grid_spec::SeedRule::Kind::kCount) {
     for (int64_t s = 0; s < spec_.seed_rule.count; ++s) seeds.push_back(spec_.seed_rule.start + s);
-  else
+  } else {
     for (int64_t s = 0; s < budget.seeds; ++s) seeds.push_back(s);
+  }
+  return seeds;
+}
 
-  for (uint64_t seed : seeds) {
-    values["seed"] = static_cast<int64_t>(seed);
-    if (Excluded(values)) continue;
+void GridBuilder::AddCells(const std::vector<size_t>& combo, Grid* grid, std::set<std::string>* ids) const {
+  Combination c = At(combo);
+  const methods::MethodInfo& info = *schema_.FindMethod(c.method);
+  ParamSet params;
+  methods::Budget budget;
+  Resolve(c, info, &params, &budget);
+  for (uint64_t seed : SeedsFor(c, budget)) {
+    c.values["seed"] = static_cast<int64_t>(seed);
+    if (Excluded(c.values)) continue;
     Cell cell;
     cell.experiment = spec_.name;
-    cell.method = method;
-    cell.task = task;
+    cell.method = c.method;
+    cell.task = c.task;
     cell.seed = seed;
     cell.params = params;
     cell.budget = budget;
-    cell.config = CellConfig(method, task, seed, params, budget);
+    cell.config = CellConfig(c.method, c.task, seed, params, budget);
     cell.id = CellId(cell.config);
     if (!ids->insert(cell.id).second) {
       ++grid->merged_duplicates;
