@@ -139,10 +139,11 @@ class Env {
   virtual bool IsGrasped(int object_index) const = 0;
 
   // One control step (same substeps, reward, success and truncation as Step) that drives the arm toward the
-  // joint target q_target (7, rad) with joint-space PD + gravity compensation (computed torque, kp 400, kd 40,
-  // torques clipped to the motor limits: small steps settle in about 4 env steps, 0.3 rad jumps in about 10) instead of the OSC; gripper_action as Step's last dim (+1 closes). For tracking
-  // planned joint paths: feed successive waypoints, one per step. Throws std::invalid_argument on wrong size or
-  // non-finite values. Envs without a joint controller throw std::logic_error.
+  // joint target q_target (7, rad) with joint-space PD + gravity compensation instead of the OSC (computed
+  // torque, kp 400, kd 40, clipped to the motor limits: small steps settle in about 4 env steps, 0.3 rad jumps
+  // in about 10). gripper_action as Step's last dim (+1 closes). For tracking planned joint paths: feed
+  // successive waypoints, one per step. Throws std::invalid_argument on wrong size or non-finite values.
+  // Envs without a joint controller throw std::logic_error.
   virtual StepResult StepJointTarget(const Eigen::VectorXd& q_target, double gripper_action) {
     throw std::logic_error("this Env has no joint-target controller");
   }
