@@ -29,11 +29,14 @@ struct EnvBenchOptions {
 
 // The physics state at the start of one env step, to replay with raw mj_step.
 struct Snapshot {
-  std::vector<double> qpos, qvel, ctrl;
+  std::vector<double> qpos, qvel, ctrl, warmstart;
 };
 
 Snapshot Take(const mjModel* m, const mjData* d) {
-  return {{d->qpos, d->qpos + m->nq}, {d->qvel, d->qvel + m->nv}, {d->ctrl, d->ctrl + m->nu}};
+  return {{d->qpos, d->qpos + m->nq},
+          {d->qvel, d->qvel + m->nv},
+          {d->ctrl, d->ctrl + m->nu},
+          {d->qacc_warmstart, d->qacc_warmstart + m->nv}};
 }
 
 // Env steps with random actions; resets at the horizon (reset time excluded). Records each step's start state.
@@ -60,7 +63,8 @@ double TimeEnvSteps(envs::Env* env, const EnvBenchOptions& o, std::vector<Snapsh
   return seconds;
 }
 
-// 25 raw mj_step per snapshot with the snapshot's controls held: the same model, states and contacts.
+// 25 raw mj_step per snapshot with the snapshot's controls held (the last substep's torques of the previous
+// step) and its solver warm start: the same model, states and contacts as the env run.
 double TimeRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots) {
   mjData* d = mj_makeData(m);
   double seconds = 0;
@@ -69,6 +73,7 @@ double TimeRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots) 
     std::copy(s.qpos.begin(), s.qpos.end(), d->qpos);
     std::copy(s.qvel.begin(), s.qvel.end(), d->qvel);
     std::copy(s.ctrl.begin(), s.ctrl.end(), d->ctrl);
+    std::copy(s.warmstart.begin(), s.warmstart.end(), d->qacc_warmstart);
     const auto t0 = Clock::now();
     for (int k = 0; k < envs::kSubstepsPerStep; ++k) mj_step(m, d);
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
