@@ -128,35 +128,34 @@ fixed: {psl.use_llm: true, rl.batch_size: 32}
   }
 }
 
-class CellFromConfigRejects : public ::testing::TestWithParam<std::pair<std::string, std::string>> {};
-
-TEST_P(CellFromConfigRejects, ChangedConfig) {
+// Stored configs that no longer validate (a patch on a valid one -> the expected message); one test for all.
+TEST(CellFromConfig, RejectsChangedConfigs) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      std::pair{R"({"method": "plsl"})", "method: unknown method 'plsl' \\(did you mean 'psl'\\?\\)"},
+      std::pair{R"({"task": "RS-Cann"})", "task: unknown task 'RS-Cann' \\(did you mean 'RS-Can'\\?\\)"},
+      std::pair{R"({"schema": 0})", "schema 0 is not the current config schema 1"},
+      std::pair{R"({"seed": -1})", "seed: expected a non-negative int"},
+      std::pair{R"({"params": {"seq.pose_noise_sigma": 2.0}})", "params.seq.pose_noise_sigma: 2 is out of range \\[0, 1\\]"},
+      std::pair{R"({"params": {"rl.batch_size": 1.5}})", "params.rl.batch_size: expected an int"},
+      std::pair{R"({"params": {"psl.obs": "depth"}})", "'depth' is not one of state, rgb_wrist, rgb_global"},
+      std::pair{R"({"params": {"psl.obs": null}})", "params.psl.obs: declared now but missing"},
+      std::pair{R"({"params": {"psl.old_key": 1}})", "params.psl.old_key: not declared any more"},
+      std::pair{R"({"budget": {"eval_every": null}})", "budget.eval_every: declared now but missing"},
+      std::pair{R"({"budget": {"eval_every": 0}})", "budget.eval_every: 0 is below the minimum 1"},
+      std::pair{R"({"extra": 1})", "config.extra: not declared any more"}};
   harness::Grid g = Load("name: r\nbudget: smoke\nfixed: {method: psl, task: RS-Can, seed: 0}\n");
-  nlohmann::json config = g.cells.at(0).config;
-  config.merge_patch(nlohmann::json::parse(GetParam().first));
-  try {
-    harness::CellFromConfig(config, "r", Schema());
-    FAIL() << "accepted " << config.dump();
-  } catch (const harness::UsageError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex(GetParam().second))) << e.what();
+  for (const auto& [patch, expected] : cases) {
+    SCOPED_TRACE(patch);
+    nlohmann::json config = g.cells.at(0).config;
+    config.merge_patch(nlohmann::json::parse(patch));
+    try {
+      harness::CellFromConfig(config, "r", Schema());
+      ADD_FAILURE() << "accepted " << config.dump();
+    } catch (const harness::UsageError& e) {
+      EXPECT_TRUE(std::regex_search(e.what(), std::regex(expected))) << e.what();
+    }
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(
-    Cases, CellFromConfigRejects,
-    ::testing::Values(
-        std::pair{R"({"method": "plsl"})", "method: unknown method 'plsl' \\(did you mean 'psl'\\?\\)"},
-        std::pair{R"({"task": "RS-Cann"})", "task: unknown task 'RS-Cann' \\(did you mean 'RS-Can'\\?\\)"},
-        std::pair{R"({"schema": 0})", "schema 0 is not the current config schema 1"},
-        std::pair{R"({"seed": -1})", "seed: expected a non-negative int"},
-        std::pair{R"({"params": {"seq.pose_noise_sigma": 2.0}})", "params.seq.pose_noise_sigma: 2 is out of range \\[0, 1\\]"},
-        std::pair{R"({"params": {"rl.batch_size": 1.5}})", "params.rl.batch_size: expected an int"},
-        std::pair{R"({"params": {"psl.obs": "depth"}})", "'depth' is not one of state, rgb_wrist, rgb_global"},
-        std::pair{R"({"params": {"psl.obs": null}})", "params.psl.obs: declared now but missing"},
-        std::pair{R"({"params": {"psl.old_key": 1}})", "params.psl.old_key: not declared any more"},
-        std::pair{R"({"budget": {"eval_every": null}})", "budget.eval_every: declared now but missing"},
-        std::pair{R"({"budget": {"eval_every": 0}})", "budget.eval_every: 0 is below the minimum 1"},
-        std::pair{R"({"extra": 1})", "config.extra: not declared any more"}));
 
 }  // namespace
 }  // namespace grid_test
