@@ -18,7 +18,7 @@ DEB_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps configure build test ctest smoke bench reproduce-table2 clean help
+.PHONY: deps configure build test ctest smoke grids-check bench reproduce-table2 clean help
 
 help:
 	@echo "make deps | build | test | smoke | bench | reproduce-table2   (see README.md)"
@@ -45,11 +45,17 @@ ctest: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 # The smoke grid runs every registered method on a few tasks at the `smoke` budget, in a scratch database.
-smoke: build
-	rm -f $(BUILD_DIR)/smoke.db*
+smoke: build grids-check
+	rm -rf $(BUILD_DIR)/smoke.db* $(BUILD_DIR)/checkpoints $(BUILD_DIR)/logs
 	$(BIN) run experiments/smoke.yaml --budget smoke --db $(BUILD_DIR)/smoke.db
 	$(BIN) run experiments/smoke.yaml --budget smoke --db $(BUILD_DIR)/smoke.db --expect-none
 	$(BIN) status experiments/smoke.yaml --db $(BUILD_DIR)/smoke.db
+
+# Every committed grid must load against the registries (names, keys, values); --dry-run writes nothing.
+GRIDS := $(filter-out experiments/budgets.yaml,$(wildcard experiments/*.yaml))
+grids-check: build
+	@for g in $(GRIDS); do $(BIN) run $$g --dry-run --db $(BUILD_DIR)/grids-check.db > /dev/null || { echo "grid $$g does not load"; exit 2; }; done
+	@echo "grids-check: all $(words $(GRIDS)) grids load"
 
 test: deps ctest smoke
 
