@@ -7,6 +7,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "harness/cli.h"
 #include "harness/grid_yaml.h"
 
 namespace harness {
@@ -136,8 +137,13 @@ BudgetPresets ParseBudgets(const std::string& yaml_text, const std::string& path
 BudgetPresets LoadBudgets(const std::string& path) { return ParseBudgets(grid_yaml::ReadFile(path), path); }
 
 std::string DefaultBudgetsPath(const std::string& grid_path) {
-  std::filesystem::path dir = std::filesystem::path(grid_path).parent_path();
-  return (dir / "budgets.yaml").string();
+  // A grid outside experiments/ (a user's own file) still gets the project's presets.
+  std::filesystem::path beside = std::filesystem::path(grid_path).parent_path() / "budgets.yaml";
+  if (std::filesystem::exists(beside)) return beside.string();
+  std::filesystem::path project = std::filesystem::path(PSL_SOURCE_DIR) / "experiments" / "budgets.yaml";
+  if (std::filesystem::exists(project)) return project.string();
+  throw UsageError(fmt::format("{}: no budgets.yaml next to the grid, and the project's {} is missing", grid_path,
+                               project.string()));
 }
 
 }  // namespace harness

@@ -41,7 +41,7 @@ struct BudgetPresets {
 BudgetPresets LoadBudgets(const std::string& path);
 BudgetPresets ParseBudgets(const std::string& yaml_text, const std::string& path);
 
-// experiments/budgets.yaml next to the grid file `grid_path`.
+// budgets.yaml next to the grid file `grid_path`, else the project's experiments/budgets.yaml; throws UsageError if neither exists.
 std::string DefaultBudgetsPath(const std::string& grid_path);
 
 }  // namespace harness

@@ -75,5 +75,14 @@ TEST(LoadGridFile, UsesBudgetsNextToTheGridAndNamesTheFileInErrors) {
   std::filesystem::remove_all(dir);
 }
 
+// A user's grid outside experiments/, with no budgets.yaml beside it, gets the project's presets.
+TEST(LoadGridFile, GridWithoutBudgetsBesideItUsesTheProjectPresets) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("grid_nob_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "mine.yaml") << "name: mine\nbudget: smoke\nfixed: {method: random, task: RS-Can}\nseed: [0]\n";
+  EXPECT_EQ(harness::DefaultBudgetsPath((dir / "mine.yaml").string()), kRepoBudgets);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace grid_test
