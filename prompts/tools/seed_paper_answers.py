@@ -5,7 +5,7 @@ prompts/recorded/gpt-4/<task>.json, one entry per task of tasks.yaml.
 The answer text is copied from the paper's text exactly as printed (straight braces or curly quotes alike);
 the prompt is psl_prompt.txt with the task description filled in, as methods/psl/plan_prompt.cc builds it.
 The C++ store recomputes each entry's key from (model, temperature, system, prompt) when it loads.
-Usage: prompts/tools/seed_paper_answers.py /work/shared/paper/000_*.txt
+Usage: prompts/tools/seed_paper_answers.py PATH/TO/paper_text.txt   (the paper as plain text)
 """
 import json
 import pathlib
