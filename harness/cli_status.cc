@@ -66,21 +66,45 @@ void PrintFailures(const std::vector<CellRow>& rows, int max_failures) {
   if (total > max_failures) fmt::print("  ... and {} more failed cells\n", total - max_failures);
 }
 
-// Sums of fail.* metrics over the cells: how often each expected failure happened and in how many cells.
+// fail.* metrics (why episodes failed) summed per method and task, with the share of evaluation episodes.
 void PrintFailMetrics(Store& store, const std::vector<CellRow>& rows) {
-  Stmt q(store.db(), "SELECT key, SUM(value), COUNT(*) FROM metrics WHERE cell_id = ? AND key LIKE 'fail.%' "
+  Stmt q(store.db(), "SELECT substr(key, 6), SUM(value) FROM metrics WHERE cell_id = ? AND key LIKE 'fail.%' "
                      "GROUP BY key");
-  std::map<std::string, std::pair<double, int>> totals;
+  Stmt evals(store.db(), "SELECT COUNT(*) FROM episodes WHERE cell_id = ? AND phase = 'eval'");
+  struct Totals {
+    std::map<std::string, double> reasons;
+    int64_t eval_episodes = 0;
+    int cells = 0;
+  };
+  std::map<std::pair<std::string, std::string>, Totals> by_method_task;
   for (const CellRow& r : rows) {
+    Totals& t = by_method_task[{r.method, r.task}];
+    bool any = false;
     q.Bind(1, r.id);
     while (q.Step()) {
-      auto& t = totals[q.Text(0)];
-      t.first += q.Double(1);
-      t.second += 1;
+      t.reasons[q.Text(0)] += q.Double(1);
+      any = true;
     }
     q.Reset();
+    if (!any) continue;
+    t.cells += 1;
+    evals.Bind(1, r.id);
+    if (evals.Step()) t.eval_episodes += evals.Int(0);
+    evals.Reset();
   }
-  for (const auto& [key, t] : totals) fmt::print("  {:<32} {:>10g} in {} cell(s)\n", key, t.first, t.second);
+  bool header = false;
+  for (const auto& [method_task, t] : by_method_task) {
+    if (t.reasons.empty()) continue;
+    if (!header) fmt::print("  why episodes failed (fail.* metrics, share of evaluation episodes):\n");
+    header = true;
+    std::string line;
+    for (const auto& [reason, count] : t.reasons) {
+      line += fmt::format("{}{} {:g}", line.empty() ? "" : ", ", reason, count);
+      if (t.eval_episodes > 0) line += fmt::format(" ({:.2f})", count / static_cast<double>(t.eval_episodes));
+    }
+    fmt::print("    {} {}: {}; {} evaluation episodes in {} cell(s)\n", method_task.first, method_task.second, line,
+               t.eval_episodes, t.cells);
+  }
 }
 
 void PrintReport(Store& store, const std::string& title, const std::vector<CellRow>& rows, int not_registered,

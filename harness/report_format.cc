@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "harness/cli.h"
@@ -37,6 +38,36 @@ std::vector<std::string> Legend(const ResultTable& t, const TableOptions& o) {
   return lines;
 }
 
+bool AnyFailures(const ResultTable& t) {
+  for (const auto& row : t.entries)
+    for (const TableEntry& e : row)
+      if (!e.failures.empty()) return true;
+  return false;
+}
+
+// Methods that record why episodes failed (fail.* metrics: planners, the Seq module) get a second table.
+std::string FailureSection(const ResultTable& t) {
+  if (!AnyFailures(t)) return "";
+  std::string out = "\n### Why evaluation episodes failed\n\nShare of the evaluation episodes of the finished cells, "
+                    "pooled over seeds, per recorded reason (`fail.<reason>` metrics).\n\n";
+  std::string header = "| method |", rule = "|---|";
+  for (const std::string& c : t.columns) {
+    header += fmt::format(" {} |", ColumnTitle(t, c));
+    rule += "---|";
+  }
+  out += header + "\n" + rule + "\n";
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    std::string line = fmt::format("| {} |", t.rows[r].label);
+    bool any = false;
+    for (const TableEntry& e : t.entries[r]) {
+      line += fmt::format(" {} |", FailureText(e));
+      any = any || !e.failures.empty();
+    }
+    if (any) out += line + "\n";
+  }
+  return out;
+}
+
 std::string Markdown(const ResultTable& t, const TableOptions& o) {
   std::string out = fmt::format("## {}\n\n", t.grid_name);
   if (!t.description.empty()) out += t.description + "\n\n";
@@ -58,7 +89,7 @@ std::string Markdown(const ResultTable& t, const TableOptions& o) {
   }
   out += "\n";
   for (const std::string& line : Legend(t, o)) out += "- " + line + "\n";
-  return out;
+  return out + FailureSection(t);
 }
 
 std::string CsvField(const std::string& s) {
@@ -73,7 +104,7 @@ std::string Number(double v) { return fmt::format("{:.4f}", v); }
 std::string Csv(const ResultTable& t) {
   std::string out =
       "row,method,setting,column_key,column,ours_final_mean,ours_final_std,ours_max_mean,ours_max_std,ours_n,"
-      "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget\n";
+      "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget,eval_episodes,failures\n";
   for (size_t r = 0; r < t.rows.size(); ++r) {
     std::string setting;
     for (const auto& [k, v] : t.rows[r].setting) {
@@ -89,7 +120,7 @@ std::string Csv(const ResultTable& t) {
           has ? Number(e.max_success.mean) : "", has ? Number(e.max_success.std) : "",
           std::to_string(e.finished), std::to_string(e.expected), std::to_string(e.failed), OursText(e, false),
           e.paper ? Number(e.paper->mean) : "", e.paper && e.paper->spread ? Number(*e.paper->spread) : "",
-          e.paper ? e.paper->spread_kind : "", t.budget.name};
+          e.paper ? e.paper->spread_kind : "", t.budget.name, std::to_string(e.eval_episodes), FailureCounts(e)};
       for (std::string& field : f) field = CsvField(field);
       out += fmt::format("{}\n", fmt::join(f.begin(), f.end(), ","));
     }
@@ -167,6 +198,26 @@ std::string OursText(const TableEntry& e, bool max_over_evals) {
   std::string n = e.finished == e.expected ? fmt::format("n={}", s.n) : fmt::format("n={}/{}", s.n, e.expected);
   if (e.failed > 0) n += fmt::format(", {} failed", e.failed);
   return fmt::format("{:.2f} ± {:.2f} ({})", s.mean, s.std, n);
+}
+
+std::string FailureText(const TableEntry& e) {
+  if (e.failures.empty()) return e.finished > 0 && e.eval_episodes > 0 ? "none" : "—";
+  std::vector<std::pair<double, std::string>> by_count;
+  for (const auto& [reason, count] : e.failures) by_count.push_back({-count, reason});
+  std::sort(by_count.begin(), by_count.end());
+  std::string out;
+  for (const auto& [neg, reason] : by_count) {
+    if (!out.empty()) out += ", ";
+    out += e.eval_episodes > 0 ? fmt::format("{} {:.2f}", reason, -neg / static_cast<double>(e.eval_episodes))
+                               : fmt::format("{} {:g}", reason, -neg);
+  }
+  return e.eval_episodes > 0 ? fmt::format("{} (of {})", out, e.eval_episodes) : out;
+}
+
+std::string FailureCounts(const TableEntry& e) {
+  std::string out;
+  for (const auto& [reason, count] : e.failures) out += fmt::format("{}{}={:g}", out.empty() ? "" : ";", reason, count);
+  return out;
 }
 
 std::string PaperText(const TableEntry& e) {

@@ -20,6 +20,11 @@ struct TableOptions {
 std::string OursText(const TableEntry& entry, bool max_over_evals);
 // The paper's printed number ("0.85 ± 0.21", "0.69"), or "—" when the paper prints none here.
 std::string PaperText(const TableEntry& entry);
+// Why evaluation episodes failed: "grasp_slipped 0.10, ik 0.03 (of 150)" (share of the entry's evaluation
+// episodes, most frequent first), "none" when finished cells recorded no failure, "—" without results.
+std::string FailureText(const TableEntry& entry);
+// The raw counts for CSV: "grasp_slipped=15;ik=5" (sorted by reason).
+std::string FailureCounts(const TableEntry& entry);
 
 std::string RenderTable(const ResultTable& table, TableFormat format, const TableOptions& options);
 

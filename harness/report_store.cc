@@ -80,6 +80,26 @@ std::vector<StoredCell> LoadStoredCells(const std::string& db_path, const std::s
     out[it->second].curve.push_back({sqlite3_column_int64(curve.get(), 1), sqlite3_column_double(curve.get(), 2)});
   }
   Finish(rc, db.get(), db_path);
+  // Expected failures (why an episode failed) and the evaluation episodes they are counted against.
+  Statement failures = Prepare(db.get(), db_path,
+                               "SELECT m.cell_id, substr(m.key, 6), SUM(m.value) FROM metrics m JOIN experiment_cells e "
+                               "ON e.cell_id = m.cell_id WHERE e.experiment = ?1 AND m.key LIKE 'fail.%' "
+                               "GROUP BY m.cell_id, m.key",
+                               experiment);
+  while ((rc = sqlite3_step(failures.get())) == SQLITE_ROW) {
+    auto it = index.find(Text(failures.get(), 0));
+    if (it != index.end()) out[it->second].failures[Text(failures.get(), 1)] = sqlite3_column_double(failures.get(), 2);
+  }
+  Finish(rc, db.get(), db_path);
+  Statement evals = Prepare(db.get(), db_path,
+                            "SELECT p.cell_id, COUNT(*) FROM episodes p JOIN experiment_cells e ON e.cell_id = "
+                            "p.cell_id WHERE e.experiment = ?1 AND p.phase = 'eval' GROUP BY p.cell_id",
+                            experiment);
+  while ((rc = sqlite3_step(evals.get())) == SQLITE_ROW) {
+    auto it = index.find(Text(evals.get(), 0));
+    if (it != index.end()) out[it->second].eval_episodes = sqlite3_column_int64(evals.get(), 1);
+  }
+  Finish(rc, db.get(), db_path);
   return out;
 }
 

@@ -1,8 +1,10 @@
 // Read-only access to one experiment's stored results, for reports (`psl-harness table`). Uses only the public
-// schema: experiment_cells (grid membership), cells (identity, status, config JSON) and curve. Owner: results.
+// schema: experiment_cells (grid membership), cells (identity, status, config JSON), curve, episodes
+// (evaluation episode counts) and metrics (fail.* sums). Owner: results.
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,9 @@ struct StoredCell {
   std::string budget;               // config.budget.name
   nlohmann::json config;            // canonical config as stored
   std::vector<StoredPoint> curve;   // ascending in episodes
+  int64_t eval_episodes = 0;        // evaluation episodes stored (all evaluation points)
+  std::map<std::string, double> failures;  // reason -> sum of the cell's `fail.<reason>` metrics (planners: one
+                                           // per failed evaluation episode)
 };
 
 // Every cell stored under `experiment` (any budget), with its curve. Throws UsageError when the database

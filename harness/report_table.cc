@@ -116,6 +116,8 @@ void AddCell(const Cell& cell, const StoredCell* stored, Collected* out) {
     return;
   }
   out->entry.finished++;
+  out->entry.eval_episodes += stored->eval_episodes;
+  for (const auto& [reason, count] : stored->failures) out->entry.failures[reason] += count;
   out->final_values.push_back(stored->curve.back().success_rate);
   double best = 0;
   for (const StoredPoint& p : stored->curve) best = std::max(best, p.success_rate);

@@ -31,6 +31,8 @@ struct TableEntry {
   SeedSummary final_success;   // success at each finished cell's last evaluation point (the headline)
   SeedSummary max_success;     // maximum over each finished cell's evaluation points (what the official code logs)
   std::optional<PaperNumber> paper;
+  int64_t eval_episodes = 0;                // evaluation episodes of the finished cells, pooled over seeds
+  std::map<std::string, double> failures;   // reason -> fail.<reason> count over the finished cells
 };
 
 struct TableRow {

@@ -27,6 +27,13 @@ INSERT INTO cells(id, method, task, seed, config, status) VALUES
   ('c', 'random', 'RS-Lift', 0, '{"budget":{"name":"smoke"},"params":{}}', 'done');
 INSERT INTO experiment_cells VALUES ('g', 'b', 1), ('g', 'a', 0), ('other', 'c', 0);
 INSERT INTO curve VALUES ('a', 100, 0, 0, 0.8, 0, 0, 10), ('a', 0, 0, 0, 0.1, 0, 0, 10), ('c', 0, 0, 0, 1, 0, 0, 10);
+CREATE TABLE episodes(cell_id TEXT, phase TEXT, ep_index INTEGER, at_episode INTEGER, success INTEGER,
+                      ep_return REAL, length INTEGER, stages_completed INTEGER, PRIMARY KEY(cell_id, phase, ep_index));
+INSERT INTO episodes VALUES ('a', 'eval', 0, 0, 1, 0, 50, 2), ('a', 'eval', 1, 0, 0, 0, 50, 1),
+  ('a', 'eval', 2, 0, 0, 0, 50, 0), ('a', 'train', 0, 0, 0, 0, 50, 0), ('c', 'eval', 0, 0, 0, 0, 50, 0);
+CREATE TABLE metrics(cell_id TEXT, key TEXT, step INTEGER, value REAL, PRIMARY KEY(cell_id, key, step));
+INSERT INTO metrics VALUES ('a', 'fail.ik', 1, 1), ('a', 'fail.grasp_slipped', 2, 1), ('a', 'fail.ik', 7, 1),
+  ('a', 'time.cell_s', 0, 12), ('c', 'fail.ik', 0, 1);
 )";
 
 class StoreFixture : public ::testing::Test {
@@ -55,6 +62,17 @@ TEST_F(StoreFixture, ReadsOneExperimentsCellsInGridOrderWithSortedCurves) {
   EXPECT_DOUBLE_EQ(cells[0].curve[1].success_rate, 0.8);
   EXPECT_EQ(cells[1].status, "failed");
   EXPECT_TRUE(cells[1].curve.empty());
+}
+
+TEST_F(StoreFixture, SumsFailureReasonsAndCountsEvaluationEpisodesPerCell) {
+  std::vector<StoredCell> cells = LoadStoredCells(path_, "g");
+  ASSERT_EQ(cells.size(), 2u);
+  EXPECT_EQ(cells[0].eval_episodes, 3);  // train episodes are not counted
+  ASSERT_EQ(cells[0].failures.size(), 2u);  // other metrics (time.cell_s) are not failures
+  EXPECT_DOUBLE_EQ(cells[0].failures.at("ik"), 2.0);
+  EXPECT_DOUBLE_EQ(cells[0].failures.at("grasp_slipped"), 1.0);
+  EXPECT_EQ(cells[1].eval_episodes, 0);
+  EXPECT_TRUE(cells[1].failures.empty());  // cell c's failure belongs to another experiment
 }
 
 TEST_F(StoreFixture, UnknownExperimentIsEmpty) { EXPECT_TRUE(LoadStoredCells(path_, "nope").empty()); }

@@ -189,10 +189,46 @@ TEST(RenderTable, MarkdownCsvAndLatexShowOursBesidePaper) {
   std::string csv = RenderTable(t, TableFormat::kCsv, {});
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "row,method,setting,column_key,column,ours_final_mean,ours_final_std,ours_max_mean,ours_max_std,ours_n,"
-            "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget");
+            "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget,eval_episodes,failures");
   EXPECT_NE(csv.find("PSL,psl,,task,RS-Can,0.5000,0.0000,0.5000,0.0000,1,1,0,"), std::string::npos) << csv;
   std::string tex = RenderTable(t, TableFormat::kLatex, {});
   EXPECT_NE(tex.find("PSL & $0.50 \\pm 0.00$ (n=1) & $1.00 \\pm 0.10$ \\\\"), std::string::npos) << tex;
+}
+
+TEST(RenderTable, FailureReasonsArePooledOverSeedsAsSharesOfEvaluationEpisodes) {
+  Grid grid;
+  grid.name = "g";
+  grid.budget_name = "quick";
+  grid.cells.push_back(MakeCell("saycan", "RS-Can", 0, 0));
+  grid.cells.push_back(MakeCell("saycan", "RS-Can", 1, 0));
+  grid.cells.push_back(MakeCell("psl", "RS-Can", 0, 0));
+  StoredCell a = Stored(grid.cells[0], {{0, 0.7}}), b = Stored(grid.cells[1], {{0, 0.9}});
+  a.eval_episodes = b.eval_episodes = 10;
+  a.failures = {{"ik", 1}, {"grasp_slipped", 2}};
+  b.failures = {{"grasp_slipped", 1}};
+  StoredCell c = Stored(grid.cells[2], {{0, 1.0}});
+  c.eval_episodes = 10;
+  ResultTable t = BuildTable(grid, {a, b, c}, {});
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(FailureText(t.entries[0][0]), "grasp_slipped 0.15, ik 0.05 (of 20)");
+  EXPECT_EQ(FailureText(t.entries[1][0]), "none");
+  EXPECT_EQ(FailureCounts(t.entries[0][0]), "grasp_slipped=3;ik=1");
+  std::string md = RenderTable(t, TableFormat::kMarkdown, {});
+  EXPECT_NE(md.find("### Why evaluation episodes failed"), std::string::npos) << md;
+  EXPECT_NE(md.find("| saycan | grasp_slipped 0.15, ik 0.05 (of 20) |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| psl | none |"), std::string::npos) << md;  // rows without failures stay out of it
+  std::string csv = RenderTable(t, TableFormat::kCsv, {});
+  EXPECT_NE(csv.find(",20,grasp_slipped=3;ik=1\n"), std::string::npos) << csv;
+}
+
+TEST(RenderTable, NoFailureSectionWhenNoMethodRecordsFailures) {
+  Grid grid;
+  grid.name = "g";
+  grid.budget_name = "quick";
+  grid.cells.push_back(MakeCell("psl", "RS-Can", 0, 0));
+  ResultTable t = BuildTable(grid, {Stored(grid.cells[0], {{0, 0.5}})}, {});
+  EXPECT_EQ(RenderTable(t, TableFormat::kMarkdown, {}).find("Why evaluation"), std::string::npos);
+  EXPECT_EQ(FailureText(t.entries[0][0]), "—");  // no evaluation episodes stored: nothing to say
 }
 
 }  // namespace
