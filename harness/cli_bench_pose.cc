@@ -26,6 +26,7 @@ struct PoseBenchArgs {
   int height = 256;
   std::vector<std::string> cameras = methods::psl::VisionViews{}.cameras;
   std::string estimator = "box";
+  bool no_model_offset = false;
   bool json = false;
 };
 
@@ -54,6 +55,7 @@ void RunPoseBench(const PoseBenchArgs& args) {
   views.height = args.height;
   views.cameras = args.cameras;
   views.estimate.estimator = args.estimator == "box" ? vision::PositionEstimator::kBoxCenter : vision::PositionEstimator::kMean;
+  views.model_center_offset = !args.no_model_offset;
   std::vector<std::vector<double>> errors(task.objects.size());
   std::vector<int> unseen(task.objects.size(), 0);
   std::vector<Eigen::Vector3d> bias(task.objects.size(), Eigen::Vector3d::Zero());  // mean signed error, movable
@@ -116,6 +118,8 @@ void AddBenchPoseCommand(CLI::App& bench) {
   cmd->add_option("--cameras", args->cameras, "the views (comma separated)")->delimiter(',')->capture_default_str();
   cmd->add_option("--estimator", args->estimator, "mean (paper) | box (bounding-box centre)")
       ->check(CLI::IsMember({"mean", "box"}))->capture_default_str();
+  cmd->add_flag("--no-model-offset", args->no_model_offset,
+                "report the raw box centre (no shape-centre-to-origin offset from the object model)");
   cmd->add_flag("--json", args->json, "print JSON");
   cmd->callback([args] { RunPoseBench(*args); });
 }

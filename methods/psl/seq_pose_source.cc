@@ -18,6 +18,14 @@ SceneSnapshot VisionSnapshot(envs::Env& env, const VisionViews& views) {
   }
   const int n = static_cast<int>(env.task().objects.size());
   vision::SceneEstimate estimate = vision::EstimateScene(frames, n, views.estimate);
+  if (views.model_center_offset && views.estimate.estimator == vision::PositionEstimator::kBoxCenter) {
+    for (int i = 0; i < n; ++i) {
+      // Objects that move (free or hinged) are estimated as their body origin; fixed bins and pegs as seen.
+      const int body = env.task().objects[i].body_id;
+      const bool moves = env.task().objects[i].movable || (body >= 0 && env.model()->body_jntnum[body] > 0);
+      if (estimate.object_pos_w[i] && moves) *estimate.object_pos_w[i] -= ShapeCenterOffset(env, i);
+    }
+  }
   return {std::move(estimate.object_pos_w), std::move(estimate.scene)};
 }
 
@@ -39,6 +47,30 @@ Eigen::Vector3d BodyPosition(const envs::Env& env, int object_index) {
     throw std::logic_error(fmt::format("task {}: object '{}' has no body id", env.task().name,
                                        env.task().objects.at(object_index).name));
   return Eigen::Map<const Eigen::Vector3d>(env.data()->xpos + 3 * body);
+}
+
+Eigen::Vector3d ShapeCenterOffset(const envs::Env& env, int object_index) {
+  const mjModel* m = env.model();
+  const mjData* d = env.data();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+  for (int g : env.task().objects.at(object_index).geom_ids) {
+    const mjtNum* s = m->geom_size + 3 * g;
+    Eigen::Vector3d half;  // half extents in the geom frame
+    switch (m->geom_type[g]) {
+      case mjGEOM_BOX: case mjGEOM_ELLIPSOID: half = {s[0], s[1], s[2]}; break;
+      case mjGEOM_SPHERE: half = Eigen::Vector3d::Constant(s[0]); break;
+      case mjGEOM_CAPSULE: half = {s[0], s[0], s[0] + s[1]}; break;
+      case mjGEOM_CYLINDER: half = {s[0], s[0], s[1]}; break;
+      default: continue;  // planes, meshes, height fields: no movable object here uses them
+    }
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rot(d->geom_xmat + 9 * g);
+    const Eigen::Vector3d extent = rot.cwiseAbs() * half;  // world half extents of the rotated box
+    const Eigen::Vector3d center = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
+    lo = lo.cwiseMin(center - extent);
+    hi = hi.cwiseMax(center + extent);
+  }
+  if (lo.x() > hi.x()) return Eigen::Vector3d::Zero();
+  return 0.5 * (lo + hi) - BodyPosition(env, object_index);
 }
 
 double BodyYaw(const envs::Env& env, int object_index) {

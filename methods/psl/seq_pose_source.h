@@ -21,6 +21,13 @@ struct VisionViews {
   int width = 256;
   int height = 256;
   vision::VisionConfig estimate = BoxCenterConfig();
+  // The box centre of an object's points is the centre of its shape, which is not its body origin for an
+  // asymmetric object (a nut's box spans ring and handle; its origin is the ring centre). When true, the
+  // estimate is moved by the offset from the shape's box centre to the body origin, computed from the object's
+  // model geometry at its simulator orientation (vision mode already takes orientation from the simulator, as
+  // the official code does). Only with kBoxCenter, for objects that move (free or hinged: the door); zero for
+  // symmetric objects.
+  bool model_center_offset = true;
   static vision::VisionConfig BoxCenterConfig() {
     vision::VisionConfig c;
     c.estimator = vision::PositionEstimator::kBoxCenter;
@@ -44,6 +51,9 @@ SceneSnapshot OracleSnapshot(const envs::Env& env);
 std::optional<Eigen::Vector3d> SitePosition(const envs::Env& env, const std::string& site);
 // Origin of a TaskInfo object's body from the simulator.
 Eigen::Vector3d BodyPosition(const envs::Env& env, int object_index);
+// World-frame offset from the body origin of a TaskInfo object to the centre of the axis-aligned box around its
+// collision geoms at the current simulator pose (box, sphere, capsule, cylinder, ellipsoid bounds).
+Eigen::Vector3d ShapeCenterOffset(const envs::Env& env, int object_index);
 // Yaw of a TaskInfo object's body about world z (from the simulator; both pose modes, as the official code).
 double BodyYaw(const envs::Env& env, int object_index);
 

@@ -8,6 +8,7 @@
 #include "envs/registry.h"
 #include "methods/psl/seq_ik.h"
 #include "methods/psl/seq_motion.h"
+#include "methods/psl/seq_pose_source.h"
 
 namespace {
 
@@ -45,6 +46,39 @@ TEST(GroundPlanExact, UnknownLabelIsAnErrorNamingIt) {
         }
       },
       std::invalid_argument);
+}
+
+TEST(ShapeCenterOffset, ZeroForTheCanAndTowardTheHandleForTheNut) {
+  const auto can_env = envs::MakeEnv("RS-Can");
+  can_env->Reset(1);
+  EXPECT_LT(methods::psl::ShapeCenterOffset(*can_env, 0).norm(), 1e-9);  // a cylinder centred on its origin
+  const auto nut_env = envs::MakeEnv("RS-NutSquare");
+  nut_env->Reset(1);
+  const Eigen::Vector3d offset = methods::psl::ShapeCenterOffset(*nut_env, 0);
+  EXPECT_GT(offset.head<2>().norm(), 0.01);  // the handle sticks out of the ring on one side
+  EXPECT_LT(std::abs(offset.z()), 1e-6);     // flat: ring and handle share their height
+  const std::optional<Eigen::Vector3d> handle = methods::psl::SitePosition(*nut_env, "square_nut_handle_site");
+  ASSERT_TRUE(handle.has_value());
+  const Eigen::Vector3d to_handle = *handle - methods::psl::BodyPosition(*nut_env, 0);
+  EXPECT_GT(offset.head<2>().dot(to_handle.head<2>()), 0);  // from the ring centre toward the handle
+}
+
+TEST(VisionSnapshot, NutEstimateIsTheRingCentreWithinOneCentimetre) {
+  const auto env = envs::MakeEnv("RS-NutSquare");
+  methods::psl::VisionViews raw;
+  raw.model_center_offset = false;  // the raw box centre sits between ring and handle
+  double corrected_sum = 0, raw_sum = 0;
+  for (uint64_t seed : {0u, 1u, 2u, 3u}) {
+    env->Reset(seed);
+    const Eigen::Vector3d truth = methods::psl::BodyPosition(*env, 0);
+    const methods::psl::SceneSnapshot snap = methods::psl::VisionSnapshot(*env, methods::psl::VisionViews{});
+    const methods::psl::SceneSnapshot uncorrected = methods::psl::VisionSnapshot(*env, raw);
+    ASSERT_TRUE(snap.object_pos_w[0].has_value() && uncorrected.object_pos_w[0].has_value());
+    EXPECT_LT((*snap.object_pos_w[0] - truth).norm(), 0.01) << "seed " << seed;
+    corrected_sum += (*snap.object_pos_w[0] - truth).norm();
+    raw_sum += (*uncorrected.object_pos_w[0] - truth).norm();
+  }
+  EXPECT_LT(corrected_sum, 0.5 * raw_sum);  // measured: 3 mm vs 12 mm median over 50 resets
 }
 
 TEST(SeqIk, ReachesAPoseInFrontOfTheRobot) {
