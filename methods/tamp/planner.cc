@@ -1,0 +1,478 @@
+#include "methods/tamp/planner.h"
+
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "envs/core/ik.h"
+#include "envs/core/mujoco_util.h"
+#include "envs/core/panda.h"
+#include "envs/robosuite/rs_geometry.h"
+#include "methods/planning/joint_planner.h"
+#include "methods/planning/robot_spheres.h"
+#include "methods/planning/sim_checker.h"
+#include "methods/psl/seq_motion.h"
+#include "methods/scripted/oracle_policy.h"
+#include "methods/scripted/pick_place_script.h"
+#include "methods/scripted/pose_control.h"
+
+namespace methods::tamp {
+namespace {
+
+using scripted::AxisYaw;
+using scripted::GraspSpecFor;
+using scripted::RotZ;
+using scripted::WrapAngle;
+
+constexpr double kHoverHeight = 0.06;     // pre-grasp: grip site at least this far above the grasp, m
+constexpr double kTopClearance = 0.05;    // ... and this far above the object top, m
+constexpr double kWallMargin = 0.02;      // placements keep the footprint this far inside compartment walls, m
+constexpr double kMaxWristTurn = -1.8;    // hand turns about world z from the reset orientation stay inside
+constexpr double kMaxWristTurnUp = 3.2;   //   [kMaxWristTurn, kMaxWristTurnUp] (joint 7's range; scripted README)
+constexpr double kLineStepM = 0.01;       // straight segments: one IK point per this distance, m
+constexpr double kLineMaxJump = 0.2;      // largest joint change (inf-norm) between two points of a line, rad
+constexpr double kLiftSkipM = 0.02;       // lifting: the first 2 cm (object still on its support) are not checked
+constexpr double kCheckRes = 0.02;        // joint-space resolution of segment checks, rad
+constexpr double kStartEscapeRad = 0.2;   // a start in contact is left through this joint-space ball (as seq_motion)
+constexpr double kCheckerMargin = 0.005;  // sim checker margin on robot/held geoms, m (as the Sequencer's)
+constexpr int kIkTries = 3;               // IK calls (each with its own restarts) per key pose
+
+bool IsCompartment(const std::string& region) { return region.rfind("compartment", 0) == 0; }
+
+}  // namespace
+
+const char* AsString(PlanFailure f) {
+  switch (f) {
+    case PlanFailure::kNone: return "none";
+    case PlanFailure::kNoPlan: return "no_plan";
+    case PlanFailure::kIk: return "ik";
+    case PlanFailure::kMotionPlan: return "motion_plan";
+    case PlanFailure::kBudget: return "budget";
+  }
+  return "?";
+}
+
+struct TampPlanner::Impl {
+  const envs::Env& env;
+  const envs::TaskInfo& task;
+  TampConfig config;
+  envs::Rng rng;
+  uint64_t seed;
+  planning::RobotSpheres robot;
+  envs::IkSolver ik;
+  planning::JointLimits limits;
+  std::vector<int> arm_adr;
+  envs::DataPtr world;
+  Eigen::Matrix3d down_rot;
+  Eigen::Vector3d closing_local;
+  Eigen::Vector2d base_xy;
+  std::chrono::steady_clock::time_point deadline;
+  // Failure bookkeeping of one Plan() call.
+  int deepest = -1;
+  PlanFailure deepest_failure = PlanFailure::kNone;
+  int samples_tried = 0;
+
+  Impl(const envs::Env& e, TampConfig c, uint64_t s)
+      : env(e), task(e.task()), config(std::move(c)), rng(s), seed(s), robot(e.model(), e.arm_qpos_adr()),
+        ik(e.model()), limits(psl::ArmLimits(e)), arm_adr(e.arm_qpos_adr()), world(mj_makeData(e.model())) {
+    const mjData* d = env.data();
+    Eigen::Matrix3d site_rot;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) site_rot(r, k) = d->site_xmat[9 * env.ee_site_id() + 3 * r + k];
+    down_rot = site_rot;
+    closing_local = site_rot.transpose() * scripted::ClosingAxis(env);
+    const int base = mj_name2id(env.model(), mjOBJ_BODY, envs::panda::kBaseBody);
+    base_xy = Eigen::Vector2d(env.data()->xpos[3 * base], env.data()->xpos[3 * base + 1]);
+  }
+
+  int FreeQposAdr(int object) const {
+    const int body = task.objects.at(object).body_id;
+    const int jnt = env.model()->body_jntadr[body];
+    if (jnt < 0) throw std::logic_error(fmt::format("tamp: object '{}' has no free joint", task.objects[object].name));
+    return env.model()->jnt_qposadr[jnt];
+  }
+
+  void Load(const std::vector<double>& qpos) const {
+    std::copy(qpos.begin(), qpos.end(), world->qpos);
+    mj_kinematics(env.model(), world.get());
+  }
+  std::vector<double> WithArm(std::vector<double> qpos, const Eigen::VectorXd& q) const {
+    for (size_t i = 0; i < arm_adr.size(); ++i) qpos[arm_adr[i]] = q[i];
+    return qpos;
+  }
+  std::vector<double> WithObject(std::vector<double> qpos, int object, const Eigen::Vector3d& p,
+                                 const Eigen::Quaterniond& q) const {
+    const int adr = FreeQposAdr(object);
+    for (int i = 0; i < 3; ++i) qpos[adr + i] = p[i];
+    qpos[adr + 3] = q.w(), qpos[adr + 4] = q.x(), qpos[adr + 5] = q.y(), qpos[adr + 6] = q.z();
+    return qpos;
+  }
+  void ObjectPose(const std::vector<double>& qpos, int object, Eigen::Vector3d* p, Eigen::Quaterniond* q) const {
+    const int adr = FreeQposAdr(object);
+    *p = Eigen::Vector3d(qpos[adr], qpos[adr + 1], qpos[adr + 2]);
+    *q = Eigen::Quaterniond(qpos[adr + 3], qpos[adr + 4], qpos[adr + 5], qpos[adr + 6]).normalized();
+  }
+
+  std::unique_ptr<planning::SimChecker> Checker(const std::vector<double>& qpos, int held, int ignored) const {
+    Load(qpos);
+    planning::SimCheckerConfig c;
+    c.margin_m = kCheckerMargin;
+    if (held >= 0) c.held_body = task.objects.at(held).body_id;
+    if (ignored >= 0) c.ignored_bodies.push_back(task.objects.at(ignored).body_id);
+    return std::make_unique<planning::SimChecker>(robot, world.get(), c);
+  }
+
+  void Fail(int k, PlanFailure f) {
+    if (k >= deepest) {
+      deepest = k;
+      deepest_failure = f;
+    }
+  }
+  bool OutOfTime() const { return std::chrono::steady_clock::now() >= deadline; }
+
+  // IK for a grip-site pose whose solution passes `checker`.
+  bool SolvePose(const Eigen::Vector3d& pos, const Eigen::Matrix3d& rot, const Eigen::VectorXd& seed_q,
+                 const planning::CollisionChecker& checker, const std::vector<double>& qpos, Eigen::VectorXd* out) {
+    Load(qpos);
+    envs::IkTarget target{pos, Eigen::Quaterniond(rot)};
+    Eigen::VectorXd s = seed_q;
+    for (int t = 0; t < kIkTries; ++t) {
+      const envs::IkResult r = ik.Solve(target, s, world.get(), &rng);
+      if (r && checker.IsValid(r.q)) {
+        *out = r.q;
+        return true;
+      }
+      for (int i = 0; i < s.size(); ++i)
+        s[i] = std::uniform_real_distribution<double>(limits.lower[i], limits.upper[i])(rng);
+    }
+    return false;
+  }
+
+  // A straight grip-site line from `from` to `to` at orientation rot, as joint waypoints starting at q0 (which
+  // must reach `from`); points closer than skip_m to `from` are not collision-checked.
+  bool StraightPath(const Eigen::VectorXd& q0, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                    const Eigen::Matrix3d& rot, const planning::CollisionChecker& checker,
+                    const std::vector<double>& qpos, double skip_m, std::vector<Eigen::VectorXd>* path) {
+    Load(qpos);
+    const int n = std::max(1, static_cast<int>(std::ceil((to - from).norm() / kLineStepM)));
+    path->assign(1, q0);
+    envs::IkOptions opt;
+    opt.restarts = 0;
+    for (int i = 1; i <= n; ++i) {
+      const Eigen::Vector3d p = from + (to - from) * (static_cast<double>(i) / n);
+      const envs::IkResult r = ik.Solve(envs::IkTarget{p, Eigen::Quaterniond(rot)}, path->back(), world.get(), &rng, opt);
+      if (!r) return false;
+      if ((r.q - path->back()).cwiseAbs().maxCoeff() > kLineMaxJump) return false;
+      if ((p - from).norm() >= skip_m) {
+        if (!checker.IsValid(r.q) || !planning::SegmentIsValid(checker, path->back(), r.q, kCheckRes)) return false;
+      }
+      path->push_back(r.q);
+    }
+    return true;
+  }
+
+  bool Motion(const planning::CollisionChecker& checker, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+              std::vector<Eigen::VectorXd>* path) {
+    const bool start_free = checker.IsValid(start);
+    const planning::FunctionChecker escape(
+        [&](const Eigen::VectorXd& q) { return checker.IsValid(q) || (q - start).norm() < kStartEscapeRad; });
+    planning::JointPlannerConfig pc;
+    pc.planner = config.planner;
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    pc.time_s = std::max(0.05, std::min(config.motion_time_s, left));
+    pc.seed = seed;
+    const planning::JointPath jp = planning::PlanJointPath(
+        start_free ? checker : static_cast<const planning::CollisionChecker&>(escape), limits, start, goal, pc);
+    if (jp.status != planning::PlanStatus::kSolved) return false;
+    *path = jp.waypoints;
+    return true;
+  }
+
+  // ---- samplers -------------------------------------------------------------------------------------------
+  double ResetClosingYaw() const {
+    const Eigen::Vector3d c = down_rot * closing_local;
+    return std::atan2(c.y(), c.x());
+  }
+
+  std::vector<Grasp> SampleGrasps(const std::vector<double>& qpos, int object, int n) {
+    const envs::ObjectInfo& info = task.objects.at(object);
+    const scripted::GraspSpec& spec = GraspSpecFor(info.name);
+    Eigen::Vector3d obj_p;
+    Eigen::Quaterniond obj_q;
+    ObjectPose(qpos, object, &obj_p, &obj_q);
+    Eigen::Vector3d ref = obj_p;
+    if (spec.at_handle) {
+      Load(qpos);
+      const int site = envs::RequireId(env.model(), mjOBJ_SITE, info.name + "_handle_site");
+      ref = Eigen::Map<const Eigen::Vector3d>(world->site_xpos + 3 * site);
+    }
+    // Hand turns about world z that put the closing axis across the object's grasp faces, nearest first.
+    const double c0 = ResetClosingYaw();
+    std::vector<double> turns;
+    if (spec.symmetry == 0) {  // round: any yaw; try the reset yaw, then eighth turns
+      for (int k = -4; k <= 4; ++k) turns.push_back(k * M_PI / 4);
+    } else {
+      const double period = spec.symmetry == 1 ? M_PI : M_PI / 2;
+      const double a0 = WrapAngle(AxisYaw(obj_q, spec.symmetry == 1 ? 1 : 0) - c0, period);
+      for (int k = -4; k <= 4; ++k) turns.push_back(a0 + k * period);
+    }
+    turns.erase(std::remove_if(turns.begin(), turns.end(),
+                               [](double a) { return a < kMaxWristTurn || a > kMaxWristTurnUp; }),
+                turns.end());
+    std::stable_sort(turns.begin(), turns.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+    std::vector<Grasp> out;
+    std::normal_distribution<double> dz(0.0, 0.004);
+    for (int i = 0; static_cast<int>(out.size()) < n && !turns.empty(); ++i) {
+      Grasp g;
+      const double a = turns[i % turns.size()];
+      g.hand_rot = RotZ(a) * down_rot;
+      g.hand_pos = ref + Eigen::Vector3d(0, 0, spec.grip_dz);
+      // Beyond the first pass over the yaws, jitter the grasp height a few mm (never below the spec's height
+      // for tall objects' hand clearance: only upward).
+      if (i >= static_cast<int>(turns.size())) g.hand_pos.z() += std::abs(dz(rng));
+      g.obj_pos = obj_p;
+      g.obj_quat = obj_q;
+      g.hover_m = std::max(kHoverHeight, obj_p.z() + spec.top + kTopClearance - g.hand_pos.z());
+      out.push_back(g);
+    }
+    return out;
+  }
+
+  std::vector<Placement> SamplePlacements(const Grasp& grasp, int object, int region, int n) {
+    const envs::ObjectInfo& info = task.objects.at(object);
+    const scripted::GraspSpec& spec = GraspSpecFor(info.name);
+    const envs::RegionInfo& r = task.regions.at(region);
+    const Eigen::Vector2d c = r.center_w.head<2>();
+    const double hand_turn0 = std::atan2((grasp.hand_rot * closing_local).y(), (grasp.hand_rot * closing_local).x()) -
+                              ResetClosingYaw();
+    // Object yaw changes to try: none for bins; for a square nut the turns that square it with the peg.
+    std::vector<double> turns = {0.0};
+    if (!IsCompartment(r.name) && spec.square) {
+      turns.clear();
+      const double t0 = WrapAngle(-AxisYaw(grasp.obj_quat, 0), M_PI / 2);
+      for (int k = -2; k <= 2; ++k) {
+        const double t = t0 + k * M_PI / 2;
+        const double total = WrapAngle(hand_turn0, 2 * M_PI) + t;
+        if (total >= kMaxWristTurn && total <= kMaxWristTurnUp) turns.push_back(t);
+      }
+      std::stable_sort(turns.begin(), turns.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+      if (turns.empty()) return {};
+    }
+    std::vector<Placement> out;
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int i = 0; i < n; ++i) {
+      Eigen::Vector2d xy;
+      if (IsCompartment(r.name)) {
+        const Eigen::Vector2d inner = r.half_extent.head<2>().array() - spec.footprint - kWallMargin;
+        if (i == 0) xy = base_xy.cwiseMax(c - inner).cwiseMin(c + inner);  // the point nearest the robot (reach)
+        else xy = c + Eigen::Vector2d(unit(rng) * inner.x(), unit(rng) * inner.y());
+      } else {
+        xy = c;  // the ring's centre on the peg axis; later samples jitter by at most 1 mm
+        if (i > 0) xy += 0.001 * Eigen::Vector2d(unit(rng), unit(rng));
+      }
+      const double t = turns[i % turns.size()];
+      Placement p;
+      const Eigen::Matrix3d turn = RotZ(t);
+      p.obj_pos = Eigen::Vector3d(xy.x(), xy.y(), spec.release_z);
+      p.obj_quat = Eigen::Quaterniond(turn * grasp.obj_quat.toRotationMatrix()).normalized();
+      p.hand_pos = p.obj_pos + turn * (grasp.hand_pos - grasp.obj_pos);
+      p.hand_rot = turn * grasp.hand_rot;
+      p.raise_m = std::max(0.02, spec.carry_z - spec.release_z);
+      // Objects are centred primitives (top = half height): they rest on the bin floor, nuts on the table.
+      const double support = IsCompartment(r.name) ? envs::robosuite::BinsGeometry::kFloorTopZ
+                                                   : envs::robosuite::PegsGeometry::kTableTopZ;
+      p.rest_pos = Eigen::Vector3d(xy.x(), xy.y(), std::min(spec.release_z, support + spec.top));
+      out.push_back(p);
+    }
+    return out;
+  }
+
+  // ---- refinement -----------------------------------------------------------------------------------------
+  struct Node {
+    std::vector<double> qpos;         // world state: arm joints, object poses
+    Eigen::VectorXd q;                // arm joints
+    int held = -1;
+    Grasp grasp;
+    std::vector<double> grasp_qpos;   // the world at the grasp (arm at the grasp joints): fixes hand-to-object
+  };
+
+  static Segment PathSeg(std::vector<Eigen::VectorXd> path, double gripper, bool settle, const char* label,
+                         Segment::Check check = Segment::Check::kNone, int object = -1, int region = -1) {
+    Segment s;
+    s.kind = Segment::Kind::kPath;
+    s.path = std::move(path);
+    s.gripper = gripper;
+    s.settle = settle;
+    s.label = label;
+    s.check = check;
+    s.object = object;
+    s.region = region;
+    return s;
+  }
+  static Segment GripSeg(double gripper, int steps, const char* label, Segment::Check check = Segment::Check::kNone,
+                         int object = -1) {
+    Segment s;
+    s.kind = Segment::Kind::kGripper;
+    s.gripper = gripper;
+    s.steps = steps;
+    s.label = label;
+    s.check = check;
+    s.object = object;
+    return s;
+  }
+
+  int ObjectIndex(const std::string& name) const {
+    for (size_t i = 0; i < task.objects.size(); ++i)
+      if (task.objects[i].name == name) return static_cast<int>(i);
+    throw std::logic_error(fmt::format("tamp: skeleton names unknown object '{}'", name));
+  }
+  int RegionIndex(const std::string& name) const {
+    for (size_t i = 0; i < task.regions.size(); ++i)
+      if (task.regions[i].name == name) return static_cast<int>(i);
+    throw std::logic_error(fmt::format("tamp: skeleton names unknown region '{}'", name));
+  }
+
+  bool Refine(const std::vector<Action>& skeleton, size_t k, const Node& node, std::vector<Segment>* segments) {
+    if (k == skeleton.size()) return true;
+    const Action& a = skeleton[k];
+    const int ki = static_cast<int>(k);
+    if (a.kind == OpKind::kPick) {
+      const int o = ObjectIndex(a.object);
+      const scripted::GraspSpec& spec = GraspSpecFor(a.object);
+      const auto free = Checker(node.qpos, -1, -1);
+      const auto touch = Checker(node.qpos, -1, o);
+      for (const Grasp& g : SampleGrasps(node.qpos, o, config.samples)) {
+        if (OutOfTime()) return Fail(ki, PlanFailure::kBudget), false;
+        ++samples_tried;
+        const Eigen::Vector3d pre = g.hand_pos + Eigen::Vector3d(0, 0, g.hover_m);
+        Eigen::VectorXd q_pre;
+        std::vector<Eigen::VectorXd> approach, transit, lift;
+        if (!SolvePose(pre, g.hand_rot, node.q, *free, node.qpos, &q_pre) ||
+            !StraightPath(q_pre, pre, g.hand_pos, g.hand_rot, *touch, node.qpos, 0.0, &approach)) {
+          Fail(ki, PlanFailure::kIk);
+          continue;
+        }
+        const Eigen::VectorXd q_grasp = approach.back();
+        Node child;
+        child.grasp_qpos = WithArm(node.qpos, q_grasp);
+        const auto holding = Checker(child.grasp_qpos, o, -1);
+        const double lift_dz = std::max(0.03, spec.carry_z - g.obj_pos.z());
+        if (!StraightPath(q_grasp, g.hand_pos, g.hand_pos + Eigen::Vector3d(0, 0, lift_dz), g.hand_rot, *holding,
+                          child.grasp_qpos, kLiftSkipM, &lift)) {
+          Fail(ki, PlanFailure::kIk);
+          continue;
+        }
+        if (!Motion(*free, node.q, q_pre, &transit)) {
+          Fail(ki, PlanFailure::kMotionPlan);
+          continue;
+        }
+        const size_t mark = segments->size();
+        segments->push_back(PathSeg(transit, -1, false, "transit"));
+        segments->push_back(PathSeg(approach, -1, true, "approach"));
+        segments->push_back(GripSeg(1, 10, "close", Segment::Check::kGrasped, o));
+        segments->push_back(PathSeg(lift, 1, false, "lift", Segment::Check::kHeld, o));
+        child.q = lift.back();
+        child.qpos = WithArm(node.qpos, child.q);
+        child.held = o;
+        child.grasp = g;
+        if (Refine(skeleton, k + 1, child, segments)) return true;
+        segments->resize(mark);
+      }
+      return false;
+    }
+    if (a.kind == OpKind::kPlace) {
+      const int o = ObjectIndex(a.object);
+      const int r = RegionIndex(a.region);
+      if (node.held != o) throw std::logic_error(fmt::format("tamp: {} without holding {}", a.Name(), a.object));
+      const auto holding = Checker(node.grasp_qpos, o, -1);
+      for (const Placement& p : SamplePlacements(node.grasp, o, r, config.samples)) {
+        if (OutOfTime()) return Fail(ki, PlanFailure::kBudget), false;
+        ++samples_tried;
+        const Eigen::Vector3d pre = p.hand_pos + Eigen::Vector3d(0, 0, p.raise_m);
+        Eigen::VectorXd q_pre;
+        std::vector<Eigen::VectorXd> lower, carry, retreat;
+        if (!SolvePose(pre, p.hand_rot, node.q, *holding, node.grasp_qpos, &q_pre) ||
+            !StraightPath(q_pre, pre, p.hand_pos, p.hand_rot, *holding, node.grasp_qpos, 0.0, &lower)) {
+          Fail(ki, PlanFailure::kIk);
+          continue;
+        }
+        const Eigen::VectorXd q_release = lower.back();
+        const std::vector<double> placed = WithArm(WithObject(node.qpos, o, p.rest_pos, p.obj_quat), q_release);
+        const auto away = Checker(placed, -1, o);
+        if (!StraightPath(q_release, p.hand_pos, p.hand_pos + Eigen::Vector3d(0, 0, config.retreat_m), p.hand_rot,
+                          *away, placed, 0.0, &retreat)) {
+          Fail(ki, PlanFailure::kIk);
+          continue;
+        }
+        if (!Motion(*holding, node.q, q_pre, &carry)) {
+          Fail(ki, PlanFailure::kMotionPlan);
+          continue;
+        }
+        const size_t mark = segments->size();
+        segments->push_back(PathSeg(carry, 1, false, "carry", Segment::Check::kHeld, o));
+        segments->push_back(PathSeg(lower, 1, true, "lower", Segment::Check::kHeld, o));
+        segments->push_back(GripSeg(-1, 4, "open"));
+        segments->push_back(PathSeg(retreat, -1, false, "retreat", Segment::Check::kPlaced, o, r));
+        Node child;
+        child.q = retreat.back();
+        child.qpos = WithArm(placed, child.q);
+        if (Refine(skeleton, k + 1, child, segments)) return true;
+        segments->resize(mark);
+      }
+      return false;
+    }
+    throw std::logic_error(fmt::format("tamp: no samplers for operator {} (robosuite problems use pick and place)",
+                                       a.Name()));
+  }
+
+  TampPlan Plan(std::chrono::steady_clock::time_point until) {
+    deadline = until;
+    deepest = -1;
+    deepest_failure = PlanFailure::kNone;
+    samples_tried = 0;
+    TampPlan plan;
+    const Problem problem = TaskProblem(task, env.GetState());
+    const std::vector<std::vector<Action>> skeletons = FindPlans(problem, config.max_skeletons);
+    plan.skeletons = static_cast<int>(skeletons.size());
+    if (skeletons.empty()) {
+      plan.failure = PlanFailure::kNoPlan;
+      return plan;
+    }
+    Node root;
+    const mjModel* m = env.model();
+    root.qpos.assign(env.data()->qpos, env.data()->qpos + m->nq);
+    root.q = psl::ArmJoints(env);
+    for (const std::vector<Action>& skeleton : skeletons) {
+      std::vector<Segment> segments;
+      if (Refine(skeleton, 0, root, &segments)) {
+        plan.skeleton = skeleton;
+        plan.segments = std::move(segments);
+        plan.samples_tried = samples_tried;
+        return plan;
+      }
+      if (OutOfTime()) break;
+    }
+    plan.failure = deepest_failure == PlanFailure::kNone ? PlanFailure::kBudget : deepest_failure;
+    plan.samples_tried = samples_tried;
+    return plan;
+  }
+};
+
+TampPlanner::TampPlanner(const envs::Env& env, TampConfig config, uint64_t seed)
+    : impl_(std::make_unique<Impl>(env, std::move(config), seed)) {}
+TampPlanner::~TampPlanner() = default;
+
+TampPlan TampPlanner::Plan(std::chrono::steady_clock::time_point deadline) { return impl_->Plan(deadline); }
+
+std::vector<Grasp> TampPlanner::SampleGrasps(const mjData* world, int object, int n) {
+  const std::vector<double> qpos(world->qpos, world->qpos + impl_->env.model()->nq);
+  return impl_->SampleGrasps(qpos, object, n);
+}
+std::vector<Placement> TampPlanner::SamplePlacements(const Grasp& grasp, int object, int region, int n) {
+  return impl_->SamplePlacements(grasp, object, region, n);
+}
+
+}  // namespace methods::tamp

@@ -1,0 +1,92 @@
+// The geometric half of `tamp`: samplers (grasps, placements), IK for the key poses, straight approach / lift /
+// lower / retreat segments checked in joint space, OMPL motion plans with the `sim` collision checker (the held
+// object attached while moving it), and depth-first refinement of an operator skeleton with backtracking over
+// the samples (methods.md §4.4). Works on a scratch copy of the privileged simulator state; never steps the env.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "envs/core/task.h"
+#include "envs/env.h"
+#include "methods/tamp/domain.h"
+
+namespace methods::tamp {
+
+struct TampConfig {
+  int samples = 8;                   // samples drawn per sampler call (grasps of a pick, placements of a place)
+  double budget_s = 20;              // planning wall clock per episode, all (re)plans together, s
+  double motion_time_s = 1.0;        // OMPL budget per motion plan, s
+  std::string planner = "rrtconnect";  // rrtconnect | aitstar
+  double retreat_m = 0.10;           // straight rise after releasing, m
+  int max_skeletons = 4;             // operator skeletons (of the shortest length) tried in turn
+};
+
+// Why a refinement failed (the deepest skeleton step's last failure).
+enum class PlanFailure { kNone, kNoPlan, kIk, kMotionPlan, kBudget };
+const char* AsString(PlanFailure f);  // "none", "no_plan", "ik", "motion_plan", "budget"
+
+// A grasp: the grip-site pose at the grasp and the object's pose then (so the hand-to-object transform is fixed).
+struct Grasp {
+  Eigen::Vector3d hand_pos = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d hand_rot = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d obj_pos = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond obj_quat = Eigen::Quaterniond::Identity();
+  double hover_m = 0.06;             // pre-grasp height above the grasp, m
+};
+// A placement: where the object's origin goes at release, and the grip-site pose that puts it there.
+struct Placement {
+  Eigen::Vector3d obj_pos = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond obj_quat = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d hand_pos = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d hand_rot = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d rest_pos = Eigen::Vector3d::Zero();  // where the origin comes to rest after the release (on the
+                                                       // bin floor / the table around the peg), m
+  double raise_m = 0.1;              // pre-place height above the release pose (object clears walls/pegs), m
+};
+
+// One piece of the executable plan.
+struct Segment {
+  enum class Kind { kPath, kGripper };
+  enum class Check { kNone, kGrasped, kHeld, kPlaced };
+  Kind kind = Kind::kPath;
+  std::vector<Eigen::VectorXd> path;  // kPath: joint waypoints (first = start)
+  double gripper = -1;                // -1 open, +1 closed, during the segment
+  int steps = 0;                      // kGripper: env steps (kGrasped: at most, ends once grasped)
+  bool settle = false;                // kPath: settle at the last waypoint
+  Check check = Check::kNone;         // what must hold after the segment
+  int object = -1, region = -1;       // TaskInfo indices the check refers to
+  std::string label;                  // e.g. "transit", "approach", "close", "lift", "carry", "lower", "open", "retreat"
+};
+
+struct TampPlan {
+  std::vector<Action> skeleton;
+  std::vector<Segment> segments;
+  PlanFailure failure = PlanFailure::kNone;
+  int skeletons = 0;                  // skeletons found by the symbolic search
+  int samples_tried = 0;              // grasp + placement samples evaluated
+};
+
+// Plans from the env's current privileged state (arm joints, object poses) for env's task until `deadline`.
+// Build it right after Env::Reset: the grip-site orientation then is the top-down orientation grasps turn
+// about world z (and the wrist range is counted from it). Plan() may be called again later (re-planning).
+class TampPlanner {
+ public:
+  TampPlanner(const envs::Env& env, TampConfig config, uint64_t seed);
+  ~TampPlanner();
+  TampPlan Plan(std::chrono::steady_clock::time_point deadline);
+  // Samplers (public for tests). n samples at most, best first.
+  std::vector<Grasp> SampleGrasps(const mjData* world, int object, int n);
+  std::vector<Placement> SamplePlacements(const Grasp& grasp, int object, int region, int n);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace methods::tamp

@@ -1,0 +1,240 @@
+#include "methods/tamp/tamp_method.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "methods/psl/seq_motion.h"
+#include "methods/tamp/domain.h"
+
+namespace methods {
+namespace tamp {
+namespace {
+
+constexpr int kSettleSteps = 8;           // at most this many extra steps at a settling segment's goal
+constexpr double kSettledRad = 0.01;      // |q - goal|_inf below this ends settling
+constexpr int kMinCloseSteps = 3;         // closing lasts at least this many steps, then ends once grasped
+constexpr int kReleaseOnReplanSteps = 3;  // open the gripper this long before re-planning
+
+// Points along the piecewise-linear path, spaced max_step apart in joint-space arc length (inf-norm per piece),
+// plus the last waypoint: finely sampled straight lines (one IK point per cm) become a few controller targets,
+// and every target lies on the checked path.
+std::vector<Eigen::VectorXd> ResampleArc(const std::vector<Eigen::VectorXd>& path, double max_step) {
+  std::vector<Eigen::VectorXd> out{path.front()};
+  double carried = 0;  // arc length since the last emitted point
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double len = (path[i] - path[i - 1]).cwiseAbs().maxCoeff();
+    double at = max_step - carried;  // position along this piece of the next point
+    while (at <= len) {
+      out.push_back(path[i - 1] + (path[i] - path[i - 1]) * (at / len));
+      at += max_step;
+    }
+    carried = len - (at - max_step);
+  }
+  if ((out.back() - path.back()).cwiseAbs().maxCoeff() > 1e-9) out.push_back(path.back());
+  return out;
+}
+
+// Steps the env and keeps the episode's books; false once the episode must stop (horizon, termination).
+class Stepper {
+ public:
+  Stepper(envs::Env& env, int limit, TampEpisode* ep) : env_(env), limit_(limit), ep_(ep) {}
+  bool Step(const Eigen::VectorXd& q, double gripper) {
+    if (done()) return false;
+    const envs::StepResult r = env_.StepJointTarget(q, gripper);
+    ep_->outcome.ret += r.reward;
+    ep_->outcome.length += 1;
+    ep_->outcome.success = ep_->outcome.success || r.success;
+    if (r.terminated) {
+      terminated_ = true;
+      error_ = r.error;
+    }
+    return !done();
+  }
+  bool done() const { return terminated_ || ep_->outcome.length >= limit_; }
+  bool terminated() const { return terminated_; }
+
+ private:
+  envs::Env& env_;
+  int limit_;
+  TampEpisode* ep_;
+  bool terminated_ = false;
+  std::string error_;
+};
+
+// Executes one segment; returns false when the episode ran out of steps during it.
+bool ExecuteSegment(envs::Env& env, const Segment& s, double track_step, Stepper* stepper) {
+  if (s.kind == Segment::Kind::kGripper) {
+    const Eigen::VectorXd hold = psl::ArmJoints(env);
+    for (int i = 0; i < s.steps; ++i) {
+      if (!stepper->Step(hold, s.gripper)) return false;
+      if (s.check == Segment::Check::kGrasped && i + 1 >= kMinCloseSteps && env.IsGrasped(s.object)) break;
+    }
+    return true;
+  }
+  const std::vector<Eigen::VectorXd> waypoints = ResampleArc(s.path, track_step);
+  for (size_t i = 1; i < waypoints.size(); ++i)
+    if (!stepper->Step(waypoints[i], s.gripper)) return false;
+  if (s.settle) {
+    for (int i = 0; i < kSettleSteps; ++i) {
+      if ((psl::ArmJoints(env) - s.path.back()).cwiseAbs().maxCoeff() < kSettledRad) break;
+      if (!stepper->Step(s.path.back(), s.gripper)) return false;
+    }
+  }
+  return true;
+}
+
+// The failure name of a segment check that did not hold.
+std::string CheckFailure(const Segment& s) {
+  switch (s.check) {
+    case Segment::Check::kGrasped: return "grasp_failed";
+    case Segment::Check::kHeld: return "grasp_slipped";
+    case Segment::Check::kPlaced: return "placement_missed";
+    default: return "";
+  }
+}
+
+bool CheckHolds(const envs::Env& env, const Segment& s) {
+  switch (s.check) {
+    case Segment::Check::kGrasped:
+    case Segment::Check::kHeld: return env.IsGrasped(s.object);
+    case Segment::Check::kPlaced: return InRegion(env.task(), env.GetState(), s.object, s.region);
+    default: return true;
+  }
+}
+
+std::string SkeletonString(const std::vector<Action>& skeleton) {
+  std::vector<std::string> names;
+  for (const Action& a : skeleton) names.push_back(a.Name());
+  return fmt::format("{}", fmt::join(names, " "));
+}
+
+}  // namespace
+
+TampEpisodeConfig EpisodeConfigFrom(const harness::ParamSet& p) {
+  TampEpisodeConfig c;
+  c.planner.samples = static_cast<int>(p.GetInt("tamp.samples"));
+  c.planner.budget_s = p.GetFloat("tamp.plan_budget_s");
+  c.planner.motion_time_s = p.GetFloat("tamp.motion_time_s");
+  c.planner.planner = p.GetString("tamp.planner");
+  c.planner.max_skeletons = static_cast<int>(p.GetInt("tamp.skeletons"));
+  c.horizon_scale = p.GetFloat("tamp.horizon_scale");
+  c.track_step_rad = p.GetFloat("tamp.track_step_rad");
+  c.max_replans = static_cast<int>(p.GetInt("tamp.max_replans"));
+  return c;
+}
+
+TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfig& config) {
+  env.Reset(seed);
+  TampEpisode ep;
+  const int limit = static_cast<int>(std::ceil(env.task().horizon * config.horizon_scale));
+  Stepper stepper(env, limit, &ep);
+  TampPlanner planner(env, config.planner, seed);
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(config.planner.budget_s));
+  std::string first_problem;  // first outcome that differed from the plan
+  for (int attempt = 0;; ++attempt) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const TampPlan plan = planner.Plan(deadline);
+    ep.plan_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ep.samples += plan.samples_tried;
+    if (attempt == 0) ep.skeleton = SkeletonString(plan.skeleton);
+    if (plan.failure != PlanFailure::kNone) {
+      if (!ep.outcome.success && first_problem.empty())
+        first_problem = plan.failure == PlanFailure::kBudget ? "timeout" : AsString(plan.failure);
+      break;
+    }
+    bool deviated = false;
+    for (const Segment& s : plan.segments) {
+      const int before = ep.outcome.length;
+      const bool in_time = ExecuteSegment(env, s, config.track_step_rad, &stepper);
+      ep.trace += fmt::format("{}{}:{}", ep.trace.empty() ? "" : " ", s.label, ep.outcome.length - before);
+      if (!in_time) break;
+      if (!CheckHolds(env, s)) {
+        if (first_problem.empty()) first_problem = CheckFailure(s);
+        deviated = true;
+        break;
+      }
+    }
+    if (stepper.done() || !deviated) break;
+    if (attempt >= config.max_replans) break;
+    ++ep.replans;
+    const Eigen::VectorXd hold = psl::ArmJoints(env);
+    for (int i = 0; i < kReleaseOnReplanSteps && stepper.Step(hold, -1.0); ++i) {
+    }
+    if (stepper.done()) break;
+  }
+  // The plan is over (or abandoned): hold still until success shows or a few steps pass (objects settle).
+  if (!stepper.done() && !ep.outcome.success) {
+    const Eigen::VectorXd hold = psl::ArmJoints(env);
+    const double gripper = env.task().name == "RS-Lift" ? 1.0 : -1.0;
+    for (int i = 0; i < kSettleSteps && !ep.outcome.success && stepper.Step(hold, gripper); ++i) {
+    }
+  }
+  if (!ep.outcome.success) {
+    if (stepper.terminated()) ep.failure = first_problem.empty() ? "sim_error" : first_problem;
+    else if (!first_problem.empty()) ep.failure = first_problem;
+    else if (stepper.done()) ep.failure = "timeout";
+    else ep.failure = "placement_missed";
+  }
+  ep.outcome.stages_completed = 0;
+  return ep;
+}
+
+namespace {
+
+class TampMethodImpl final : public Method {
+ public:
+  void Run(const CellContext& ctx, harness::Recorder& recorder) override {
+    const TampEpisodeConfig config = EpisodeConfigFrom(ctx.params);
+    const auto start = std::chrono::steady_clock::now();
+    std::unique_ptr<envs::Env> env = ctx.make_env();
+    TaskProblem(env->task(), env->GetState());  // fails the cell early, naming the task, when it has no problem
+    int64_t index = 0;
+    double plan_time_sum = 0;
+    const EpisodeRunner run = [&](envs::Env& e, uint64_t seed) {
+      const TampEpisode ep = RunTampEpisode(e, seed, config);
+      recorder.Metric("tamp.plan_time_s", index, ep.plan_time_s);
+      recorder.Metric("tamp.replans", index, ep.replans);
+      recorder.Metric("tamp.samples", index, ep.samples);
+      if (!ep.outcome.success) recorder.Metric("fail." + ep.failure, index, 1.0);
+      plan_time_sum += ep.plan_time_s;
+      ++index;
+      return ep.outcome;
+    };
+    Evaluate(ctx, *env, run, 0, 0, 0.0, recorder);
+    recorder.Metric("tamp.mean_plan_time_s", 0, index > 0 ? plan_time_sum / static_cast<double>(index) : 0.0);
+    recorder.Metric("tamp.episode_steps", 0, std::ceil(env->task().horizon * config.horizon_scale));
+    recorder.Metric("time.cell_s", 0, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+};
+
+}  // namespace
+}  // namespace tamp
+
+MethodInfo TampMethod() {
+  MethodInfo info;
+  info.name = "tamp";
+  info.doc = "TAMP-style planner with privileged state: symbolic search, grasp/placement samplers with backtracking, "
+             "IK, sim-checked motion plans, joint-target execution";
+  info.params = {
+      harness::IntParam("tamp.samples", 8, 1, 100, "samples per sampler call (grasps of a pick, placements of a place)"),
+      harness::FloatParam("tamp.plan_budget_s", 20.0, 0.01, 600.0,
+                          "planning wall clock per episode, all (re)plans together, s"),
+      harness::FloatParam("tamp.motion_time_s", 1.0, 0.01, 60.0, "OMPL budget per motion plan, s"),
+      harness::ChoiceParam("tamp.planner", "rrtconnect", {"rrtconnect", "aitstar"}, "OMPL motion planner"),
+      harness::IntParam("tamp.skeletons", 4, 1, 64, "operator skeletons of the shortest length tried in turn"),
+      harness::FloatParam("tamp.horizon_scale", 1.0, 1.0, 40.0,
+                          "episode length = task horizon x this (1 = PSL's horizon)"),
+      harness::FloatParam("tamp.track_step_rad", 0.12, 0.02, 0.5,
+                          "largest joint change between tracked waypoints (inf-norm), rad per env step"),
+      harness::IntParam("tamp.max_replans", 3, 0, 20, "re-plans after an outcome differs from the plan's effect"),
+  };
+  info.make = [] { return std::make_unique<tamp::TampMethodImpl>(); };
+  return info;
+}
+
+}  // namespace methods
