@@ -8,6 +8,7 @@
 #include "methods/psl/method_psl.h"
 #include "methods/random/random_method.h"
 #include "methods/scripted/scripted_method.h"
+#include "methods/tamp/tamp_method.h"
 
 namespace methods {
 
@@ -18,6 +19,7 @@ const std::vector<MethodInfo>& Methods() {
         PslMethod(),
         RandomMethod(),
         ScriptedMethod(),
+        TampMethod(),
     };
     std::sort(all.begin(), all.end(), [](const MethodInfo& a, const MethodInfo& b) { return a.name < b.name; });
     return all;
