@@ -7,6 +7,7 @@
 #include "methods/e2e/e2e_method.h"
 #include "methods/psl/method_psl.h"
 #include "methods/random/random_method.h"
+#include "methods/saycan/saycan_method.h"
 #include "methods/scripted/scripted_method.h"
 #include "methods/tamp/tamp_method.h"
 
@@ -18,6 +19,7 @@ const std::vector<MethodInfo>& Methods() {
         E2EMethod(),
         PslMethod(),
         RandomMethod(),
+        SayCanMethod(),
         ScriptedMethod(),
         TampMethod(),
     };

@@ -1,0 +1,95 @@
+#include "methods/saycan/saycan_plan.h"
+
+#include <fmt/format.h>
+
+#include "methods/llm/llm_config.h"
+#include "methods/llm/prompt_library.h"
+#include "methods/psl/plan_make.h"
+
+namespace methods::saycan {
+
+std::string AsString(PlanFailure failure) {
+  switch (failure) {
+    case PlanFailure::kNone: return "none";
+    case PlanFailure::kNoPlan: return "no_plan";
+    case PlanFailure::kGrounding: return "grounding";
+  }
+  return "unknown";
+}
+
+std::optional<SkillStage> StageOfSkill(const psl::SkillCall& call) {
+  const std::string& skill = call.skill;
+  if (skill.rfind("pick ", 0) == 0) return SkillStage{skill.substr(5), psl::Condition::kGrasp};
+  if (skill.rfind("put ", 0) == 0 && !call.argument.empty()) return SkillStage{call.argument, psl::Condition::kPlace};
+  return std::nullopt;
+}
+
+SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<psl::SkillCall>& calls,
+                            const psl::SynonymTable& synonyms) {
+  SayCanPlan plan;
+  plan.calls = calls;
+  const psl::Grounder grounder(task, synonyms);
+  for (const psl::SkillCall& call : calls) {
+    const std::optional<SkillStage> stage = StageOfSkill(call);
+    if (!stage) {
+      plan.failure = PlanFailure::kGrounding;
+      plan.error = fmt::format("{}: skill '{}' has no SayCan primitive (only pick / put are scripted)", task.name,
+                               call.skill);
+      plan.steps.clear();
+      return plan;
+    }
+    const psl::Grounding g = grounder.Ground(stage->label);
+    if (!g) {
+      plan.failure = PlanFailure::kGrounding;
+      plan.error = fmt::format("{}: '{}' (from '{}') does not ground: {}", task.name, stage->label, call.text,
+                               psl::AsString(g.status));
+      plan.steps.clear();
+      return plan;
+    }
+    psl::SeqStep s;
+    s.condition = stage->condition;
+    s.object = g.target.object_index;
+    s.region = g.target.region_index;
+    s.label = stage->label;
+    if (s.object < 0 && s.region >= 0) s.object = task.regions[s.region].object_index;
+    // A pick needs a movable object; a put needs a region to land in.
+    if (s.condition == psl::Condition::kGrasp && (s.object < 0 || !task.objects[s.object].movable)) {
+      plan.failure = PlanFailure::kGrounding;
+      plan.error = fmt::format("{}: pick target '{}' is not a movable object", task.name, stage->label);
+      plan.steps.clear();
+      return plan;
+    }
+    if (s.condition == psl::Condition::kPlace && s.region < 0) {
+      plan.failure = PlanFailure::kGrounding;
+      plan.error = fmt::format("{}: put target '{}' is not a region (bin, peg)", task.name, stage->label);
+      plan.steps.clear();
+      return plan;
+    }
+    plan.steps.push_back(s);
+  }
+  if (plan.steps.empty()) {
+    plan.failure = PlanFailure::kGrounding;
+    plan.error = fmt::format("{}: the plan has no skill calls", task.name);
+  }
+  return plan;
+}
+
+SayCanPlan MakeSayCanPlan(const envs::TaskInfo& task, const harness::ParamSet& params) {
+  const psl::PlanConfig config = psl::PlanConfigFromParams(params);
+  const std::unique_ptr<llm::Backend> backend = llm::MakeBackend(llm::LlmConfigFromParams(params));
+  const psl::SkillPlanResult result = psl::MakeSkillPlan(task, config, *backend);
+  SayCanPlan plan;
+  if (!result) {
+    plan.failure = PlanFailure::kNoPlan;
+    plan.error = result.error;
+  } else {
+    const llm::PromptLibrary library(config.prompts_dir.empty() ? llm::DefaultPromptsDir()
+                                                                : std::filesystem::path(config.prompts_dir));
+    plan = GroundSkillCalls(task, result.plan.calls, library.synonyms());
+  }
+  plan.metrics = result.Metrics();
+  plan.metrics["saycan.plan_grounded"] = plan ? 1.0 : 0.0;
+  return plan;
+}
+
+}  // namespace methods::saycan

@@ -1,0 +1,228 @@
+#include "methods/saycan/saycan_skills.h"
+
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "methods/scripted/pose_control.h"
+
+namespace methods::saycan {
+namespace {
+
+constexpr int kStallGraceSteps = 2;   // the first descent steps accelerate from rest: no stall counted
+constexpr int kHeldSteps = 3;         // pick: both pads on the object this many steps in a row = closed
+constexpr double kLiftReached = 0.01; // lift done this close to its height, m
+constexpr int kLiftMaxSteps = 20;     // lift done after this many steps at the latest
+constexpr double kTouch = 1e-3;       // a contact with penetration distance below this counts as touching, m
+
+int BodyId(const mjModel* m, const char* name) {
+  const int id = mj_name2id(m, mjOBJ_BODY, name);
+  if (id < 0) throw std::logic_error(fmt::format("saycan: the model has no body '{}'", name));
+  return id;
+}
+
+bool Contains(const std::vector<int>& geoms, int g) {
+  for (int x : geoms)
+    if (x == g) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<harness::ParamSpec> SkillParams() {
+  using namespace harness;
+  const SkillConfig d;
+  return {
+      FloatParam("saycan.descent_speed", d.descent_speed, 0.02, 1.0,
+                 "pick/place descent command per step, OSC action units (1 = 5 cm goal offset)"),
+      FloatParam("saycan.descent_cap_m", d.descent_cap_m, 0.01, 0.5, "a descent stops after this far, m"),
+      FloatParam("saycan.stall_m", d.stall_m, 0.0, 0.02,
+                 "a descent step lower than this counts as stalled, m (App. E.4 contact heuristic)"),
+      IntParam("saycan.stall_steps", d.stall_steps, 1, 50, "stalled descent steps in a row that end a descent"),
+      IntParam("saycan.close_steps", d.close_steps, 1, 50,
+               "most gripper-closing steps (ends early once both pads hold the object 3 steps)"),
+      IntParam("saycan.open_steps", d.open_steps, 1, 50, "gripper-opening steps at release"),
+      FloatParam("saycan.lift_m", d.lift_m, 0.0, 0.5, "rise after grasping and after releasing, m"),
+      IntParam("saycan.settle_steps", d.settle_steps, 0, 200,
+               "steps held after the last skill before a failed episode is judged"),
+      FloatParam("saycan.horizon_scale", d.horizon_scale, 0.1, 40.0,
+                 "skill steps per episode = task horizon x this (1: PSL's horizon; Sequencer moves not counted)"),
+  };
+}
+
+SkillConfig SkillConfigFromParams(const harness::ParamSet& params) {
+  SkillConfig c;
+  c.descent_speed = params.GetFloat("saycan.descent_speed");
+  c.descent_cap_m = params.GetFloat("saycan.descent_cap_m");
+  c.stall_m = params.GetFloat("saycan.stall_m");
+  c.stall_steps = static_cast<int>(params.GetInt("saycan.stall_steps"));
+  c.close_steps = static_cast<int>(params.GetInt("saycan.close_steps"));
+  c.open_steps = static_cast<int>(params.GetInt("saycan.open_steps"));
+  c.lift_m = params.GetFloat("saycan.lift_m");
+  c.settle_steps = static_cast<int>(params.GetInt("saycan.settle_steps"));
+  c.horizon_scale = params.GetFloat("saycan.horizon_scale");
+  return c;
+}
+
+ContactProbe::ContactProbe(const envs::Env& env) {
+  const mjModel* m = env.model();
+  const int hand = BodyId(m, "robot0_right_hand");
+  const int gripper = BodyId(m, "gripper0_right_gripper");
+  const int root = m->body_rootid[hand];
+  hand_.assign(m->ngeom, 0);
+  robot_.assign(m->ngeom, 0);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    hand_[g] = b == hand || b == gripper;
+    robot_[g] = m->body_rootid[b] == root && root != 0;
+  }
+}
+
+bool ContactProbe::HandTouches(const envs::Env& env, const std::vector<int>& geoms) const {
+  const mjData* d = env.data();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.dist > kTouch) continue;
+    if ((hand_[c.geom1] && Contains(geoms, c.geom2)) || (hand_[c.geom2] && Contains(geoms, c.geom1))) return true;
+  }
+  return false;
+}
+
+bool ContactProbe::TouchesSurface(const envs::Env& env, const std::vector<int>& geoms) const {
+  const mjData* d = env.data();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.dist > kTouch) continue;
+    for (auto [mine, other] : {std::pair{c.geom1, c.geom2}, std::pair{c.geom2, c.geom1}}) {
+      if (Contains(geoms, mine) && !Contains(geoms, other) && !robot_[other]) return true;
+    }
+  }
+  return false;
+}
+
+Primitive::Primitive(Kind kind, int object, const envs::Obs& start, const SkillConfig& config)
+    : kind_(kind), object_(object), config_(config) {
+  start_z_ = last_z_ = grip_z_ = start.ee_pos_w.z();
+  xy_ = start.ee_pos_w.head<2>();
+  rot_ = start.ee_quat_w.toRotationMatrix();
+}
+
+void Primitive::Enter(Phase p) {
+  phase_ = p;
+  phase_steps_ = 0;
+}
+
+Eigen::VectorXd Primitive::Act(const envs::Env& env, const envs::Obs& obs, const ContactProbe& probe) {
+  const Eigen::Vector3d& ee = obs.ee_pos_w;
+  const bool pick = kind_ == Kind::kPick;
+  static const std::vector<int> kNone;
+  const std::vector<int>& geoms = object_ >= 0 ? env.task().objects[object_].geom_ids : kNone;
+  // Phase changes from what the last step showed.
+  if (phase_ == Phase::kDescend && phase_steps_ > 0) {
+    stalled_ = phase_steps_ > kStallGraceSteps && last_z_ - ee.z() < config_.stall_m ? stalled_ + 1 : 0;
+    const bool contact = pick ? probe.HandTouches(env, geoms) : probe.TouchesSurface(env, geoms);
+    if (contact) descent_end_ = "contact";
+    else if (stalled_ >= config_.stall_steps) descent_end_ = "stall";
+    else if (start_z_ - ee.z() >= config_.descent_cap_m) descent_end_ = "cap";
+    if (!descent_end_.empty()) {
+      grip_z_ = ee.z();
+      Enter(Phase::kGrip);
+    }
+  } else if (phase_ == Phase::kGrip) {
+    if (pick) {
+      held_steps_ = object_ >= 0 && env.IsGrasped(object_) ? held_steps_ + 1 : 0;
+      if (held_steps_ >= kHeldSteps || phase_steps_ >= config_.close_steps) {
+        held_after_close_ = held_steps_ > 0;
+        Enter(Phase::kLift);
+      }
+    } else if (phase_steps_ >= config_.open_steps) {
+      Enter(Phase::kLift);
+    }
+  } else if (phase_ == Phase::kLift) {
+    if (ee.z() >= grip_z_ + config_.lift_m - kLiftReached || phase_steps_ >= kLiftMaxSteps) Enter(Phase::kDone);
+  }
+  last_z_ = ee.z();
+  ++phase_steps_;
+  // This step's command: xy and orientation held at the skill's start pose.
+  double z = grip_z_;
+  if (phase_ == Phase::kDescend) z = ee.z() - config_.descent_speed * scripted::kMaxStepPos;
+  if (phase_ == Phase::kLift || phase_ == Phase::kDone) z = grip_z_ + config_.lift_m;
+  const bool closed = pick ? phase_ != Phase::kDescend : phase_ == Phase::kDescend;
+  return scripted::PoseAction(ee, obs.ee_quat_w.toRotationMatrix(), Eigen::Vector3d(xy_.x(), xy_.y(), z), rot_,
+                              closed ? scripted::kGripperClose : scripted::kGripperOpen);
+}
+
+SayCanEpisode RunSayCanEpisode(psl::Sequencer& seq, uint64_t seed, const SkillConfig& config) {
+  SayCanEpisode ep;
+  envs::Env& env = seq.env();
+  const ContactProbe probe(env);
+  envs::Obs obs = seq.Reset(seed);
+  const int max_steps = static_cast<int>(std::ceil(env.task().horizon * config.horizon_scale));
+  auto note = [&ep](const std::string& reason) {
+    if (ep.failure.empty()) ep.failure = reason;
+  };
+  std::unique_ptr<Primitive> prim;
+  int stage = -1, held = -1, settle = 0, steps = 0;
+  bool ended = false;  // the skills ended before the horizon (finished or failed)
+  auto finish_primitive = [&] {
+    if (prim && !prim->descent_end().empty()) ep.descent_ends.push_back(prim->descent_end());
+  };
+  while (steps < max_steps) {
+    if (seq.stage() != stage) {
+      finish_primitive();
+      stage = seq.stage();
+      const psl::StageStats& st = seq.stats()[stage];
+      if (st.ik_failures > 0) note("ik");
+      else if (st.mp_failures > 0) note("motion_plan");
+      const psl::SeqStep& step = seq.plan()[stage];
+      if (step.condition == psl::Condition::kGrasp) {
+        held = step.object;
+        prim = std::make_unique<Primitive>(Primitive::Kind::kPick, step.object, obs, config);
+      } else {
+        if (held < 0 || !env.IsGrasped(held)) note("grasp_slipped");
+        prim = std::make_unique<Primitive>(Primitive::Kind::kPlace, held, obs, config);
+      }
+    }
+    const Primitive::Phase before = prim->phase();
+    const Eigen::VectorXd action = prim->Act(env, obs, probe);
+    // Problems the primitive's phase change just showed.
+    if (prim->kind() == Primitive::Kind::kPick && before == Primitive::Phase::kGrip &&
+        prim->phase() == Primitive::Phase::kLift && !prim->held_after_close())
+      note("grasp_failed");
+    if (prim->kind() == Primitive::Kind::kPlace && prim->phase() == Primitive::Phase::kDescend && held >= 0 &&
+        !env.IsGrasped(held))
+      note("grasp_slipped");
+    const envs::StepResult r = seq.Step(action);
+    ++steps;
+    obs = r.obs;
+    ep.outcome.ret += r.reward;
+    ep.outcome.success = ep.outcome.success || r.success;
+    if (ep.outcome.success || r.terminated) break;
+    if (prim->phase() == Primitive::Phase::kDone && seq.stage() == stage) {
+      // The skill is over and its stage's condition did not hold (the last stage's is only recorded).
+      const bool last = stage + 1 >= seq.num_stages();
+      const bool pick = prim->kind() == Primitive::Kind::kPick;
+      const std::string reason = pick ? (prim->held_after_close() ? "grasp_slipped" : "grasp_failed") : "placement_missed";
+      if (!last || ++settle > config.settle_steps) {
+        note(reason);
+        ended = true;
+        break;
+      }
+    }
+  }
+  finish_primitive();
+  if (ep.outcome.success) {
+    ep.failure.clear();
+  } else if (!ended) {
+    note("timeout");
+  }
+  ep.outcome.length = env.steps();
+  ep.outcome.stages_completed = seq.stages_completed();
+  ep.seq_metrics = seq.Metrics();
+  return ep;
+}
+
+}  // namespace methods::saycan

@@ -1,0 +1,96 @@
+// SayCan's engineered skills (paper App. E.4) after the Sequencer has moved the robot to a stage's target:
+//   pick  = top grasp: lower the arm (OSC delta -z, orientation and xy held) until the hand body (not the fingers)
+//           touches the object, or the descent stalls, or it reaches a cap; close the gripper; lift.
+//   place = lower the held object until it touches a surface (any non-robot geom but itself), or stalls / cap;
+//           open the gripper; lift.
+// Contacts come from MuJoCo (env.model()/env.data()); the primitives are open loop otherwise. RunSayCanEpisode
+// drives a Sequencer with them and names the first thing that went wrong in a failed episode.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "envs/env.h"
+#include "harness/params.h"
+#include "methods/evaluation.h"
+#include "methods/psl/seq_sequencer.h"
+
+namespace methods::saycan {
+
+// saycan.* parameters (SkillParams() declares them).
+struct SkillConfig {
+  double descent_speed = 0.75;  // saycan.descent_speed: commanded descent per step, OSC action units (x 0.05 m)
+  double descent_cap_m = 0.15;  // saycan.descent_cap_m: the descent stops after this far, m
+  double stall_m = 0.001;       // saycan.stall_m: a step that descends less than this counts as stalled, m
+  int stall_steps = 3;          // saycan.stall_steps: this many stalled steps in a row end the descent
+  int close_steps = 10;         // saycan.close_steps: most steps closing (ends early once both pads hold 3 steps)
+  int open_steps = 4;           // saycan.open_steps: steps opening at release
+  double lift_m = 0.10;         // saycan.lift_m: rise after grasping / releasing, m
+  int settle_steps = 5;         // saycan.settle_steps: steps held after the last skill before the episode is judged
+  double horizon_scale = 2.0;   // saycan.horizon_scale: skill steps per episode = task horizon x this
+};
+std::vector<harness::ParamSpec> SkillParams();
+SkillConfig SkillConfigFromParams(const harness::ParamSet& params);
+
+// Contact tests on the env's MuJoCo state.
+class ContactProbe {
+ public:
+  explicit ContactProbe(const envs::Env& env);
+  // A hand geom (robot0_right_hand / gripper base body, not the fingers) touches one of `geoms`.
+  bool HandTouches(const envs::Env& env, const std::vector<int>& geoms) const;
+  // One of `geoms` touches a geom that is neither the robot's nor in `geoms` (table, bin, peg, other objects).
+  bool TouchesSurface(const envs::Env& env, const std::vector<int>& geoms) const;
+
+ private:
+  std::vector<char> hand_;   // per geom: belongs to the hand
+  std::vector<char> robot_;  // per geom: belongs to the robot (arm, hand, fingers)
+};
+
+// One skill's scripted motion, stepped by the caller once per env step.
+class Primitive {
+ public:
+  enum class Kind { kPick, kPlace };
+  enum class Phase { kDescend, kGrip, kLift, kDone };
+  Primitive(Kind kind, int object, const envs::Obs& start, const SkillConfig& config);
+  // The action for this step; advances the phase from what the last step showed.
+  Eigen::VectorXd Act(const envs::Env& env, const envs::Obs& obs, const ContactProbe& probe);
+  Phase phase() const { return phase_; }
+  Kind kind() const { return kind_; }
+  // How the descent ended: "contact", "stall" or "cap" (empty while descending).
+  const std::string& descent_end() const { return descent_end_; }
+  // Pick: both pads held the object when the gripper phase ended.
+  bool held_after_close() const { return held_after_close_; }
+
+ private:
+  void Enter(Phase p);
+  Kind kind_;
+  int object_;
+  SkillConfig config_;
+  Phase phase_ = Phase::kDescend;
+  int phase_steps_ = 0;
+  int stalled_ = 0;
+  int held_steps_ = 0;
+  double start_z_ = 0, last_z_ = 0, grip_z_ = 0;
+  Eigen::Vector2d xy_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix3d rot_ = Eigen::Matrix3d::Identity();
+  std::string descent_end_;
+  bool held_after_close_ = false;
+};
+
+// What one episode did.
+struct SayCanEpisode {
+  EpisodeOutcome outcome;
+  std::string failure;                   // "" on success, else ik | motion_plan | grasp_failed | grasp_slipped |
+                                         // placement_missed | timeout
+  std::vector<std::string> descent_ends; // per primitive run: contact | stall | cap
+  std::map<std::string, double> seq_metrics;  // the Sequencer's episode numbers
+};
+
+// Reset(seed), then per stage the primitive its condition names, until success, the last skill has finished
+// (+ settle steps), a skill ended without its stage's condition (failed), or the skill-step horizon.
+SayCanEpisode RunSayCanEpisode(psl::Sequencer& seq, uint64_t seed, const SkillConfig& config);
+
+}  // namespace methods::saycan
