@@ -29,7 +29,9 @@ using scripted::WrapAngle;
 
 constexpr double kHoverHeight = 0.06;     // pre-grasp: grip site at least this far above the grasp, m
 constexpr double kTopClearance = 0.05;    // ... and this far above the object top, m
-constexpr double kWallMargin = 0.02;      // placements keep the footprint this far inside compartment walls, m
+constexpr double kWallMargin = 0.015;     // placements keep object and fingers this far inside compartment walls, m
+constexpr double kFingerThickness = 0.025; // a finger's reach beyond the grasped width along the closing axis, m
+constexpr double kFingerHalfWidth = 0.012; // a finger's half width across the closing axis, m
 constexpr double kMaxWristTurn = -1.8;    // hand turns about world z from the reset orientation stay inside
 constexpr double kMaxWristTurnUp = 3.2;   //   [kMaxWristTurn, kMaxWristTurnUp] (joint 7's range; scripted README)
 constexpr double kLineStepM = 0.01;       // straight segments: one IK point per this distance, m
@@ -38,7 +40,15 @@ constexpr double kLiftSkipM = 0.02;       // lifting: the first 2 cm (object sti
 constexpr double kCheckRes = 0.02;        // joint-space resolution of segment checks, rad
 constexpr double kStartEscapeRad = 0.2;   // a start in contact is left through this joint-space ball (as seq_motion)
 constexpr double kCheckerMargin = 0.005;  // sim checker margin on robot/held geoms, m (as the Sequencer's)
+constexpr int kApproachSettle = 8;        // settling steps at most at the grasp (precision matters) ...
+constexpr int kLowerSettle = 3;           // ... and at the release (the object is already over its target)
+constexpr int kOpenSteps = 3;             // env steps to open the fingers (a full stroke takes about 2-3)
+constexpr double kNearMargin = 0.001;     // checker margin for segments that work next to surfaces (approach,
+                                          // lower, retreat): fingertips come within mm of floors and pegs, m
+constexpr double kIkPosTol = 0.002;       // IK tolerances, m and rad
+constexpr double kIkRotTol = 0.02;
 constexpr int kIkTries = 3;               // IK calls (each with its own restarts) per key pose
+constexpr double kUnreachableM = 0.01;    // an IK call (9 starts) whose best miss is larger: pose out of reach, m
 
 bool IsCompartment(const std::string& region) { return region.rfind("compartment", 0) == 0; }
 
@@ -74,6 +84,8 @@ struct TampPlanner::Impl {
   int deepest = -1;
   PlanFailure deepest_failure = PlanFailure::kNone;
   int samples_tried = 0;
+  int debug_held = -1;
+  std::map<std::string, int> rejects;
 
   Impl(const envs::Env& e, TampConfig c, uint64_t s)
       : env(e), task(e.task()), config(std::move(c)), rng(s), seed(s), robot(e.model(), e.arm_qpos_adr()),
@@ -116,22 +128,103 @@ struct TampPlanner::Impl {
     *q = Eigen::Quaterniond(qpos[adr + 3], qpos[adr + 4], qpos[adr + 5], qpos[adr + 6]).normalized();
   }
 
-  std::unique_ptr<planning::SimChecker> Checker(const std::vector<double>& qpos, int held, int ignored) const {
+  void DebugContacts(const std::vector<double>& ref, const Eigen::VectorXd& q, int held) const {
+    static mjModel* m = nullptr;
+    if (!m) {
+      m = mj_copyModel(nullptr, env.model());
+      for (int g = 0; g < m->ngeom; ++g) if (robot.IsRobotBody(m->geom_bodyid[g]) || (held >= 0 && m->geom_bodyid[g] == task.objects[held].body_id)) m->geom_margin[g] = 0.005;
+    }
+    Load(ref);
+    const int hand = robot.hand_body();
+    auto pose = [&](int b) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.translation() = Eigen::Map<const Eigen::Vector3d>(world->xpos + 3 * b);
+      T.linear() = Eigen::Quaterniond(world->xquat[4 * b], world->xquat[4 * b + 1], world->xquat[4 * b + 2], world->xquat[4 * b + 3]).toRotationMatrix();
+      return T;
+    };
+    Eigen::Isometry3d Thh = Eigen::Isometry3d::Identity();
+    const int hb = held >= 0 ? task.objects[held].body_id : -1;
+    if (hb >= 0) Thh = pose(hand).inverse() * pose(hb);
+    for (size_t i = 0; i < arm_adr.size(); ++i) world->qpos[arm_adr[i]] = q[i];
+    mj_kinematics(m, world.get());
+    if (hb >= 0) {
+      const Eigen::Isometry3d T = pose(hand) * Thh;
+      const Eigen::Quaterniond qq(T.linear());
+      const int adr = FreeQposAdr(held);
+      for (int k = 0; k < 3; ++k) world->qpos[adr + k] = T.translation()[k];
+      world->qpos[adr + 3] = qq.w(), world->qpos[adr + 4] = qq.x(), world->qpos[adr + 5] = qq.y(), world->qpos[adr + 6] = qq.z();
+      mj_kinematics(m, world.get());
+    }
+    mj_collision(m, world.get());
+    for (int i = 0; i < world->ncon; ++i) {
+      const mjContact& c = world->contact[i];
+      const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
+      if (!(robot.IsRobotBody(b1) || robot.IsRobotBody(b2) || b1 == hb || b2 == hb)) continue;
+      fprintf(stderr, "  contact %s(%s) - %s(%s) dist %.4f\n", mj_id2name(m, mjOBJ_GEOM, c.geom1), mj_id2name(m, mjOBJ_BODY, b1),
+              mj_id2name(m, mjOBJ_GEOM, c.geom2), mj_id2name(m, mjOBJ_BODY, b2), c.dist);
+    }
+  }
+
+  // Half the object's width between the fingers of grasp g: the extent, along the closing axis, of the object's
+  // geoms that the fingers' plane (the vertical plane through the grip site along the closing axis) cuts.
+  double HalfWidthAtGrasp(const std::vector<double>& qpos, int object, const Grasp& g) const {
     Load(qpos);
+    const mjModel* m = env.model();
+    const Eigen::Vector3d c = g.hand_rot * closing_local;
+    const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(c).normalized();
+    double half = 0;
+    for (int geom : task.objects.at(object).geom_ids) {
+      Eigen::Matrix3d R;
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) R(r, k) = world->geom_xmat[9 * geom + 3 * r + k];
+      const Eigen::Vector3d center = Eigen::Map<const Eigen::Vector3d>(world->geom_xpos + 3 * geom) - g.hand_pos;
+      const double* size = m->geom_size + 3 * geom;
+      Eigen::Vector3d half_ext(size[0], size[1], size[2]);
+      if (m->geom_type[geom] == mjGEOM_CYLINDER || m->geom_type[geom] == mjGEOM_CAPSULE) half_ext = {size[0], size[0], size[1]};
+      if (m->geom_type[geom] == mjGEOM_SPHERE) half_ext = {size[0], size[0], size[0]};
+      auto extent = [&](const Eigen::Vector3d& axis) { return (R.transpose() * axis).cwiseAbs().dot(half_ext); };
+      if (std::abs(center.dot(across)) > extent(across)) continue;  // the fingers' plane misses this geom
+      half = std::max(half, std::abs(center.dot(c)) + extent(c));
+    }
+    return half;
+  }
+
+  // held >= 0: the fingers are set to finger_half (m per finger, the grasped width) in the checker's copy.
+  std::unique_ptr<planning::SimChecker> Checker(const std::vector<double>& qpos, int held, int ignored,
+                                               double finger_half = -1, double margin = kCheckerMargin) const {
+    Load(qpos);
+    if (finger_half >= 0) {
+      const mjModel* m = env.model();
+      const double f = std::min(envs::panda::kFingerOpen, finger_half);
+      world->qpos[m->jnt_qposadr[envs::RequireId(m, mjOBJ_JOINT, envs::panda::kLeftFingerJoint)]] = f;
+      world->qpos[m->jnt_qposadr[envs::RequireId(m, mjOBJ_JOINT, envs::panda::kRightFingerJoint)]] = -f;
+      mj_kinematics(m, world.get());
+    }
     planning::SimCheckerConfig c;
-    c.margin_m = kCheckerMargin;
+    c.margin_m = margin;
     if (held >= 0) c.held_body = task.objects.at(held).body_id;
     if (ignored >= 0) c.ignored_bodies.push_back(task.objects.at(ignored).body_id);
     return std::make_unique<planning::SimChecker>(robot, world.get(), c);
   }
 
-  void Fail(int k, PlanFailure f) {
+  void Fail(int k, PlanFailure f, const char* where) {
+    ++rejects[where];
     if (k >= deepest) {
       deepest = k;
       deepest_failure = f;
     }
   }
   bool OutOfTime() const { return std::chrono::steady_clock::now() >= deadline; }
+
+  // IK settings: 2 mm / 0.02 rad (a grasp tolerates that; near the reach limit DLS converges slowly to 1 mm).
+  static envs::IkOptions IkOptions(int restarts) {
+    envs::IkOptions o;
+    o.restarts = restarts;
+    o.max_iterations = 300;
+    o.pos_tolerance = kIkPosTol;
+    o.rot_tolerance = kIkRotTol;
+    return o;
+  }
 
   // IK for a grip-site pose whose solution passes `checker`.
   bool SolvePose(const Eigen::Vector3d& pos, const Eigen::Matrix3d& rot, const Eigen::VectorXd& seed_q,
@@ -140,11 +233,13 @@ struct TampPlanner::Impl {
     envs::IkTarget target{pos, Eigen::Quaterniond(rot)};
     Eigen::VectorXd s = seed_q;
     for (int t = 0; t < kIkTries; ++t) {
-      const envs::IkResult r = ik.Solve(target, s, world.get(), &rng);
+      const envs::IkResult r = ik.Solve(target, s, world.get(), &rng, IkOptions(8));
+      if (getenv("TAMP_DEBUG")) fprintf(stderr, "ik %.3f %.3f %.3f ok %d err %.4f rot %.4f valid %d\n", pos.x(), pos.y(), pos.z(), bool(r), r.pos_error, r.rot_error, r ? checker.IsValid(r.q) : -1);
       if (r && checker.IsValid(r.q)) {
         *out = r.q;
         return true;
       }
+      if (!r && r.pos_error > kUnreachableM) return false;  // every restart missed by far: out of reach
       for (int i = 0; i < s.size(); ++i)
         s[i] = std::uniform_real_distribution<double>(limits.lower[i], limits.upper[i])(rng);
     }
@@ -159,15 +254,14 @@ struct TampPlanner::Impl {
     Load(qpos);
     const int n = std::max(1, static_cast<int>(std::ceil((to - from).norm() / kLineStepM)));
     path->assign(1, q0);
-    envs::IkOptions opt;
-    opt.restarts = 0;
+    const envs::IkOptions opt = IkOptions(0);
     for (int i = 1; i <= n; ++i) {
       const Eigen::Vector3d p = from + (to - from) * (static_cast<double>(i) / n);
       const envs::IkResult r = ik.Solve(envs::IkTarget{p, Eigen::Quaterniond(rot)}, path->back(), world.get(), &rng, opt);
-      if (!r) return false;
-      if ((r.q - path->back()).cwiseAbs().maxCoeff() > kLineMaxJump) return false;
+      if (!r) { if (getenv("TAMP_DEBUG")) fprintf(stderr, "line ik fail i=%d err %.4f\n", i, r.pos_error); return false; }
+      if ((r.q - path->back()).cwiseAbs().maxCoeff() > kLineMaxJump) { if (getenv("TAMP_DEBUG")) fprintf(stderr, "line jump i=%d\n", i); return false; }
       if ((p - from).norm() >= skip_m) {
-        if (!checker.IsValid(r.q) || !planning::SegmentIsValid(checker, path->back(), r.q, kCheckRes)) return false;
+        if (!checker.IsValid(r.q) || !planning::SegmentIsValid(checker, path->back(), r.q, kCheckRes)) { if (getenv("TAMP_DEBUG")) { fprintf(stderr, "line coll i=%d/%d z=%.3f\n", i, n, p.z()); DebugContacts(qpos, r.q, debug_held); } return false; }
       }
       path->push_back(r.q);
     }
@@ -236,6 +330,7 @@ struct TampPlanner::Impl {
       g.obj_pos = obj_p;
       g.obj_quat = obj_q;
       g.hover_m = std::max(kHoverHeight, obj_p.z() + spec.top + kTopClearance - g.hand_pos.z());
+      g.finger_half = HalfWidthAtGrasp(qpos, object, g);
       out.push_back(g);
     }
     return out;
@@ -249,16 +344,22 @@ struct TampPlanner::Impl {
     const double hand_turn0 = std::atan2((grasp.hand_rot * closing_local).y(), (grasp.hand_rot * closing_local).x()) -
                               ResetClosingYaw();
     // Object yaw changes to try: none for bins; for a square nut the turns that square it with the peg.
+    // Object yaw changes to try: none for bins; on a peg (the hand at the handle, 5-6 cm off the ring's centre)
+    // the turns that keep the wrist in range, the hand nearest the robot base first (the pegs are far away);
+    // the square nut only by turns that square it with the peg.
     std::vector<double> turns = {0.0};
-    if (!IsCompartment(r.name) && spec.square) {
+    if (!IsCompartment(r.name)) {
       turns.clear();
-      const double t0 = WrapAngle(-AxisYaw(grasp.obj_quat, 0), M_PI / 2);
-      for (int k = -2; k <= 2; ++k) {
-        const double t = t0 + k * M_PI / 2;
+      const double t0 = spec.square ? WrapAngle(-AxisYaw(grasp.obj_quat, 0), M_PI / 2) : 0.0;
+      const double step = spec.square ? M_PI / 2 : M_PI / 4;
+      for (int k = -8; k <= 8; ++k) {
+        const double t = t0 + k * step;
         const double total = WrapAngle(hand_turn0, 2 * M_PI) + t;
         if (total >= kMaxWristTurn && total <= kMaxWristTurnUp) turns.push_back(t);
       }
-      std::stable_sort(turns.begin(), turns.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+      const Eigen::Vector3d offset = grasp.hand_pos - grasp.obj_pos;
+      auto hand_to_base = [&](double t) { return (c + (RotZ(t) * offset).head<2>() - base_xy).norm(); };
+      std::stable_sort(turns.begin(), turns.end(), [&](double a, double b) { return hand_to_base(a) < hand_to_base(b) - 1e-9; });
       if (turns.empty()) return {};
     }
     std::vector<Placement> out;
@@ -266,9 +367,17 @@ struct TampPlanner::Impl {
     for (int i = 0; i < n; ++i) {
       Eigen::Vector2d xy;
       if (IsCompartment(r.name)) {
-        const Eigen::Vector2d inner = r.half_extent.head<2>().array() - spec.footprint - kWallMargin;
-        if (i == 0) xy = base_xy.cwiseMax(c - inner).cwiseMin(c + inner);  // the point nearest the robot (reach)
-        else xy = c + Eigen::Vector2d(unit(rng) * inner.x(), unit(rng) * inner.y());
+        // Inside the walls by the object's footprint or the open fingers' extent along x and y (whichever is
+        // larger; the fingers reach past the object along the closing axis) plus a margin; between the point
+        // nearest the robot base (the far compartments are at the edge of the top grasp's reach) and the centre.
+        const Eigen::Vector3d cl = RotZ(turns[i % turns.size()]) * grasp.hand_rot * closing_local;
+        const double reach = grasp.finger_half + kFingerThickness;
+        const Eigen::Vector2d fp(std::max(spec.footprint, std::abs(cl.x()) * reach + std::abs(cl.y()) * kFingerHalfWidth),
+                                 std::max(spec.footprint, std::abs(cl.y()) * reach + std::abs(cl.x()) * kFingerHalfWidth));
+        const Eigen::Vector2d inner = (r.half_extent.head<2>() - fp).array() - kWallMargin;
+        const Eigen::Vector2d near = base_xy.cwiseMax(c - inner).cwiseMin(c + inner);
+        if (i == 0) xy = near;
+        else xy = near + Eigen::Vector2d(0.5 * (unit(rng) + 1), 0.5 * (unit(rng) + 1)).cwiseProduct(c - near);
       } else {
         xy = c;  // the ring's centre on the peg axis; later samples jitter by at most 1 mm
         if (i > 0) xy += 0.001 * Eigen::Vector2d(unit(rng), unit(rng));
@@ -299,13 +408,13 @@ struct TampPlanner::Impl {
     std::vector<double> grasp_qpos;   // the world at the grasp (arm at the grasp joints): fixes hand-to-object
   };
 
-  static Segment PathSeg(std::vector<Eigen::VectorXd> path, double gripper, bool settle, const char* label,
+  static Segment PathSeg(std::vector<Eigen::VectorXd> path, double gripper, int settle, const char* label,
                          Segment::Check check = Segment::Check::kNone, int object = -1, int region = -1) {
     Segment s;
     s.kind = Segment::Kind::kPath;
     s.path = std::move(path);
     s.gripper = gripper;
-    s.settle = settle;
+    s.settle_steps = settle;
     s.label = label;
     s.check = check;
     s.object = object;
@@ -343,37 +452,41 @@ struct TampPlanner::Impl {
       const int o = ObjectIndex(a.object);
       const scripted::GraspSpec& spec = GraspSpecFor(a.object);
       const auto free = Checker(node.qpos, -1, -1);
-      const auto touch = Checker(node.qpos, -1, o);
+      const auto touch = Checker(node.qpos, -1, o, -1, kNearMargin);
       for (const Grasp& g : SampleGrasps(node.qpos, o, config.samples)) {
-        if (OutOfTime()) return Fail(ki, PlanFailure::kBudget), false;
+        if (OutOfTime()) return Fail(ki, PlanFailure::kBudget, "budget"), false;
         ++samples_tried;
         const Eigen::Vector3d pre = g.hand_pos + Eigen::Vector3d(0, 0, g.hover_m);
         Eigen::VectorXd q_pre;
         std::vector<Eigen::VectorXd> approach, transit, lift;
-        if (!SolvePose(pre, g.hand_rot, node.q, *free, node.qpos, &q_pre) ||
-            !StraightPath(q_pre, pre, g.hand_pos, g.hand_rot, *touch, node.qpos, 0.0, &approach)) {
-          Fail(ki, PlanFailure::kIk);
+        if (!SolvePose(pre, g.hand_rot, node.q, *free, node.qpos, &q_pre)) {
+          Fail(ki, PlanFailure::kIk, "pick.pregrasp_ik");
+          continue;
+        }
+        if (!StraightPath(q_pre, pre, g.hand_pos, g.hand_rot, *touch, node.qpos, 0.0, &approach)) {
+          Fail(ki, PlanFailure::kIk, "pick.approach");
           continue;
         }
         const Eigen::VectorXd q_grasp = approach.back();
         Node child;
         child.grasp_qpos = WithArm(node.qpos, q_grasp);
-        const auto holding = Checker(child.grasp_qpos, o, -1);
+        const auto holding = Checker(child.grasp_qpos, o, -1, g.finger_half);
         const double lift_dz = std::max(0.03, spec.carry_z - g.obj_pos.z());
         if (!StraightPath(q_grasp, g.hand_pos, g.hand_pos + Eigen::Vector3d(0, 0, lift_dz), g.hand_rot, *holding,
                           child.grasp_qpos, kLiftSkipM, &lift)) {
-          Fail(ki, PlanFailure::kIk);
+          Fail(ki, PlanFailure::kIk, "pick.lift");
           continue;
         }
         if (!Motion(*free, node.q, q_pre, &transit)) {
-          Fail(ki, PlanFailure::kMotionPlan);
+          Fail(ki, PlanFailure::kMotionPlan, "pick.transit_mp");
           continue;
         }
         const size_t mark = segments->size();
-        segments->push_back(PathSeg(transit, -1, false, "transit"));
-        segments->push_back(PathSeg(approach, -1, true, "approach"));
+        segments->push_back(PathSeg(transit, -1, 0, "transit"));
+        segments->push_back(PathSeg(approach, -1, kApproachSettle, "approach"));
+        segments->back().settle_site = g.hand_pos;
         segments->push_back(GripSeg(1, 10, "close", Segment::Check::kGrasped, o));
-        segments->push_back(PathSeg(lift, 1, false, "lift", Segment::Check::kHeld, o));
+        segments->push_back(PathSeg(lift, 1, 0, "lift", Segment::Check::kHeld, o));
         child.q = lift.back();
         child.qpos = WithArm(node.qpos, child.q);
         child.held = o;
@@ -387,35 +500,41 @@ struct TampPlanner::Impl {
       const int o = ObjectIndex(a.object);
       const int r = RegionIndex(a.region);
       if (node.held != o) throw std::logic_error(fmt::format("tamp: {} without holding {}", a.Name(), a.object));
-      const auto holding = Checker(node.grasp_qpos, o, -1);
+      const auto holding = Checker(node.grasp_qpos, o, -1, node.grasp.finger_half);
+      const auto holding_near = Checker(node.grasp_qpos, o, -1, node.grasp.finger_half, kNearMargin);
       for (const Placement& p : SamplePlacements(node.grasp, o, r, config.samples)) {
-        if (OutOfTime()) return Fail(ki, PlanFailure::kBudget), false;
+        if (OutOfTime()) return Fail(ki, PlanFailure::kBudget, "budget"), false;
         ++samples_tried;
         const Eigen::Vector3d pre = p.hand_pos + Eigen::Vector3d(0, 0, p.raise_m);
         Eigen::VectorXd q_pre;
         std::vector<Eigen::VectorXd> lower, carry, retreat;
-        if (!SolvePose(pre, p.hand_rot, node.q, *holding, node.grasp_qpos, &q_pre) ||
-            !StraightPath(q_pre, pre, p.hand_pos, p.hand_rot, *holding, node.grasp_qpos, 0.0, &lower)) {
-          Fail(ki, PlanFailure::kIk);
+        if (!SolvePose(pre, p.hand_rot, node.q, *holding, node.grasp_qpos, &q_pre)) {
+          Fail(ki, PlanFailure::kIk, "place.preplace_ik");
+          continue;
+        }
+        debug_held = o;
+        if (!StraightPath(q_pre, pre, p.hand_pos, p.hand_rot, *holding_near, node.grasp_qpos, 0.0, &lower)) {
+          Fail(ki, PlanFailure::kIk, "place.lower");
           continue;
         }
         const Eigen::VectorXd q_release = lower.back();
         const std::vector<double> placed = WithArm(WithObject(node.qpos, o, p.rest_pos, p.obj_quat), q_release);
-        const auto away = Checker(placed, -1, o);
+        const auto away = Checker(placed, -1, o, -1, kNearMargin);
         if (!StraightPath(q_release, p.hand_pos, p.hand_pos + Eigen::Vector3d(0, 0, config.retreat_m), p.hand_rot,
                           *away, placed, 0.0, &retreat)) {
-          Fail(ki, PlanFailure::kIk);
+          Fail(ki, PlanFailure::kIk, "place.retreat");
           continue;
         }
         if (!Motion(*holding, node.q, q_pre, &carry)) {
-          Fail(ki, PlanFailure::kMotionPlan);
+          Fail(ki, PlanFailure::kMotionPlan, "place.carry_mp");
           continue;
         }
         const size_t mark = segments->size();
-        segments->push_back(PathSeg(carry, 1, false, "carry", Segment::Check::kHeld, o));
-        segments->push_back(PathSeg(lower, 1, true, "lower", Segment::Check::kHeld, o));
-        segments->push_back(GripSeg(-1, 4, "open"));
-        segments->push_back(PathSeg(retreat, -1, false, "retreat", Segment::Check::kPlaced, o, r));
+        segments->push_back(PathSeg(carry, 1, 0, "carry", Segment::Check::kHeld, o));
+        segments->push_back(PathSeg(lower, 1, kLowerSettle, "lower", Segment::Check::kHeld, o, r));
+        segments->back().settle_site = p.hand_pos;
+        segments->push_back(GripSeg(-1, kOpenSteps, "open"));
+        segments->push_back(PathSeg(retreat, -1, 0, "retreat", Segment::Check::kPlaced, o, r));
         Node child;
         child.q = retreat.back();
         child.qpos = WithArm(placed, child.q);
@@ -433,6 +552,7 @@ struct TampPlanner::Impl {
     deepest = -1;
     deepest_failure = PlanFailure::kNone;
     samples_tried = 0;
+    rejects.clear();
     TampPlan plan;
     const Problem problem = TaskProblem(task, env.GetState());
     const std::vector<std::vector<Action>> skeletons = FindPlans(problem, config.max_skeletons);
@@ -451,12 +571,14 @@ struct TampPlanner::Impl {
         plan.skeleton = skeleton;
         plan.segments = std::move(segments);
         plan.samples_tried = samples_tried;
+        plan.rejects = rejects;
         return plan;
       }
       if (OutOfTime()) break;
     }
     plan.failure = deepest_failure == PlanFailure::kNone ? PlanFailure::kBudget : deepest_failure;
     plan.samples_tried = samples_tried;
+    plan.rejects = rejects;
     return plan;
   }
 };

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,7 @@ struct Grasp {
   Eigen::Vector3d obj_pos = Eigen::Vector3d::Zero();
   Eigen::Quaterniond obj_quat = Eigen::Quaterniond::Identity();
   double hover_m = 0.06;             // pre-grasp height above the grasp, m
+  double finger_half = 0.04;         // half the object's width between the fingers (finger opening when held), m
 };
 // A placement: where the object's origin goes at release, and the grip-site pose that puts it there.
 struct Placement {
@@ -58,9 +60,12 @@ struct Segment {
   std::vector<Eigen::VectorXd> path;  // kPath: joint waypoints (first = start)
   double gripper = -1;                // -1 open, +1 closed, during the segment
   int steps = 0;                      // kGripper: env steps (kGrasped: at most, ends once grasped)
-  bool settle = false;                // kPath: settle at the last waypoint
+  int settle_steps = 0;               // kPath: at most this many extra steps at the last waypoint, until the grip
+                                      // site is within 3 mm of settle_site
+  Eigen::Vector3d settle_site = Eigen::Vector3d::Zero();  // grip-site position at the last waypoint, world, m
   Check check = Check::kNone;         // what must hold after the segment
-  int object = -1, region = -1;       // TaskInfo indices the check refers to
+  int object = -1, region = -1;       // TaskInfo indices the check refers to (kHeld with a region: held, or
+                                      // already inside that region, e.g. slipped out at the end of lowering)
   std::string label;                  // e.g. "transit", "approach", "close", "lift", "carry", "lower", "open", "retreat"
 };
 
@@ -70,6 +75,7 @@ struct TampPlan {
   PlanFailure failure = PlanFailure::kNone;
   int skeletons = 0;                  // skeletons found by the symbolic search
   int samples_tried = 0;              // grasp + placement samples evaluated
+  std::map<std::string, int> rejects; // samples rejected, by where: "pick.pregrasp_ik", "place.carry_mp", ...
 };
 
 // Plans from the env's current privileged state (arm joints, object poses) for env's task until `deadline`.

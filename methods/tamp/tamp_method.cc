@@ -1,6 +1,7 @@
 #include "methods/tamp/tamp_method.h"
 
 #include <fmt/format.h>
+#include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <chrono>
@@ -13,8 +14,8 @@ namespace methods {
 namespace tamp {
 namespace {
 
-constexpr int kSettleSteps = 8;           // at most this many extra steps at a settling segment's goal
-constexpr double kSettledRad = 0.01;      // |q - goal|_inf below this ends settling
+constexpr int kSettleSteps = 8;           // after the plan: hold still at most this long for success to show
+constexpr double kSettledM = 0.003;       // grip site this close to a settling segment's goal ends settling, m
 constexpr int kMinCloseSteps = 3;         // closing lasts at least this many steps, then ends once grasped
 constexpr int kReleaseOnReplanSteps = 3;  // open the gripper this long before re-planning
 
@@ -77,11 +78,10 @@ bool ExecuteSegment(envs::Env& env, const Segment& s, double track_step, Stepper
   const std::vector<Eigen::VectorXd> waypoints = ResampleArc(s.path, track_step);
   for (size_t i = 1; i < waypoints.size(); ++i)
     if (!stepper->Step(waypoints[i], s.gripper)) return false;
-  if (s.settle) {
-    for (int i = 0; i < kSettleSteps; ++i) {
-      if ((psl::ArmJoints(env) - s.path.back()).cwiseAbs().maxCoeff() < kSettledRad) break;
-      if (!stepper->Step(s.path.back(), s.gripper)) return false;
-    }
+  for (int i = 0; i < s.settle_steps; ++i) {
+    const Eigen::Vector3d site = Eigen::Map<const Eigen::Vector3d>(env.data()->site_xpos + 3 * env.ee_site_id());
+    if ((site - s.settle_site).norm() < kSettledM) break;
+    if (!stepper->Step(s.path.back(), s.gripper)) return false;
   }
   return true;
 }
@@ -98,8 +98,9 @@ std::string CheckFailure(const Segment& s) {
 
 bool CheckHolds(const envs::Env& env, const Segment& s) {
   switch (s.check) {
-    case Segment::Check::kGrasped:
-    case Segment::Check::kHeld: return env.IsGrasped(s.object);
+    case Segment::Check::kGrasped: return env.IsGrasped(s.object);
+    case Segment::Check::kHeld:
+      return env.IsGrasped(s.object) || (s.region >= 0 && InRegion(env.task(), env.GetState(), s.object, s.region));
     case Segment::Check::kPlaced: return InRegion(env.task(), env.GetState(), s.object, s.region);
     default: return true;
   }
@@ -141,6 +142,7 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
     const TampPlan plan = planner.Plan(deadline);
     ep.plan_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ep.samples += plan.samples_tried;
+    for (const auto& [where, n] : plan.rejects) ep.rejects[where] += n;
     if (attempt == 0) ep.skeleton = SkeletonString(plan.skeleton);
     if (plan.failure != PlanFailure::kNone) {
       if (!ep.outcome.success && first_problem.empty())

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "methods/evaluation.h"
@@ -35,6 +36,7 @@ struct TampEpisode {
   int replans = 0;
   int samples = 0;              // samples tried, all plans
   std::string skeleton;         // the first plan's operators, e.g. "pick(can) place(can,compartment3)"
+  std::map<std::string, int> rejects;  // planner sample rejections by where, all plans
   std::string trace;            // env steps per executed segment, e.g. "transit:14 approach:6 close:4 ..."
 };
 
