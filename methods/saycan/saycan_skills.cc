@@ -39,6 +39,9 @@ std::vector<harness::ParamSpec> SkillParams() {
       FloatParam("saycan.descent_speed", d.descent_speed, 0.02, 1.0,
                  "pick/place descent command per step, OSC action units (1 = 5 cm goal offset)"),
       FloatParam("saycan.descent_cap_m", d.descent_cap_m, 0.01, 0.5, "a descent stops after this far, m"),
+      FloatParam("saycan.backoff_m", d.backoff_m, 0.0, 0.05,
+                 "pick: after the hand touches the object, rise this far before closing (the hand stays off the "
+                 "object, so the carried object does not count as in collision with the hand), m"),
       FloatParam("saycan.stall_m", d.stall_m, 0.0, 0.02,
                  "a descent step lower than this counts as stalled, m (App. E.4 contact heuristic)"),
       IntParam("saycan.stall_steps", d.stall_steps, 1, 50, "stalled descent steps in a row that end a descent"),
@@ -57,6 +60,7 @@ SkillConfig SkillConfigFromParams(const harness::ParamSet& params) {
   SkillConfig c;
   c.descent_speed = params.GetFloat("saycan.descent_speed");
   c.descent_cap_m = params.GetFloat("saycan.descent_cap_m");
+  c.backoff_m = params.GetFloat("saycan.backoff_m");
   c.stall_m = params.GetFloat("saycan.stall_m");
   c.stall_steps = static_cast<int>(params.GetInt("saycan.stall_steps"));
   c.close_steps = static_cast<int>(params.GetInt("saycan.close_steps"));
@@ -128,7 +132,7 @@ Eigen::VectorXd Primitive::Act(const envs::Env& env, const envs::Obs& obs, const
     else if (stalled_ >= config_.stall_steps) descent_end_ = "stall";
     else if (start_z_ - ee.z() >= config_.descent_cap_m) descent_end_ = "cap";
     if (!descent_end_.empty()) {
-      grip_z_ = ee.z();
+      grip_z_ = ee.z() + (pick && descent_end_ == "contact" ? config_.backoff_m : 0.0);
       Enter(Phase::kGrip);
     }
   } else if (phase_ == Phase::kGrip) {

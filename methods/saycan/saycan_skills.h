@@ -24,6 +24,7 @@ namespace methods::saycan {
 struct SkillConfig {
   double descent_speed = 0.75;  // saycan.descent_speed: commanded descent per step, OSC action units (x 0.05 m)
   double descent_cap_m = 0.15;  // saycan.descent_cap_m: the descent stops after this far, m
+  double backoff_m = 0.01;      // saycan.backoff_m: pick: rise this far off a hand contact before closing, m
   double stall_m = 0.001;       // saycan.stall_m: a step that descends less than this counts as stalled, m
   int stall_steps = 3;          // saycan.stall_steps: this many stalled steps in a row end the descent
   int close_steps = 10;         // saycan.close_steps: most steps closing (ends early once both pads hold 3 steps)
