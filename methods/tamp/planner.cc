@@ -40,6 +40,13 @@ constexpr double kLiftSkipM = 0.02;       // lifting: the first 2 cm (object sti
 constexpr double kCheckRes = 0.02;        // joint-space resolution of segment checks, rad
 constexpr double kStartEscapeRad = 0.2;   // a start in contact is left through this joint-space ball (as seq_motion)
 constexpr double kCheckerMargin = 0.005;  // sim checker margin on robot/held geoms, m (as the Sequencer's)
+constexpr double kSupportSkipM = 0.015;   // the last 1.5 cm of a bin lowering and the first of the retreat are not
+                                          // checked (fingertips near the bin floor), m
+constexpr size_t kGraspYaws = 3;          // grasp yaws per height (the smallest hand turns)
+constexpr double kGraspRaiseM = 0.005;    // grasp height samples: the spec's, then +5 mm, +10 mm
+constexpr double kRestMaxS = 1.0;         // resting prediction: at most this much simulated time, s
+constexpr double kRestSpeed = 0.01;       // ... ends once every free object moves slower than this (m/s, rad/s)
+constexpr double kPegEngageM = 0.015;     // onto a peg: the ring's origin at least this far below the peg top, m
 constexpr int kApproachSettle = 8;        // settling steps at most at the grasp (precision matters) ...
 constexpr int kLowerSettle = 3;           // ... and at the release (the object is already over its target)
 constexpr int kOpenSteps = 3;             // env steps to open the fingers (a full stroke takes about 2-3)
@@ -84,7 +91,6 @@ struct TampPlanner::Impl {
   int deepest = -1;
   PlanFailure deepest_failure = PlanFailure::kNone;
   int samples_tried = 0;
-  int debug_held = -1;
   std::map<std::string, int> rejects;
 
   Impl(const envs::Env& e, TampConfig c, uint64_t s)
@@ -126,43 +132,6 @@ struct TampPlanner::Impl {
     const int adr = FreeQposAdr(object);
     *p = Eigen::Vector3d(qpos[adr], qpos[adr + 1], qpos[adr + 2]);
     *q = Eigen::Quaterniond(qpos[adr + 3], qpos[adr + 4], qpos[adr + 5], qpos[adr + 6]).normalized();
-  }
-
-  void DebugContacts(const std::vector<double>& ref, const Eigen::VectorXd& q, int held) const {
-    static mjModel* m = nullptr;
-    if (!m) {
-      m = mj_copyModel(nullptr, env.model());
-      for (int g = 0; g < m->ngeom; ++g) if (robot.IsRobotBody(m->geom_bodyid[g]) || (held >= 0 && m->geom_bodyid[g] == task.objects[held].body_id)) m->geom_margin[g] = 0.005;
-    }
-    Load(ref);
-    const int hand = robot.hand_body();
-    auto pose = [&](int b) {
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.translation() = Eigen::Map<const Eigen::Vector3d>(world->xpos + 3 * b);
-      T.linear() = Eigen::Quaterniond(world->xquat[4 * b], world->xquat[4 * b + 1], world->xquat[4 * b + 2], world->xquat[4 * b + 3]).toRotationMatrix();
-      return T;
-    };
-    Eigen::Isometry3d Thh = Eigen::Isometry3d::Identity();
-    const int hb = held >= 0 ? task.objects[held].body_id : -1;
-    if (hb >= 0) Thh = pose(hand).inverse() * pose(hb);
-    for (size_t i = 0; i < arm_adr.size(); ++i) world->qpos[arm_adr[i]] = q[i];
-    mj_kinematics(m, world.get());
-    if (hb >= 0) {
-      const Eigen::Isometry3d T = pose(hand) * Thh;
-      const Eigen::Quaterniond qq(T.linear());
-      const int adr = FreeQposAdr(held);
-      for (int k = 0; k < 3; ++k) world->qpos[adr + k] = T.translation()[k];
-      world->qpos[adr + 3] = qq.w(), world->qpos[adr + 4] = qq.x(), world->qpos[adr + 5] = qq.y(), world->qpos[adr + 6] = qq.z();
-      mj_kinematics(m, world.get());
-    }
-    mj_collision(m, world.get());
-    for (int i = 0; i < world->ncon; ++i) {
-      const mjContact& c = world->contact[i];
-      const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
-      if (!(robot.IsRobotBody(b1) || robot.IsRobotBody(b2) || b1 == hb || b2 == hb)) continue;
-      fprintf(stderr, "  contact %s(%s) - %s(%s) dist %.4f\n", mj_id2name(m, mjOBJ_GEOM, c.geom1), mj_id2name(m, mjOBJ_BODY, b1),
-              mj_id2name(m, mjOBJ_GEOM, c.geom2), mj_id2name(m, mjOBJ_BODY, b2), c.dist);
-    }
   }
 
   // Half the object's width between the fingers of grasp g: the extent, along the closing axis, of the object's
@@ -234,7 +203,6 @@ struct TampPlanner::Impl {
     Eigen::VectorXd s = seed_q;
     for (int t = 0; t < kIkTries; ++t) {
       const envs::IkResult r = ik.Solve(target, s, world.get(), &rng, IkOptions(8));
-      if (getenv("TAMP_DEBUG")) fprintf(stderr, "ik %.3f %.3f %.3f ok %d err %.4f rot %.4f valid %d\n", pos.x(), pos.y(), pos.z(), bool(r), r.pos_error, r.rot_error, r ? checker.IsValid(r.q) : -1);
       if (r && checker.IsValid(r.q)) {
         *out = r.q;
         return true;
@@ -247,23 +215,28 @@ struct TampPlanner::Impl {
   }
 
   // A straight grip-site line from `from` to `to` at orientation rot, as joint waypoints starting at q0 (which
-  // must reach `from`); points closer than skip_m to `from` are not collision-checked.
+  // must reach `from`); points closer than skip_m to `from` are not collision-checked. With stop_after_m >= 0 a
+  // line blocked by a collision after at least that distance ends there (lowering onto a peg until the hand
+  // would touch it); *reached gets the last grip-site point. Points closer than skip_end_m to `to` are not
+  // checked either (fingertips meet the table or bin floor at a low grasp, as a real grasp does).
   bool StraightPath(const Eigen::VectorXd& q0, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                     const Eigen::Matrix3d& rot, const planning::CollisionChecker& checker,
-                    const std::vector<double>& qpos, double skip_m, std::vector<Eigen::VectorXd>* path) {
+                    const std::vector<double>& qpos, double skip_m, std::vector<Eigen::VectorXd>* path,
+                    double stop_after_m = -1, Eigen::Vector3d* reached = nullptr, double skip_end_m = 0) {
     Load(qpos);
     const int n = std::max(1, static_cast<int>(std::ceil((to - from).norm() / kLineStepM)));
     path->assign(1, q0);
+    if (reached) *reached = from;
     const envs::IkOptions opt = IkOptions(0);
     for (int i = 1; i <= n; ++i) {
       const Eigen::Vector3d p = from + (to - from) * (static_cast<double>(i) / n);
       const envs::IkResult r = ik.Solve(envs::IkTarget{p, Eigen::Quaterniond(rot)}, path->back(), world.get(), &rng, opt);
-      if (!r) { if (getenv("TAMP_DEBUG")) fprintf(stderr, "line ik fail i=%d err %.4f\n", i, r.pos_error); return false; }
-      if ((r.q - path->back()).cwiseAbs().maxCoeff() > kLineMaxJump) { if (getenv("TAMP_DEBUG")) fprintf(stderr, "line jump i=%d\n", i); return false; }
-      if ((p - from).norm() >= skip_m) {
-        if (!checker.IsValid(r.q) || !planning::SegmentIsValid(checker, path->back(), r.q, kCheckRes)) { if (getenv("TAMP_DEBUG")) { fprintf(stderr, "line coll i=%d/%d z=%.3f\n", i, n, p.z()); DebugContacts(qpos, r.q, debug_held); } return false; }
-      }
+      if (!r || (r.q - path->back()).cwiseAbs().maxCoeff() > kLineMaxJump) return false;
+      if ((p - from).norm() >= skip_m && (to - p).norm() >= skip_end_m - 1e-9 &&
+          (!checker.IsValid(r.q) || !planning::SegmentIsValid(checker, path->back(), r.q, kCheckRes)))
+        return stop_after_m >= 0 && path->size() > 1 && (p - from).norm() - kLineStepM >= stop_after_m;
       path->push_back(r.q);
+      if (reached) *reached = p;
     }
     return true;
   }
@@ -317,16 +290,15 @@ struct TampPlanner::Impl {
                                [](double a) { return a < kMaxWristTurn || a > kMaxWristTurnUp; }),
                 turns.end());
     std::stable_sort(turns.begin(), turns.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+    // Heights: the spec's grasp height first, then a few mm higher (the fingertips of a low grasp may not clear
+    // the table); the kGraspYaws smallest turns at one height before the next height.
+    if (turns.size() > kGraspYaws) turns.resize(kGraspYaws);
     std::vector<Grasp> out;
-    std::normal_distribution<double> dz(0.0, 0.004);
-    for (int i = 0; static_cast<int>(out.size()) < n && !turns.empty(); ++i) {
+    for (int i = 0; static_cast<int>(out.size()) < n && !turns.empty() && i < 3 * static_cast<int>(turns.size()); ++i) {
       Grasp g;
       const double a = turns[i % turns.size()];
       g.hand_rot = RotZ(a) * down_rot;
-      g.hand_pos = ref + Eigen::Vector3d(0, 0, spec.grip_dz);
-      // Beyond the first pass over the yaws, jitter the grasp height a few mm (never below the spec's height
-      // for tall objects' hand clearance: only upward).
-      if (i >= static_cast<int>(turns.size())) g.hand_pos.z() += std::abs(dz(rng));
+      g.hand_pos = ref + Eigen::Vector3d(0, 0, spec.grip_dz + kGraspRaiseM * (i / static_cast<int>(turns.size())));
       g.obj_pos = obj_p;
       g.obj_quat = obj_q;
       g.hover_m = std::max(kHoverHeight, obj_p.z() + spec.top + kTopClearance - g.hand_pos.z());
@@ -485,7 +457,7 @@ struct TampPlanner::Impl {
         segments->push_back(PathSeg(transit, -1, 0, "transit"));
         segments->push_back(PathSeg(approach, -1, kApproachSettle, "approach"));
         segments->back().settle_site = g.hand_pos;
-        segments->push_back(GripSeg(1, 10, "close", Segment::Check::kGrasped, o));
+        segments->push_back(GripSeg(1, 14, "close", Segment::Check::kGrasped, o));
         segments->push_back(PathSeg(lift, 1, 0, "lift", Segment::Check::kHeld, o));
         child.q = lift.back();
         child.qpos = WithArm(node.qpos, child.q);
@@ -512,16 +484,23 @@ struct TampPlanner::Impl {
           Fail(ki, PlanFailure::kIk, "place.preplace_ik");
           continue;
         }
-        debug_held = o;
-        if (!StraightPath(q_pre, pre, p.hand_pos, p.hand_rot, *holding_near, node.grasp_qpos, 0.0, &lower)) {
+        // Onto a peg the hand may stop above the release height once the ring is around the peg (the hand and
+        // wrist would touch the peg top lower down); the nut then drops down the peg.
+        const bool peg = !IsCompartment(task.regions[r].name);
+        const double peg_top = task.regions[r].center_w.z() + task.regions[r].half_extent.z();
+        const double hand_over_origin = p.hand_pos.z() - p.obj_pos.z();
+        const double engaged = peg ? std::max(0.0, pre.z() - (peg_top - kPegEngageM + hand_over_origin)) : -1.0;
+        Eigen::Vector3d release = p.hand_pos;
+        if (!StraightPath(q_pre, pre, p.hand_pos, p.hand_rot, *holding_near, node.grasp_qpos, 0.0, &lower,
+                          peg ? engaged : -1.0, &release, peg ? 0.0 : kSupportSkipM)) {
           Fail(ki, PlanFailure::kIk, "place.lower");
           continue;
         }
         const Eigen::VectorXd q_release = lower.back();
         const std::vector<double> placed = WithArm(WithObject(node.qpos, o, p.rest_pos, p.obj_quat), q_release);
         const auto away = Checker(placed, -1, o, -1, kNearMargin);
-        if (!StraightPath(q_release, p.hand_pos, p.hand_pos + Eigen::Vector3d(0, 0, config.retreat_m), p.hand_rot,
-                          *away, placed, 0.0, &retreat)) {
+        if (!StraightPath(q_release, release, release + Eigen::Vector3d(0, 0, config.retreat_m), p.hand_rot,
+                          *away, placed, kSupportSkipM, &retreat)) {
           Fail(ki, PlanFailure::kIk, "place.retreat");
           continue;
         }
@@ -532,7 +511,7 @@ struct TampPlanner::Impl {
         const size_t mark = segments->size();
         segments->push_back(PathSeg(carry, 1, 0, "carry", Segment::Check::kHeld, o));
         segments->push_back(PathSeg(lower, 1, kLowerSettle, "lower", Segment::Check::kHeld, o, r));
-        segments->back().settle_site = p.hand_pos;
+        segments->back().settle_site = release;
         segments->push_back(GripSeg(-1, kOpenSteps, "open"));
         segments->push_back(PathSeg(retreat, -1, 0, "retreat", Segment::Check::kPlaced, o, r));
         Node child;
@@ -545,6 +524,40 @@ struct TampPlanner::Impl {
     }
     throw std::logic_error(fmt::format("tamp: no samplers for operator {} (robosuite problems use pick and place)",
                                        a.Name()));
+  }
+
+  // The current qpos with the free objects where they come to rest: objects still falling or rocking (the nuts
+  // start 6 cm above the table) are simulated forward on a scratch copy, the arm held where it is, until every
+  // free object is still (at most kRestMaxS of simulated time). The planner has the simulator (privileged).
+  std::vector<double> RestingState() const {
+    const mjModel* m = env.model();
+    envs::DataPtr sim(mj_makeData(m));
+    mj_copyData(sim.get(), m, env.data());
+    const std::vector<int> dofs = env.arm_dof_adr();
+    const std::vector<double> arm_q(env.data()->qpos, env.data()->qpos + m->nq);
+    std::vector<int> free_dofs;
+    for (size_t i = 0; i < task.objects.size(); ++i) {
+      if (!task.objects[i].movable) continue;
+      const int jnt = m->body_jntadr[task.objects[i].body_id];
+      if (jnt >= 0 && m->jnt_type[jnt] == mjJNT_FREE)
+        for (int k = 0; k < 6; ++k) free_dofs.push_back(m->jnt_dofadr[jnt] + k);
+    }
+    const int max_steps = static_cast<int>(kRestMaxS / m->opt.timestep);
+    for (int step = 0; step < max_steps; ++step) {
+      double speed = 0;
+      for (int d : free_dofs) speed = std::max(speed, std::abs(sim->qvel[d]));
+      if (step > 0 && speed < kRestSpeed) break;
+      for (size_t i = 0; i < arm_adr.size(); ++i) sim->qpos[arm_adr[i]] = arm_q[arm_adr[i]];
+      for (int d : dofs) sim->qvel[d] = 0;
+      mj_step(m, sim.get());
+    }
+    std::vector<double> qpos(env.data()->qpos, env.data()->qpos + m->nq);
+    for (size_t i = 0; i < task.objects.size(); ++i) {
+      if (!task.objects[i].movable) continue;
+      const int adr = FreeQposAdr(static_cast<int>(i));
+      for (int k = 0; k < 7; ++k) qpos[adr + k] = sim->qpos[adr + k];
+    }
+    return qpos;
   }
 
   TampPlan Plan(std::chrono::steady_clock::time_point until) {
@@ -562,8 +575,7 @@ struct TampPlanner::Impl {
       return plan;
     }
     Node root;
-    const mjModel* m = env.model();
-    root.qpos.assign(env.data()->qpos, env.data()->qpos + m->nq);
+    root.qpos = RestingState();
     root.q = psl::ArmJoints(env);
     for (const std::vector<Action>& skeleton : skeletons) {
       std::vector<Segment> segments;

@@ -66,15 +66,17 @@ class Stepper {
 };
 
 // Executes one segment; returns false when the episode ran out of steps during it.
-bool ExecuteSegment(envs::Env& env, const Segment& s, double track_step, Stepper* stepper) {
+// `hold` is the joint target of the previous segment's end (gripper segments keep the arm there); updated.
+bool ExecuteSegment(envs::Env& env, const Segment& s, double track_step, Stepper* stepper, Eigen::VectorXd* hold_q) {
   if (s.kind == Segment::Kind::kGripper) {
-    const Eigen::VectorXd hold = psl::ArmJoints(env);
+    const Eigen::VectorXd hold = *hold_q;
     for (int i = 0; i < s.steps; ++i) {
       if (!stepper->Step(hold, s.gripper)) return false;
       if (s.check == Segment::Check::kGrasped && i + 1 >= kMinCloseSteps && env.IsGrasped(s.object)) break;
     }
     return true;
   }
+  *hold_q = s.path.back();
   const std::vector<Eigen::VectorXd> waypoints = ResampleArc(s.path, track_step);
   for (size_t i = 1; i < waypoints.size(); ++i)
     if (!stepper->Step(waypoints[i], s.gripper)) return false;
@@ -150,9 +152,10 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
       break;
     }
     bool deviated = false;
+    Eigen::VectorXd hold_q = psl::ArmJoints(env);
     for (const Segment& s : plan.segments) {
       const int before = ep.outcome.length;
-      const bool in_time = ExecuteSegment(env, s, config.track_step_rad, &stepper);
+      const bool in_time = ExecuteSegment(env, s, config.track_step_rad, &stepper, &hold_q);
       ep.trace += fmt::format("{}{}:{}", ep.trace.empty() ? "" : " ", s.label, ep.outcome.length - before);
       if (!in_time) break;
       if (!CheckHolds(env, s)) {
