@@ -103,7 +103,13 @@ bool CheckHolds(const envs::Env& env, const Segment& s) {
     case Segment::Check::kGrasped: return env.IsGrasped(s.object);
     case Segment::Check::kHeld:
       return env.IsGrasped(s.object) || (s.region >= 0 && InRegion(env.task(), env.GetState(), s.object, s.region));
-    case Segment::Check::kPlaced: return InRegion(env.task(), env.GetState(), s.object, s.region);
+    case Segment::Check::kPlaced: {
+      // Over the region in xy: right after the retreat a released object may still be falling into the bin or
+      // sliding down the peg, so the height part of the region test is left to the task's success test.
+      const envs::RegionInfo& r = env.task().regions.at(s.region);
+      const Eigen::Vector3d p = env.GetState().objects.at(s.object).pos_w;
+      return ((p - r.center_w).head<2>().cwiseAbs().array() < r.half_extent.head<2>().array()).all();
+    }
     default: return true;
   }
 }
