@@ -145,6 +145,7 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
   const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(config.planner.budget_s));
   std::string first_problem;  // first outcome that differed from the plan
+  Eigen::VectorXd hold_q = psl::ArmJoints(env);  // the last joint target commanded
   for (int attempt = 0;; ++attempt) {
     const auto t0 = std::chrono::steady_clock::now();
     const TampPlan plan = planner.Plan(deadline);
@@ -158,7 +159,7 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
       break;
     }
     bool deviated = false;
-    Eigen::VectorXd hold_q = psl::ArmJoints(env);
+    hold_q = psl::ArmJoints(env);
     for (const Segment& s : plan.segments) {
       const int before = ep.outcome.length;
       const bool in_time = ExecuteSegment(env, s, config.track_step_rad, &stepper, &hold_q);
@@ -180,9 +181,8 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
   }
   // The plan is over (or abandoned): hold still until success shows or a few steps pass (objects settle).
   if (!stepper.done() && !ep.outcome.success) {
-    const Eigen::VectorXd hold = psl::ArmJoints(env);
     const double gripper = env.task().name == "RS-Lift" ? 1.0 : -1.0;
-    for (int i = 0; i < kSettleSteps && !ep.outcome.success && stepper.Step(hold, gripper); ++i) {
+    for (int i = 0; i < kSettleSteps && !ep.outcome.success && stepper.Step(hold_q, gripper); ++i) {
     }
   }
   if (!ep.outcome.success) {

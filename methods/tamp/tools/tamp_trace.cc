@@ -44,9 +44,15 @@ int main(int argc, char** argv) {
     ok += ep.outcome.success ? 1 : 0;
     std::string rejects;
     for (const auto& [where, n] : ep.rejects) rejects += fmt::format(" {}:{}", where, n);
-    std::cout << fmt::format("{} ep {} {} {} steps {} plan {:.2f}s replans {} | {} | rejects{}\n", task, i,
+    std::string final_pos;
+    const envs::State state = env->GetState();
+    for (size_t o = 0; o < env->task().objects.size(); ++o)
+      if (env->task().objects[o].movable)
+        final_pos += fmt::format(" {}=({:.3f},{:.3f},{:.3f})", env->task().objects[o].name, state.objects[o].pos_w.x(),
+                                 state.objects[o].pos_w.y(), state.objects[o].pos_w.z());
+    std::cout << fmt::format("{} ep {} {} {} steps {} plan {:.2f}s replans {} | {} | rejects{} | end{}\n", task, i,
                              ep.outcome.success ? "OK  " : "FAIL", ep.failure, ep.outcome.length, ep.plan_time_s,
-                             ep.replans, ep.trace, rejects);
+                             ep.replans, ep.trace, rejects, final_pos);
   }
   std::cout << fmt::format("{}: {}/{} succeeded\n", task, ok, episodes);
   return 0;
