@@ -3,3 +3,7 @@
 file(GLOB PSL_SCRIPTED_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(psl_scripted STATIC ${PSL_SCRIPTED_SRC})
 target_link_libraries(psl_scripted PUBLIC psl_params psl_envs psl_methods fmt::fmt)
+
+# oracle_trace: diagnostic driver (per-episode outcomes and per-step traces of the oracle on the eval seeds).
+add_executable(oracle_trace ${CMAKE_CURRENT_SOURCE_DIR}/tools/oracle_trace.cc)
+target_link_libraries(oracle_trace PRIVATE psl_scripted)

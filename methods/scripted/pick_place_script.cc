@@ -19,10 +19,11 @@ constexpr double kTopClearance = 0.05;       // grip site above the object top w
 constexpr double kTravelZ = 0.985;           // grip-site height for long moves (fingertips clear 0.90 walls, 0.95 pegs), m
 constexpr double kTravelXY = 0.05;           // "long move": xy distance above this, m
 constexpr double kMaxTurn = 0.45;            // largest commanded hand turn per step while carrying, rad
-// Joint 7 (q0 = pi/4, range +-2.9) turns the downward hand against world yaw: it leaves world-yaw turns of
-// about [-2.1, +3.7] rad from reset. Carry turns stay inside [-kMaxWristTurn, kMaxWristTurnUp].
-constexpr double kMaxWristTurn = 1.8;
-constexpr double kMaxWristTurnUp = 3.2;
+// Joint 7 (range +-2.8973) turns the downward hand against world yaw; carry turns keep it kWristMargin inside
+// its range (the rest of the arm moves it a little on the way).
+constexpr double kWristLimit = 2.8973;
+constexpr double kWristMargin = 0.3;
+constexpr double kGraspWristMargin = 0.6;   // the approach also moves the arm, which turns joint 7 more
 constexpr double kRetreatHeight = 0.12;      // rise after releasing, m
 constexpr double kReachedPos = 0.012;        // "at the pose", m
 constexpr double kReachedRot = 0.10;         // rad
@@ -30,6 +31,9 @@ constexpr double kFunnelXY = 0.01;          // descend once the xy error is belo
 constexpr double kCloseAbove = 0.008;        // start closing this close to the grasp point (fingers take ~2 steps), m
 constexpr double kOverTarget = 0.004;        // object origin within this of the place point (xy), m
 constexpr double kWallMargin = 0.02;         // keep objects this far inside compartment walls, m
+constexpr double kElbowStretched = -0.25;   // joint 4 above this: near full stretch (limit -0.0698), rad
+constexpr double kAroundPeg = 0.02;         // nut origin this far below the peg top: its ring is around the peg, m
+constexpr double kObjectClearance = 0.02;   // carried object's bottom above other objects' tops, m
 constexpr int kCloseSteps = 10;              // at most this many steps closing (a full stroke is 8)
 constexpr int kReleaseSteps = 4;
 constexpr int kPhaseTimeout = 60;            // any phase: move on after this many steps
@@ -76,8 +80,8 @@ const GraspSpec& GraspSpecFor(const std::string& object_name) {
       {"bread", {0.0, 0.024, false, 2, 0.032, 0.955, 0.86, false}},
       {"cereal", {0.045, 0.075, false, 1, 0.053, 1.005, 0.91, false}},
       {"can", {0.01, 0.04, false, 0, 0.025, 0.97, 0.875, false}},
-      {"square_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, false, true}},
-      {"round_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, false, false}},
+      {"square_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, true, true}},
+      {"round_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, true, false}},
   };
   auto it = specs.find(object_name);
   if (it == specs.end()) throw std::invalid_argument(fmt::format("scripted: no grasp spec for object '{}'", object_name));
@@ -101,6 +105,8 @@ PickPlaceScript::PickPlaceScript(const envs::Env& env, const envs::Obs& reset_ob
         throw std::invalid_argument(fmt::format("scripted: '{}' in {}'s plan names no region", info.plan[k + 1].region, info.name));
       pick.place = true;
       pick.place_xy = PlacePoint(env, info.regions[region], spec.footprint);
+      if (info.regions[region].name.rfind("compartment", 0) != 0)  // a peg: its top
+        pick.peg_top_z = info.regions[region].center_w.z() + info.regions[region].half_extent.z();
     }
     picks_.push_back(pick);
   }
@@ -112,27 +118,66 @@ PickPlaceScript::PickPlaceScript(const envs::Env& env, const envs::Obs& reset_ob
   base_xy_ = BodyPosition(env, envs::panda::kBaseBody).head<2>();
 }
 
-double PickPlaceScript::ChooseCarryYaw(const envs::Env& env, const Pick& pick) const {
+// Candidate carry turns of an object with handle yaw `yaw` whose handle should point along `toward`: the
+// square nut only turns to square yaws, the round nut to the handle-toward yaw (either way round) or not at all.
+std::vector<double> CarryTurnCandidates(const GraspSpec& spec, double yaw, double toward, bool more_picks) {
+  if (!spec.handle_to_robot) return {spec.square ? WrapAngle(-yaw, M_PI / 2) : 0.0};  // square nut: nearest square yaw
+  std::vector<double> turns;
+  if (spec.square) {
+    for (int k = -4; k <= 4; ++k) turns.push_back(WrapAngle(-yaw, M_PI / 2) + k * M_PI / 2);
+  } else {
+    // Last pick: at most a quarter turn. With the handle fully toward the base the grip is nearer, but
+    // lowering onto the far peg then jammed the nut on the peg more often (RS-NutRound: 44/50 vs 50/50).
+    // With a pick still to come (RS-NutAssembly) the full turn: the arm must leave the peg without being at
+    // full stretch, where the OSC stalls (38/50 vs 32/50).
+    const double t = WrapAngle(toward - yaw, 2 * M_PI);
+    if (more_picks) turns = {0.0, t, t - 2 * M_PI, t + 2 * M_PI};
+    else turns = {0.0, std::clamp(t, -M_PI / 2, M_PI / 2)};
+  }
+  return turns;
+}
+
+// How bad a carry turn is: how far the handle ends from `toward`, plus a little per radian turned.
+double CarryTurnCost(const GraspSpec& spec, double yaw, double toward, double turn) {
+  return (spec.handle_to_robot ? std::abs(WrapAngle(yaw + turn - toward, 2 * M_PI)) : 0.0) + 0.3 * std::abs(turn);
+}
+
+double PickPlaceScript::CarryHeight(const envs::Env& env, const Pick& pick) const {
+  const envs::TaskInfo& info = env.task();
+  const envs::State state = env.GetState();
+  const GraspSpec& spec = GraspSpecFor(info.objects[pick.object].name);
+  double z = spec.carry_z;
+  for (size_t i = 0; i < info.objects.size(); ++i) {
+    if (static_cast<int>(i) == pick.object || !info.objects[i].movable) continue;
+    const Eigen::Vector3d& p = state.objects[i].pos_w;
+    if (p.head<2>().norm() > 2.0) continue;  // parked out of the scene (single-object tasks)
+    z = std::max(z, p.z() + GraspSpecFor(info.objects[i].name).top + spec.top + kObjectClearance);
+  }
+  return z;
+}
+
+double PickPlaceScript::Toward(const Pick& pick) const {
+  const Eigen::Vector2d to_base = base_xy_ - pick.place_xy;
+  return std::atan2(to_base.y(), to_base.x());
+}
+
+double PickPlaceScript::ChooseCarryYaw(const envs::Env& env, const Pick& pick, double wrist_q) const {
   const GraspSpec& spec = GraspSpecFor(env.task().objects[pick.object].name);
   const double yaw = AxisYaw(env.GetState().objects[pick.object].quat_w, 0);  // handle direction
-  const Eigen::Vector2d to_base = base_xy_ - pick.place_xy;
-  const double toward = std::atan2(to_base.y(), to_base.x());
-  // Candidate turns: the square nut only turns to square yaws; the round nut turns toward the base by up
-  // to a quarter turn. Each must leave the hand inside the wrist's range.
-  std::vector<double> turns;
-  if (!spec.handle_to_robot) {
-    turns = {spec.square ? WrapAngle(-yaw, M_PI / 2) : 0.0};  // square nut: nearest square yaw
-  } else if (spec.square) {
-    for (int k = -2; k <= 2; ++k) turns.push_back(WrapAngle(-yaw, M_PI / 2) + k * M_PI / 2);
-  } else {
-    turns = {0.0, std::clamp(WrapAngle(toward - yaw, 2 * M_PI), -M_PI / 2, M_PI / 2)};
+  const double toward = Toward(pick);
+  // A world-yaw turn of the downward hand by t moves joint 7 by about -t; a turn that would take joint 7 within
+  // kWristMargin of its limit is cut short there (round nut) or not taken (square nut: square yaws only).
+  const double reach = kWristLimit - kWristMargin;
+  std::vector<double> turns = CarryTurnCandidates(spec, yaw, toward, current_ + 1 < picks_.size());
+  if (spec.handle_to_robot && !spec.square) {
+    const size_t n = turns.size();
+    for (size_t i = 0; i < n; ++i) turns.push_back(std::clamp(turns[i], wrist_q - reach, wrist_q + reach));
   }
   double best_turn = turns.front();
   double best_cost = 1e9;
   for (double turn : turns) {
-    const double goal = ee_yaw_rel_ + turn;
-    if (goal < -kMaxWristTurn || goal > kMaxWristTurnUp) continue;
-    const double cost = std::abs(WrapAngle(yaw + turn - toward, 2 * M_PI)) + 0.3 * std::abs(turn);
+    if (std::abs(wrist_q - turn) > reach + 1e-9) continue;
+    const double cost = CarryTurnCost(spec, yaw, toward, turn);
     if (cost < best_cost) {
       best_cost = cost;
       best_turn = turn;
@@ -160,21 +205,65 @@ Eigen::Vector3d PickPlaceScript::GraspPoint(const envs::Env& env, const Pick& pi
   return p;
 }
 
-// The reset orientation turned about world z so the closing axis lies across the object's grasp faces,
-// choosing the equivalent turn closest to the reset pose (keeps the wrist inside its range).
-Eigen::Matrix3d PickPlaceScript::GraspRotation(const envs::Env& env, const Pick& pick) const {
+// The reset orientation turned about world z so the closing axis lies across the object's grasp faces. The
+// goal yaw (relative to reset, unwrapped) is chosen once per approach among the equivalent turns (mod the
+// faces' period): the one closest to the reset pose, unless its turn would take joint 7 near its limit (a
+// world-yaw turn t moves joint 7 by roughly -t), then the one that leaves joint 7 nearest the middle of its
+// range. The hand turns there at most kMaxTurn a step, so it goes the chosen way round (after a turned carry
+// the wrist can be far from reset, and the shortest rotation would run joint 7 into its limit).
+Eigen::Matrix3d PickPlaceScript::GraspRotation(const envs::Env& env, const Pick& pick) {
   const envs::ObjectInfo& object = env.task().objects[pick.object];
   const GraspSpec& spec = GraspSpecFor(object.name);
   if (spec.symmetry == 0) return reset_rot_;
   const Eigen::Quaterniond q = env.GetState().objects[pick.object].quat_w;
   const double face_yaw = AxisYaw(q, spec.symmetry == 1 ? 1 : 0);
   const double period = spec.symmetry == 1 ? M_PI : M_PI / 2;
-  return RotZ(WrapAngle(face_yaw - reset_closing_yaw_, period)) * reset_rot_;
+  const double nearest = WrapAngle(face_yaw - reset_closing_yaw_, period);  // goal yaw relative to reset
+  if (!grasp_goal_set_) {
+    grasp_goal_set_ = true;
+    const auto wrist_end = [&](double goal) { return wrist_q_ - (goal - ee_yaw_rel_); };
+    grasp_goal_ = nearest;
+    if (spec.handle_to_robot && pick.place) {
+      // Pick the grasp turn whose later carry turn keeps joint 7 inside its range at the place (the two hand
+      // yaws that fit the handle leave joint 7 pi apart, so one of them usually allows the full turn).
+      const double yaw = AxisYaw(q, 0);
+      const double toward = Toward(pick);
+      double best = 1e9;
+      for (int k = -2; k <= 2; ++k) {
+        const double g = nearest + k * period;
+        const double wg = wrist_end(g);
+        if (std::abs(wg) > kWristLimit - kGraspWristMargin) continue;
+        for (double turn : CarryTurnCandidates(spec, yaw, toward, current_ + 1 < picks_.size())) {
+          const double wf = wg - turn;
+          if (std::abs(wf) > kWristLimit - kGraspWristMargin) continue;
+          const double cost = CarryTurnCost(spec, yaw, toward, turn) + 0.1 * std::abs(wf) + 0.1 * std::abs(g);
+          if (cost < best) {
+            best = cost;
+            grasp_goal_ = g;
+          }
+        }
+      }
+    } else if (std::abs(wrist_end(nearest)) > kWristLimit - kGraspWristMargin) {
+      for (int k = -3; k <= 3; ++k)
+        if (std::abs(wrist_end(nearest + k * period)) < std::abs(wrist_end(grasp_goal_))) grasp_goal_ = nearest + k * period;
+    }
+  } else {
+    grasp_goal_ += WrapAngle(nearest - grasp_goal_, period);  // follow the object, keeping the chosen way round
+  }
+  const double step = std::clamp(grasp_goal_ - ee_yaw_rel_, -kMaxTurn, kMaxTurn);
+  return RotZ(ee_yaw_rel_ + step) * reset_rot_;
 }
 
 void PickPlaceScript::Enter(Phase phase) {
+  if (phase == Phase::kHover) grasp_goal_set_ = false;
   phase_ = phase;
   phase_steps_ = 0;
+}
+
+std::string PickPlaceScript::phase_name() const {
+  static const char* const kNames[] = {"hover", "descend", "close", "lift", "carry", "lower", "release", "retreat", "hold"};
+  if (current_ >= picks_.size()) return "done";
+  return fmt::format("{}{}", kNames[static_cast<int>(phase_)], current_);
 }
 
 int PickPlaceScript::stages_completed() const {
@@ -191,6 +280,7 @@ Eigen::VectorXd PickPlaceScript::Act(const envs::Env& env, const envs::Obs& obs)
   const double closing_yaw = std::atan2(closing.y(), closing.x());
   ee_yaw_rel_ += WrapAngle(closing_yaw - closing_yaw_prev_, 2 * M_PI);
   closing_yaw_prev_ = closing_yaw;
+  wrist_q_ = obs.joint_pos[6];
   return Step(env, obs, picks_[current_]);
 }
 
@@ -252,16 +342,17 @@ Eigen::VectorXd PickPlaceScript::Step(const envs::Env& env, const envs::Obs& obs
         lift_counted_ = true;
         ++stages_completed_;
       }
-      const Eigen::Vector3d target(hold_pos_.x(), hold_pos_.y(), ee.z() + spec.carry_z - obj.z());
-      if (pick.place && (obj.z() > spec.carry_z - 0.015 || timeout)) {
+      if (phase_steps_ == 1) carry_z_ = CarryHeight(env, pick);
+      const Eigen::Vector3d target(hold_pos_.x(), hold_pos_.y(), ee.z() + carry_z_ - obj.z());
+      if (pick.place && (obj.z() > carry_z_ - 0.015 || timeout)) {
         Enter(Phase::kCarry);
-        carry_yaw_ = ChooseCarryYaw(env, pick);
+        carry_yaw_ = ChooseCarryYaw(env, pick, obs.joint_pos[6]);
       }
       return PoseAction(ee, ee_rot, target, held_rot_, kGripperClose);
     }
     case Phase::kCarry: {  // object origin over the place point at carry height (nuts: handle turned to the base)
       const Eigen::Vector3d target = ee + Eigen::Vector3d(pick.place_xy.x() - obj.x(), pick.place_xy.y() - obj.y(),
-                                                          spec.carry_z - obj.z());
+                                                          carry_z_ - obj.z());
       double yaw_error = 0;
       const Eigen::Matrix3d rot = CarryRotation(env, pick, &yaw_error);
       const double xy_error = (pick.place_xy - obj.head<2>()).norm();
@@ -274,7 +365,12 @@ Eigen::VectorXd PickPlaceScript::Step(const envs::Env& env, const envs::Obs& obs
     case Phase::kLower: {  // down to the release height, still centred
       const Eigen::Vector3d target = ee + Eigen::Vector3d(pick.place_xy.x() - obj.x(), pick.place_xy.y() - obj.y(),
                                                           spec.release_z - obj.z());
-      if (obj.z() < spec.release_z + 0.006 || timeout) {
+      // Over a far peg the arm can reach full stretch before the release height (elbow at its limit, where the
+      // OSC cannot pull the hand back any more): a nut already around the peg is let go there and drops down it.
+      const bool stretched = obs.joint_pos[3] > kElbowStretched;
+      const bool around_peg = pick.peg_top_z > 0 && obj.z() < pick.peg_top_z - kAroundPeg &&
+                              (pick.place_xy - obj.head<2>()).norm() < kOverTarget;
+      if (obj.z() < spec.release_z + 0.006 || (stretched && around_peg) || timeout) {
         Enter(Phase::kRelease);
         hold_pos_ = ee;
       }

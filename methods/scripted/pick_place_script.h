@@ -33,6 +33,8 @@ class PickPlaceScript final : public OraclePolicy {
   PickPlaceScript(const envs::Env& env, const envs::Obs& reset_obs);
   Eigen::VectorXd Act(const envs::Env& env, const envs::Obs& obs) override;
   int stages_completed() const override;
+  // The current phase and pick, e.g. "carry1" (diagnostics: tools/oracle_trace).
+  std::string phase_name() const;
 
  private:
   enum class Phase { kHover, kDescend, kClose, kLift, kCarry, kLower, kRelease, kRetreat, kHold };
@@ -42,13 +44,19 @@ class PickPlaceScript final : public OraclePolicy {
     int handle_site = -1;        // MuJoCo site id of the grasp reference when at_handle
     bool place = false;          // followed by a place step
     Eigen::Vector2d place_xy = Eigen::Vector2d::Zero();  // where the object origin goes, world, m
+    double peg_top_z = 0;        // top of the target peg, world, m (0: the target is no peg)
   };
 
   Eigen::Vector3d GraspPoint(const envs::Env& env, const Pick& pick) const;
-  Eigen::Matrix3d GraspRotation(const envs::Env& env, const Pick& pick) const;
+  Eigen::Matrix3d GraspRotation(const envs::Env& env, const Pick& pick);  // latches the goal yaw per approach
   Eigen::VectorXd Step(const envs::Env& env, const envs::Obs& obs, const Pick& pick);
-  // Picks the object yaw to carry at (set once when the carry starts) within the wrist's range.
-  double ChooseCarryYaw(const envs::Env& env, const Pick& pick) const;
+  // Object-origin height to carry at: the spec's, raised so the carried object (held level) clears the tops
+  // of the other objects by kObjectClearance (a cereal box carried over the milk knocked it over).
+  double CarryHeight(const envs::Env& env, const Pick& pick) const;
+  // Yaw from the place point toward the robot base, rad.
+  double Toward(const Pick& pick) const;
+  // Picks the object yaw to carry at (set once when the carry starts) within the wrist's range (wrist_q: joint 7 now).
+  double ChooseCarryYaw(const envs::Env& env, const Pick& pick, double wrist_q) const;
   // Carry orientation: level, turning the hand (at most kMaxTurn a step) toward carry_yaw_.
   Eigen::Matrix3d CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error) const;
   void Enter(Phase phase);
@@ -68,7 +76,11 @@ class PickPlaceScript final : public OraclePolicy {
   int plan_steps_ = 0;                                       // length of the plan (caps stages_completed)
   double closing_yaw_prev_ = 0;                              // closing-axis yaw at the previous step, rad
   double ee_yaw_rel_ = 0;                                    // hand yaw relative to reset, unwrapped, rad
+  double wrist_q_ = 0;                                       // joint 7 at the latest step, rad
+  bool grasp_goal_set_ = false;                              // grasp_goal_ chosen for this approach
+  double grasp_goal_ = 0;                                    // closing-axis goal yaw relative to reset, unwrapped, rad
   Eigen::Vector2d base_xy_ = Eigen::Vector2d::Zero();         // robot base position, world, m
+  double carry_z_ = 0;                                       // object-origin carry height of this pick, m
   double carry_yaw_ = 0;                                     // object yaw to carry at (handle_to_robot), rad
 };
 

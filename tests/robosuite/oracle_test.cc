@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "envs/registry.h"
+#include "methods/evaluation.h"
 #include "methods/scripted/oracle_policy.h"
 #include "methods/scripted/pick_place_script.h"
 #include "methods/scripted/scripted_method.h"
@@ -52,6 +56,57 @@ TEST(OraclePhysics, LiftedCubeIsHeldByBothPadsWithoutWelds) {
   }
   EXPECT_TRUE(lifted_while_grasped);
   EXPECT_GT(obs.gripper_opening, 0.03) << "fingers rest on the cube faces";
+}
+
+// Episodes of the oracle grid (experiments/oracle.yaml: cell seed 0, horizon x4) that failed before the fixes
+// described in methods/scripted/README.md, each checked for the failure it had.
+struct EvalRun {
+  bool success = false;
+  int stages = 0;
+  double max_wrist = 0;  // largest |joint 7| over the episode, rad
+};
+EvalRun RunEvalEpisode(envs::Env& env, int64_t i, double scale) {
+  envs::Obs obs = env.Reset(EvalEpisodeSeed(0, i));
+  auto policy = MakeOraclePolicy(env, obs);
+  EvalRun run;
+  const int steps = static_cast<int>(std::ceil(env.task().horizon * scale));
+  for (int t = 0; t < steps; ++t) {
+    const envs::StepResult r = env.Step(policy->Act(env, obs));
+    obs = r.obs;
+    run.success = run.success || r.success;
+    run.max_wrist = std::max(run.max_wrist, std::abs(obs.joint_pos[6]));
+  }
+  run.stages = policy->stages_completed();
+  return run;
+}
+
+TEST(OracleFixes, CarriedCerealClearsTheStandingMilk) {
+  // Eval episodes 7 and 12: the cereal box, carried at its fixed height over the standing milk, knocked it over.
+  auto env = envs::MakeEnv("RS-CerealMilk");
+  for (int64_t i : {7, 12}) {
+    const EvalRun run = RunEvalEpisode(*env, i, 4);
+    EXPECT_TRUE(run.success) << "eval episode " << i;
+    const Eigen::Matrix3d milk = env->GetState().objects[0].quat_w.toRotationMatrix();
+    EXPECT_GT(milk(2, 2), 0.95) << "milk knocked over in eval episode " << i;
+  }
+}
+
+TEST(OracleFixes, TurnedSquareNutKeepsTheWristInsideItsRange) {
+  // Eval episode 5: turning the square nut's handle toward the base ran joint 7 into its limit (2.8973 rad).
+  auto env = envs::MakeEnv("RS-NutSquare");
+  const EvalRun run = RunEvalEpisode(*env, 5, 4);
+  EXPECT_TRUE(run.success);
+  EXPECT_LT(run.max_wrist, 2.8973 - 0.05);
+}
+
+TEST(OracleFixes, NutAssemblyReachesTheSecondNutAfterTheFarPeg) {
+  // Eval episode 0: after the round nut's release the arm was at full stretch (elbow at its limit) and the
+  // OSC stalled on the way to the square nut, whose grasp turn (the shortest way round) then ran joint 7
+  // into its limit. (Joint 7 still touches its limit for a few steps on the way back; it does not stall.)
+  auto env = envs::MakeEnv("RS-NutAssembly");
+  const EvalRun run = RunEvalEpisode(*env, 0, 4);
+  EXPECT_TRUE(run.success);
+  EXPECT_EQ(run.stages, 4);
 }
 
 TEST(OracleScripts, UnknownObjectHasNoGraspSpec) {

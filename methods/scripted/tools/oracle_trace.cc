@@ -1,0 +1,85 @@
+// Diagnostic driver for the scripted oracle: runs the eval episodes of one task (the shared protocol's seeds,
+// EvalEpisodeSeed(0, i)) and prints per-episode outcomes, optionally a per-step trace.
+// Usage: oracle_trace TASK SCALE [first last] [--trace i]
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "envs/registry.h"
+#include "methods/evaluation.h"
+#include "methods/scripted/oracle_policy.h"
+#include "methods/scripted/pick_place_script.h"
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    fmt::print(stderr, "usage: oracle_trace TASK SCALE [first last] [--trace i]\n");
+    return 2;
+  }
+  const std::string task = argv[1];
+  const double scale = std::atof(argv[2]);
+  int first = 0, last = 49, trace = -1;
+  int a = 3;
+  if (argc >= 5 && std::string(argv[3]) != "--trace") {
+    first = std::atoi(argv[3]);
+    last = std::atoi(argv[4]);
+    a = 5;
+  }
+  for (; a + 1 < argc; a += 2)
+    if (std::string(argv[a]) == "--trace") trace = std::atoi(argv[a + 1]);
+  auto env = envs::MakeEnv(task);
+  int ok = 0, n = 0;
+  for (int i = first; i <= last; ++i) {
+    const uint64_t seed = methods::EvalEpisodeSeed(0, i);
+    envs::Obs obs = env->Reset(seed);
+    auto policy = methods::scripted::MakeOraclePolicy(*env, obs);
+    auto* pp = dynamic_cast<methods::scripted::PickPlaceScript*>(policy.get());
+    const int steps = static_cast<int>(std::ceil(env->task().horizon * scale));
+    bool success = false;
+    int first_success = -1;
+    std::string last_phase;
+    for (int t = 0; t < steps; ++t) {
+      const Eigen::VectorXd act = policy->Act(*env, obs);
+      const envs::StepResult r = env->Step(act);
+      obs = r.obs;
+      if (r.success && first_success < 0) first_success = t;
+      success = success || r.success;
+      const std::string ph = pp ? pp->phase_name() : "";
+      if (i == trace) {
+        const envs::State s = env->GetState();
+        std::string objs;
+        for (size_t k = 0; k < s.objects.size(); ++k)
+        {
+          const Eigen::Matrix3d R = s.objects[k].quat_w.toRotationMatrix();
+          objs += fmt::format(" o{}=({:.3f},{:.3f},{:.3f} y{:.2f} t{:.2f})", k, s.objects[k].pos_w.x(), s.objects[k].pos_w.y(),
+                              s.objects[k].pos_w.z(), std::atan2(R(1, 0), R(0, 0)), std::acos(std::clamp(R(2, 2), -1.0, 1.0)));
+        }
+        std::string q;
+        for (int j = 0; j < 7; ++j) q += fmt::format(" {:.2f}", obs.joint_pos[j]);
+        std::string g;
+        for (size_t k = 0; k < s.objects.size(); ++k) g += env->IsGrasped(static_cast<int>(k)) ? "G" : "-";
+        fmt::print("t{:3d} {:8s} ee=({:.3f},{:.3f},{:.3f}) open={:.3f} {} {}{} q=[{}] a=[{:.2f} {:.2f} {:.2f}|{:.2f} {:.2f} {:.2f}|{:.0f}] s={}\n", t, ph,
+                   obs.ee_pos_w.x(), obs.ee_pos_w.y(), obs.ee_pos_w.z(), obs.gripper_opening, g, objs, "", q,
+                   act[0], act[1], act[2], act[3], act[4], act[5], act[6], r.success ? 1 : 0);
+      }
+      last_phase = ph;
+      if (r.terminated) {
+        fmt::print("  terminated: {}\n", r.error);
+        break;
+      }
+    }
+    const envs::State s = env->GetState();
+    std::string objs;
+    for (size_t k = 0; k < s.objects.size(); ++k)
+      objs += fmt::format(" o{}=({:.3f},{:.3f},{:.3f})", k, s.objects[k].pos_w.x(), s.objects[k].pos_w.y(), s.objects[k].pos_w.z());
+    fmt::print("ep {:2d} seed {:20d} {} first@{} stages {} end {} {} final_success={}\n", i, seed, success ? "OK  " : "FAIL",
+               first_success, policy->stages_completed(), last_phase, objs, env->Success() ? 1 : 0);
+    ok += success ? 1 : 0;
+    ++n;
+  }
+  fmt::print("{}: {}/{} at scale {}\n", task, ok, n, scale);
+  return 0;
+}
