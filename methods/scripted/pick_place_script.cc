@@ -24,6 +24,7 @@ constexpr double kMaxTurn = 0.45;            // largest commanded hand turn per 
 constexpr double kWristLimit = 2.8973;
 constexpr double kWristMargin = 0.3;
 constexpr double kGraspWristMargin = 0.6;   // the approach also moves the arm, which turns joint 7 more
+constexpr double kApproachWristGain = 1.5;  // joint-7 turn per hand turn while the arm also travels (measured)
 constexpr double kRetreatHeight = 0.12;      // rise after releasing, m
 constexpr double kReachedPos = 0.012;        // "at the pose", m
 constexpr double kReachedRot = 0.10;         // rad
@@ -186,12 +187,15 @@ double PickPlaceScript::ChooseCarryYaw(const envs::Env& env, const Pick& pick, d
   return yaw + best_turn;
 }
 
-Eigen::Matrix3d PickPlaceScript::CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error) const {
+// The remaining turn is taken on the unwrapped object yaw, so a chosen turn of more than pi goes the chosen way
+// round (wrapping it to the shortest way, as before, turned the hand the other way into joint 7's limit).
+Eigen::Matrix3d PickPlaceScript::CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error) {
   const GraspSpec& spec = GraspSpecFor(env.task().objects[pick.object].name);
   *yaw_error = 0;
   if (!spec.handle_to_robot && !spec.square) return held_rot_;
   const double yaw = AxisYaw(env.GetState().objects[pick.object].quat_w, 0);
-  *yaw_error = WrapAngle(carry_yaw_ - yaw, 2 * M_PI);
+  carry_obj_yaw_ += WrapAngle(yaw - carry_obj_yaw_, 2 * M_PI);
+  *yaw_error = carry_yaw_ - carry_obj_yaw_;
   const double step = std::clamp(*yaw_error, -kMaxTurn, kMaxTurn);
   return RotZ(ee_yaw_rel_ + step) * reset_rot_;
 }
@@ -232,7 +236,8 @@ Eigen::Matrix3d PickPlaceScript::GraspRotation(const envs::Env& env, const Pick&
       for (int k = -2; k <= 2; ++k) {
         const double g = nearest + k * period;
         const double wg = wrist_end(g);
-        if (std::abs(wg) > kWristLimit - kGraspWristMargin) continue;
+        // During the approach the arm's translation turns joint 7 too (measured: up to ~1.5x the hand's turn).
+        if (std::abs(wrist_q_ - kApproachWristGain * (g - ee_yaw_rel_)) > kWristLimit - kWristMargin) continue;
         for (double turn : CarryTurnCandidates(spec, yaw, toward, current_ + 1 < picks_.size())) {
           const double wf = wg - turn;
           if (std::abs(wf) > kWristLimit - kGraspWristMargin) continue;
@@ -347,6 +352,7 @@ Eigen::VectorXd PickPlaceScript::Step(const envs::Env& env, const envs::Obs& obs
       if (pick.place && (obj.z() > carry_z_ - 0.015 || timeout)) {
         Enter(Phase::kCarry);
         carry_yaw_ = ChooseCarryYaw(env, pick, obs.joint_pos[6]);
+        carry_obj_yaw_ = AxisYaw(env.GetState().objects[pick.object].quat_w, 0);
       }
       return PoseAction(ee, ee_rot, target, held_rot_, kGripperClose);
     }

@@ -58,7 +58,7 @@ class PickPlaceScript final : public OraclePolicy {
   // Picks the object yaw to carry at (set once when the carry starts) within the wrist's range (wrist_q: joint 7 now).
   double ChooseCarryYaw(const envs::Env& env, const Pick& pick, double wrist_q) const;
   // Carry orientation: level, turning the hand (at most kMaxTurn a step) toward carry_yaw_.
-  Eigen::Matrix3d CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error) const;
+  Eigen::Matrix3d CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error);
   void Enter(Phase phase);
 
   std::vector<Pick> picks_;
@@ -81,6 +81,7 @@ class PickPlaceScript final : public OraclePolicy {
   double grasp_goal_ = 0;                                    // closing-axis goal yaw relative to reset, unwrapped, rad
   Eigen::Vector2d base_xy_ = Eigen::Vector2d::Zero();         // robot base position, world, m
   double carry_z_ = 0;                                       // object-origin carry height of this pick, m
+  double carry_obj_yaw_ = 0;                                 // carried object's handle yaw, unwrapped since the carry began, rad
   double carry_yaw_ = 0;                                     // object yaw to carry at (handle_to_robot), rad
 };
 
