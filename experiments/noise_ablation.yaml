@@ -8,7 +8,7 @@ name: noise_ablation
 description: "Table 3: pose-estimate noise sigma (m) on RS-Can, SayCan vs PSL"
 budget: quick
 grid:
-  method: [psl]             # + saycan when it is registered (issue 6)
+  method: [psl, saycan]
   task: [RS-Can]
   seed: budget
   seq.pose_noise_sigma: [0, 0.01, 0.025, 0.1, 0.5]

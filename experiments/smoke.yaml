@@ -5,6 +5,8 @@ name: smoke
 description: every registered method on a few robosuite tasks at the smoke budget (CI)
 budget: smoke
 grid:
-  method: [e2e, psl, random, scripted]
+  method: [e2e, psl, random, saycan, scripted, tamp]
   task: [RS-Lift, RS-Door, RS-Can]
   seed: [0]
+exclude:
+  - {method: tamp, task: RS-Door}   # tamp has no door problem yet (methods/tamp/README.md)

@@ -8,6 +8,9 @@ name: table1
 description: "Table 1: Robosuite two-stage tasks (PickPlace Bread/Can/Milk/Cereal, NutAssembly Round/Square)"
 budget: quick
 grid:
-  method: [e2e, psl, scripted]
+  method: [e2e, psl, saycan, scripted, tamp]
   task: [RS-Bread, RS-Can, RS-Milk, RS-Cereal, RS-NutRound, RS-NutSquare]
   seed: budget
+# TAMP is stochastic (samplers, planner): the paper averages it over 50 evaluations (App. E.3).
+methods:
+  tamp: {eval_episodes: 50}

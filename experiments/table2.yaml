@@ -14,6 +14,9 @@ budget: quick
 fixed:
   train_episodes: 2000
 grid:
-  method: [e2e, psl, scripted]
+  method: [e2e, psl, saycan, scripted, tamp]
   task: [RS-CerealMilk, RS-CanBread, RS-NutAssembly]
   seed: budget
+# TAMP is stochastic (samplers, planner): the paper averages it over 50 evaluations (App. E.3).
+methods:
+  tamp: {eval_episodes: 50}
