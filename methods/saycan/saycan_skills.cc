@@ -36,12 +36,14 @@ std::vector<harness::ParamSpec> SkillParams() {
   using namespace harness;
   const SkillConfig d;
   return {
-      FloatParam("saycan.descent_speed", d.descent_speed, 0.02, 1.0,
-                 "pick/place descent command per step, OSC action units (1 = 5 cm goal offset)"),
+      FloatParam("saycan.pick_speed", d.pick_speed, 0.02, 1.0,
+                 "pick descent command per step, OSC action units (1 = 5 cm goal offset); slow, so the hand "
+                 "does not knock the object over when it lands on it"),
+      FloatParam("saycan.place_speed", d.place_speed, 0.02, 1.0,
+                 "place descent command per step, OSC action units (1 = 5 cm goal offset)"),
       FloatParam("saycan.descent_cap_m", d.descent_cap_m, 0.01, 0.5, "a descent stops after this far, m"),
       FloatParam("saycan.backoff_m", d.backoff_m, 0.0, 0.05,
-                 "pick: after the hand touches the object, rise this far before closing (the hand stays off the "
-                 "object, so the carried object does not count as in collision with the hand), m"),
+                 "pick: after the hand touches the object, rise this far before closing the fingers, m"),
       FloatParam("saycan.stall_m", d.stall_m, 0.0, 0.02,
                  "a descent step lower than this counts as stalled, m (App. E.4 contact heuristic)"),
       IntParam("saycan.stall_steps", d.stall_steps, 1, 50, "stalled descent steps in a row that end a descent"),
@@ -58,7 +60,8 @@ std::vector<harness::ParamSpec> SkillParams() {
 
 SkillConfig SkillConfigFromParams(const harness::ParamSet& params) {
   SkillConfig c;
-  c.descent_speed = params.GetFloat("saycan.descent_speed");
+  c.pick_speed = params.GetFloat("saycan.pick_speed");
+  c.place_speed = params.GetFloat("saycan.place_speed");
   c.descent_cap_m = params.GetFloat("saycan.descent_cap_m");
   c.backoff_m = params.GetFloat("saycan.backoff_m");
   c.stall_m = params.GetFloat("saycan.stall_m");
@@ -152,7 +155,7 @@ Eigen::VectorXd Primitive::Act(const envs::Env& env, const envs::Obs& obs, const
   ++phase_steps_;
   // This step's command: xy and orientation held at the skill's start pose.
   double z = grip_z_;
-  if (phase_ == Phase::kDescend) z = ee.z() - config_.descent_speed * scripted::kMaxStepPos;
+  if (phase_ == Phase::kDescend) z = ee.z() - (pick ? config_.pick_speed : config_.place_speed) * scripted::kMaxStepPos;
   if (phase_ == Phase::kLift || phase_ == Phase::kDone) z = grip_z_ + config_.lift_m;
   const bool closed = pick ? phase_ != Phase::kDescend : phase_ == Phase::kDescend;
   return scripted::PoseAction(ee, obs.ee_quat_w.toRotationMatrix(), Eigen::Vector3d(xy_.x(), xy_.y(), z), rot_,

@@ -22,7 +22,8 @@ namespace methods::saycan {
 
 // saycan.* parameters (SkillParams() declares them).
 struct SkillConfig {
-  double descent_speed = 0.75;  // saycan.descent_speed: commanded descent per step, OSC action units (x 0.05 m)
+  double pick_speed = 0.35;     // saycan.pick_speed: pick descent command per step, OSC action units (x 0.05 m)
+  double place_speed = 0.75;    // saycan.place_speed: place descent command per step, OSC action units
   double descent_cap_m = 0.15;  // saycan.descent_cap_m: the descent stops after this far, m
   double backoff_m = 0.01;      // saycan.backoff_m: pick: rise this far off a hand contact before closing, m
   double stall_m = 0.001;       // saycan.stall_m: a step that descends less than this counts as stalled, m
