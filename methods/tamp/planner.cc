@@ -49,7 +49,8 @@ constexpr double kRestSpeed = 0.01;       // ... ends once every free object mov
 constexpr double kPegEngageM = 0.015;     // onto a peg: the ring's origin at least this far below the peg top, m
 constexpr int kApproachSettle = 8;        // settling steps at most at the grasp (precision matters) ...
 constexpr int kLowerSettle = 3;           // ... and at the release (the object is already over its target)
-constexpr int kOpenSteps = 3;             // env steps to open the fingers (a full stroke takes about 2-3)
+constexpr int kOpenSteps = 6;             // env steps to open the fingers at most: ends after 3 once the pads are off
+                                          // the object (a light bread otherwise rides up with the retreat)
 constexpr double kNearMargin = 0.001;     // checker margin for segments that work next to surfaces (approach,
                                           // lower, retreat): fingertips come within mm of floors and pegs, m
 constexpr double kIkPosTol = 0.002;       // IK tolerances, m and rad
@@ -435,7 +436,8 @@ struct TampPlanner::Impl {
           Fail(ki, PlanFailure::kIk, "pick.pregrasp_ik");
           continue;
         }
-        if (!StraightPath(q_pre, pre, g.hand_pos, g.hand_rot, *touch, node.qpos, 0.0, &approach)) {
+        if (!StraightPath(q_pre, pre, g.hand_pos, g.hand_rot, *touch, node.qpos, 0.0, &approach, -1, nullptr,
+                          spec.at_handle ? 0.0 : kSupportSkipM)) {
           Fail(ki, PlanFailure::kIk, "pick.approach");
           continue;
         }
@@ -513,6 +515,7 @@ struct TampPlanner::Impl {
         segments->push_back(PathSeg(lower, 1, kLowerSettle, "lower", Segment::Check::kHeld, o, r));
         segments->back().settle_site = release;
         segments->push_back(GripSeg(-1, kOpenSteps, "open"));
+        segments->back().object = o;
         segments->push_back(PathSeg(retreat, -1, 0, "retreat", Segment::Check::kPlaced, o, r));
         Node child;
         child.q = retreat.back();

@@ -16,6 +16,7 @@ namespace {
 
 constexpr int kSettleSteps = 8;           // after the plan: hold still at most this long for success to show
 constexpr double kSettledM = 0.003;       // grip site this close to a settling segment's goal ends settling, m
+constexpr int kMinOpenSteps = 3;          // opening lasts at least this many steps, then ends once released
 constexpr int kMinCloseSteps = 3;         // closing lasts at least this many steps, then ends once grasped
 constexpr int kReleaseOnReplanSteps = 3;  // open the gripper this long before re-planning
 
@@ -73,6 +74,7 @@ bool ExecuteSegment(envs::Env& env, const Segment& s, double track_step, Stepper
     for (int i = 0; i < s.steps; ++i) {
       if (!stepper->Step(hold, s.gripper)) return false;
       if (s.check == Segment::Check::kGrasped && i + 1 >= kMinCloseSteps && env.IsGrasped(s.object)) break;
+      if (s.gripper < 0 && s.object >= 0 && i + 1 >= kMinOpenSteps && !env.IsGrasped(s.object)) break;
     }
     return true;
   }
