@@ -165,8 +165,19 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   const std::unique_ptr<planning::CollisionChecker> checker =
       config_.use_planner ? motion_->MakeChecker(context) : nullptr;
   const IkArm arm{env_->model(), env_->arm_qpos_adr(), env_->arm_dof_adr(), env_->ee_site_id()};
-  const IkResult ik = SolveIk(arm, env_->data(), target_.pos_w, target_.quat_w, reset_q_, IkConfig{},
-                              [&](const Eigen::VectorXd& q) { return !checker || checker->IsValid(q); });
+  const auto collision_free = [&](const Eigen::VectorXd& q) { return !checker || checker->IsValid(q); };
+  IkResult ik = SolveIk(arm, env_->data(), target_.pos_w, target_.quat_w, reset_q_, IkConfig{}, collision_free);
+  // A held object that hangs far below the hand (a tall box grasped by its top) can put the fixed place pre-pose
+  // into the bin floor: raise the pre-pose until a collision-free goal exists (the official pose is kept
+  // whenever it is collision-free, so learners that grasp near the centre see no change).
+  for (double raise = kPlaceRaiseStep; !ik.ok && context.held_object >= 0 && raise <= kPlaceRaiseMax + 1e-9;
+       raise += kPlaceRaiseStep) {
+    const Eigen::Vector3d raised = target_.pos_w + Eigen::Vector3d(0, 0, kPlaceRaiseStep);
+    IkResult again = SolveIk(arm, env_->data(), raised, target_.quat_w, reset_q_, IkConfig{}, collision_free);
+    target_.pos_w = raised;
+    st.target_raise_m = raise;
+    ik = std::move(again);
+  }
   if (!ik.ok) {
     st.ik_failures = 1;
     st.failure = planning::AsString(planning::PlanStatus::kNoIk);
@@ -230,6 +241,7 @@ std::map<std::string, double> Sequencer::Metrics() const {
     m[p + "timed_out"] = s.timed_out;
     m[p + "plan_time_s"] = s.plan_time_s;
     if (std::isfinite(s.reach_error_m)) m[p + "reach_error_m"] = s.reach_error_m;
+    if (s.target_raise_m > 0) m[p + "target_raise_m"] = s.target_raise_m;
     ik += s.ik_failures;
     mp += s.mp_failures;
     if (!s.failure.empty()) m["seq.fail." + s.failure] += 1;

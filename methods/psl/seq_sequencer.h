@@ -53,6 +53,7 @@ struct StageStats {
   int ik_failures = 0;            // 1 when IK found no collision-free goal
   int mp_failures = 0;            // 1 when the planner returned no path
   std::string failure;            // "" or planning::AsString of the status (no_ik, start_invalid, goal_invalid, timeout)
+  double target_raise_m = 0;      // how far a place pre-pose was raised to clear the held object (0: as planned)
 };
 
 enum class StageEndMode {
@@ -64,6 +65,10 @@ class Sequencer {
  public:
   // Reach tolerance for StageStats::reached, m.
   static constexpr double kReachTolerance = 0.02;
+  // A place pre-pose whose IK has no collision-free goal while an object is held is raised in these steps, up to
+  // kPlaceRaiseMax, m.
+  static constexpr double kPlaceRaiseStep = 0.02;
+  static constexpr double kPlaceRaiseMax = 0.12;
 
   // env must outlive the sequencer. plan must be non-empty (std::invalid_argument otherwise).
   Sequencer(envs::Env* env, std::vector<SeqStep> plan, SeqConfig config,
@@ -86,7 +91,8 @@ class Sequencer {
   const std::vector<SeqStep>& plan() const { return plan_; }
   // The current stage's target pose (after noise and approach rule).
   const TargetPose& target() const { return target_; }
-  // This episode's numbers: seq.stage<k>.{steps,reached,condition,timed_out,plan_time_s,reach_error_m},
+  // This episode's numbers: seq.stage<k>.{steps,reached,condition,timed_out,plan_time_s,reach_error_m,
+  // target_raise_m (when raised)},
   // seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
   std::map<std::string, double> Metrics() const;
   envs::Env& env() { return *env_; }

@@ -48,6 +48,28 @@ TEST(SayCanSkills, PickGraspsAndLiftsTheCanWithOraclePoses) {
   EXPECT_GE(grasped, 3) << "of 4 seeds";
 }
 
+// The top-grasped milk box hangs ~10 cm below the hand: the Sequencer raises the fixed bin pre-pose (at bin centre
+// + 7.5 cm the box's carried points meet the bin, so IK found no collision-free goal) and the place succeeds.
+TEST(SayCanSkills, TallBoxHeldByItsTopIsPlacedFromARaisedPrePose) {
+  const std::unique_ptr<envs::Env> env = envs::MakeEnv("RS-Milk");
+  const std::vector<psl::SeqStep> plan = psl::GroundPlanExact(env->task());
+  psl::SeqConfig config;
+  config.pose = "oracle";
+  config.collision = "pointcloud";  // the default: the box's points ride with the hand into the IK goal check
+  int raised = 0, placed = 0, ik_failures = 0;
+  for (uint64_t seed : {21u, 22u, 23u}) {
+    psl::Sequencer seq(env.get(), plan, config);
+    const SayCanEpisode episode = RunSayCanEpisode(seq, seed, SkillConfig{});
+    raised += episode.seq_metrics.count("seq.stage1.target_raise_m") ? 1 : 0;
+    placed += episode.outcome.success ? 1 : 0;
+    EXPECT_NE(episode.failure, "ik") << "seed " << seed;
+    ik_failures += static_cast<int>(episode.seq_metrics.at("seq.ik_failures"));
+  }
+  EXPECT_GE(raised, 1) << "of 3 seeds";
+  EXPECT_EQ(ik_failures, 0);
+  EXPECT_GE(placed, 2) << "of 3 seeds";
+}
+
 TEST(SayCanSkills, ContactProbeSeesTheHandOnlyWhenItTouches) {
   const std::unique_ptr<envs::Env> env = envs::MakeEnv("RS-Can");
   env->Reset(5);
