@@ -172,11 +172,12 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   // whenever it is collision-free, so learners that grasp near the centre see no change).
   for (double raise = kPlaceRaiseStep; !ik.ok && context.held_object >= 0 && raise <= kPlaceRaiseMax + 1e-9;
        raise += kPlaceRaiseStep) {
-    const Eigen::Vector3d raised = target_.pos_w + Eigen::Vector3d(0, 0, kPlaceRaiseStep);
+    const Eigen::Vector3d raised = target_.pos_w + Eigen::Vector3d(0, 0, raise);
     IkResult again = SolveIk(arm, env_->data(), raised, target_.quat_w, reset_q_, IkConfig{}, collision_free);
-    target_.pos_w = raised;
-    st.target_raise_m = raise;
+    if (!again.ok) continue;
     ik = std::move(again);
+    target_.pos_w = raised;  // only a raise that worked moves the target (a failure reports the planned pose)
+    st.target_raise_m = raise;
   }
   if (!ik.ok) {
     st.ik_failures = 1;
