@@ -24,6 +24,8 @@
 #include "harness/scheduler_progress.h"
 #include "harness/store_cells.h"
 #include "harness/worker.h"
+#include "methods/evaluation.h"
+#include "methods/method.h"
 
 namespace harness {
 namespace {
@@ -112,6 +114,16 @@ pid_t SpawnWorker(const std::string& binary, const SchedulerOptions& o, const Ce
   return pid;
 }
 
+// Episodes the selected cells will record (the ETA's unit); a method missing from the registry counts as a learner.
+int64_t PlannedEpisodes(const Selection& selection) {
+  int64_t total = 0;
+  for (const Selected& s : selection.to_run) {
+    const methods::MethodInfo* info = methods::FindMethod(s.cell->method);
+    total += methods::PlannedEpisodes(s.cell->budget, info == nullptr || info->learns);
+  }
+  return total;
+}
+
 std::string Describe(const Cell& c) {
   return fmt::format("{} {} seed={} ({})", c.method, c.task, c.seed, c.id.substr(0, 10));
 }
@@ -120,7 +132,7 @@ class Pool {
  public:
   Pool(Store& store, const std::string& experiment, const Selection& selection, const SchedulerOptions& o)
       : store_(store), o_(o), binary_(o.worker_binary.empty() ? SelfExe() : o.worker_binary),
-        progress_(&store, experiment, static_cast<int>(selection.to_run.size())) {
+        progress_(&store, experiment, static_cast<int>(selection.to_run.size()), PlannedEpisodes(selection)) {
     for (const Selected& s : selection.to_run) queue_.push_back({s.cell, 1});
   }
   RunSummary Run();

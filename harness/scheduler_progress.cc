@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace harness {
@@ -16,8 +17,19 @@ std::string Duration(double s) {
 
 }  // namespace
 
-ProgressReporter::ProgressReporter(Store* store, std::string experiment, int total)
-    : store_(store), experiment_(std::move(experiment)), total_(total), tty_(isatty(STDERR_FILENO) == 1),
+std::string EtaText(double elapsed_s, int64_t episodes_done, int64_t episodes_planned, int cells_finished,
+                    int cells_total) {
+  if (episodes_done > 0 && episodes_planned > 0) {
+    const double left = static_cast<double>(std::max<int64_t>(0, episodes_planned - episodes_done));
+    return Duration(elapsed_s / static_cast<double>(episodes_done) * left);
+  }
+  if (cells_finished > 0) return Duration(elapsed_s / cells_finished * (cells_total - cells_finished));
+  return "?";
+}
+
+ProgressReporter::ProgressReporter(Store* store, std::string experiment, int total, int64_t planned_episodes)
+    : store_(store), experiment_(std::move(experiment)), total_(total), planned_episodes_(planned_episodes),
+      tty_(isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()), last_draw_(start_) {
   episodes_at_start_ = EpisodeCount();
 }
@@ -31,12 +43,13 @@ int64_t ProgressReporter::EpisodeCount() {
 
 std::string ProgressReporter::StatusLine(int done, int running, int failed) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double eps = elapsed > 0 ? static_cast<double>(EpisodeCount() - episodes_at_start_) / elapsed : 0;
-  const int finished = done + failed;
-  std::string eta = "?";
-  if (finished > 0) eta = Duration(elapsed / finished * (total_ - finished));
-  return fmt::format("cells {}/{} done, {} running, {} failed | {:.1f} episodes/s | elapsed {} | ETA {}", done,
-                     total_, running, failed, eps, Duration(elapsed), eta);
+  const int64_t episodes = EpisodeCount() - episodes_at_start_;
+  const double eps = elapsed > 0 ? static_cast<double>(episodes) / elapsed : 0;
+  const double share = planned_episodes_ > 0 ? 100.0 * static_cast<double>(episodes) / planned_episodes_ : 0;
+  return fmt::format("cells {}/{} done, {} running, {} failed | episodes {}/{} ({:.0f}%), {:.1f}/s | elapsed {} | "
+                     "ETA {}",
+                     done, total_, running, failed, episodes, planned_episodes_, std::min(share, 100.0), eps,
+                     Duration(elapsed), EtaText(elapsed, episodes, planned_episodes_, done + failed, total_));
 }
 
 void ProgressReporter::Event(const std::string& line) {

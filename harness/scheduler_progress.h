@@ -10,9 +10,16 @@
 
 namespace harness {
 
+// Remaining time of a run, as shown on the live line: from episodes (training and evaluation) recorded since the
+// run began against the episodes its cells plan (methods::PlannedEpisodes), so that one long cell still gets an
+// estimate; from finished cells while no episode has been recorded yet; "?" when neither is known.
+std::string EtaText(double elapsed_s, int64_t episodes_done, int64_t episodes_planned, int cells_finished,
+                    int cells_total);
+
 class ProgressReporter {
  public:
-  ProgressReporter(Store* store, std::string experiment, int total);
+  // `planned_episodes`: episodes the `total` cells to run will record, all together.
+  ProgressReporter(Store* store, std::string experiment, int total, int64_t planned_episodes);
   // A line that stays: a cell started, finished or failed.
   void Event(const std::string& line);
   // Current counts; redraws the live line at most every 0.5 s (terminal) or logs every 30 s.
@@ -27,6 +34,7 @@ class ProgressReporter {
   Store* store_;
   std::string experiment_;
   int total_;
+  int64_t planned_episodes_;
   bool tty_;
   bool line_shown_ = false;
   std::chrono::steady_clock::time_point start_;

@@ -45,6 +45,14 @@ bool IsEvalPoint(const Budget& budget, int64_t episodes_done) {
   return budget.eval_every > 0 && episodes_done % budget.eval_every == 0 && episodes_done < budget.train_episodes;
 }
 
+int64_t PlannedEpisodes(const Budget& budget, bool learns) {
+  if (!learns || budget.train_episodes <= 0) return budget.eval_episodes;
+  const int64_t t = budget.train_episodes;
+  // Points at 0, eval_every, 2 eval_every, ... below t, and the final one at t.
+  const int64_t points = (budget.eval_every > 0 ? (t - 1) / budget.eval_every + 1 : 1) + 1;
+  return t + points * budget.eval_episodes;
+}
+
 harness::CurvePoint Evaluate(const CellContext& ctx, envs::Env& eval_env, const EpisodeRunner& run,
                              int64_t at_episode, int64_t env_steps, double wall_s, harness::Recorder& recorder) {
   const int64_t n = ctx.budget.eval_episodes;

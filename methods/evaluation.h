@@ -33,6 +33,10 @@ uint64_t EvalEpisodeSeed(uint64_t cell_seed, int64_t i);
 // multiple of eval_every, and at train_episodes (the final point). Planners (train_episodes == 0) evaluate once.
 bool IsEvalPoint(const Budget& budget, int64_t episodes_done);
 
+// Episodes (training and evaluation) a whole cell records: what progress and ETA are measured in. A method that
+// does not learn (MethodInfo::learns false) runs one evaluation.
+int64_t PlannedEpisodes(const Budget& budget, bool learns);
+
 // Runs ctx.budget.eval_episodes episodes with `run` on `eval_env`, records each episode (phase "eval") and
 // the curve point, and returns the point. Eval episode indices are (evaluation point number) * eval_episodes + i,
 // with point number ceil(at_episode / eval_every), so repeating an evaluation after a resume overwrites its rows.

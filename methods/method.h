@@ -47,6 +47,7 @@ struct MethodInfo {
   std::string doc;                            // one line
   std::vector<harness::ParamSpec> params;     // every key the method reads, with defaults
   std::function<std::unique_ptr<Method>()> make;
+  bool learns = true;                         // false: evaluates once (eval_episodes), ignores train_episodes
 };
 
 // All registered methods, sorted by name. Defined in methods/registry.cc, which lists every method explicitly.

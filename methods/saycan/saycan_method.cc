@@ -70,10 +70,12 @@ MethodInfo SayCanMethod() {
   append(saycan::SkillParams());
   append(psl::SeqParams());
   append(llm::LlmParams());
-  return {"saycan",
+  MethodInfo info{"saycan",
           "SayCan baseline: LLM plan over the skill library, sequencer to each skill's target, scripted pick/place "
           "(seq.stage_timeout unused)",
           std::move(params), [] { return std::make_unique<SayCanMethodImpl>(); }};
+  info.learns = false;
+  return info;
 }
 
 }  // namespace methods

@@ -62,6 +62,7 @@ class ScriptedMethodImpl final : public Method {
 MethodInfo ScriptedMethod() {
   MethodInfo info;
   info.name = "scripted";
+  info.learns = false;
   info.doc = "privileged-state oracle scripts (grasp, carry, place, release; door: grasp, turn, pull) via the OSC";
   info.params = {
       harness::FloatParam("scripted.horizon_scale", 1.0, 1.0, 40.0,

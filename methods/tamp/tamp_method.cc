@@ -231,6 +231,7 @@ class TampMethodImpl final : public Method {
 MethodInfo TampMethod() {
   MethodInfo info;
   info.name = "tamp";
+  info.learns = false;
   info.doc = "TAMP-style planner with privileged state: symbolic search, grasp/placement samplers with backtracking, "
              "IK, sim-checked motion plans, joint-target execution";
   info.params = {

@@ -1,0 +1,59 @@
+// The run's ETA (harness/scheduler_progress.h) and the episode count it is measured in (methods/evaluation.h).
+#include <gtest/gtest.h>
+
+#include "harness/scheduler_progress.h"
+#include "methods/evaluation.h"
+#include "methods/method.h"
+
+namespace {
+
+methods::Budget MakeBudget(int64_t train, int64_t every, int64_t eval) {
+  methods::Budget b;
+  b.train_episodes = train;
+  b.eval_every = every;
+  b.eval_episodes = eval;
+  return b;
+}
+
+// Counts the evaluation points the way a learner's loop meets them: before each training episode and at the end.
+int64_t CountEvalPoints(const methods::Budget& b) {
+  int64_t n = 0;
+  for (int64_t done = 0; done <= b.train_episodes; ++done) n += methods::IsEvalPoint(b, done) ? 1 : 0;
+  return n;
+}
+
+TEST(PlannedEpisodes, LearnerRecordsTrainingPlusEveryEvaluationPoint) {
+  // quick: 4000 training episodes, points at 0, 200, ..., 4000 (21 of them) x 10 episodes.
+  EXPECT_EQ(methods::PlannedEpisodes(MakeBudget(4000, 200, 10), true), 4000 + 21 * 10);
+  // A final point that is not a multiple of eval_every: 0, 3, 6, 7.
+  EXPECT_EQ(methods::PlannedEpisodes(MakeBudget(7, 3, 2), true), 7 + 4 * 2);
+  for (const auto& b : {MakeBudget(4000, 200, 10), MakeBudget(7, 3, 2), MakeBudget(2, 2, 2), MakeBudget(1, 5, 3),
+                        MakeBudget(10, 1, 1)})
+    EXPECT_EQ(methods::PlannedEpisodes(b, true), b.train_episodes + CountEvalPoints(b) * b.eval_episodes)
+        << b.train_episodes << " every " << b.eval_every;
+}
+
+TEST(PlannedEpisodes, PlannerRunsOneEvaluation) {
+  EXPECT_EQ(methods::PlannedEpisodes(MakeBudget(4000, 200, 50), false), 50);
+  EXPECT_EQ(methods::PlannedEpisodes(MakeBudget(0, 200, 10), true), 10);
+}
+
+TEST(PlannedEpisodes, RegistryMarksThePlannersAsNotLearning) {
+  for (const char* name : {"saycan", "scripted", "tamp"}) EXPECT_FALSE(methods::FindMethod(name)->learns) << name;
+  for (const char* name : {"e2e", "psl", "random"}) EXPECT_TRUE(methods::FindMethod(name)->learns) << name;
+}
+
+TEST(EtaText, OneLongCellGetsAnEstimateFromItsEpisodes) {
+  // 10 min for 1000 of 4210 episodes, no cell finished yet: 3210 left at 100 episodes/min.
+  EXPECT_EQ(harness::EtaText(600, 1000, 4210, 0, 1), "32m06s");
+  EXPECT_EQ(harness::EtaText(600, 4210, 4210, 0, 1), "0s");
+  EXPECT_EQ(harness::EtaText(600, 5000, 4210, 0, 1), "0s");  // resumed cells can record more than planned
+}
+
+TEST(EtaText, FallsBackToCellsThenUnknown) {
+  EXPECT_EQ(harness::EtaText(120, 0, 0, 1, 3), "4m00s");
+  EXPECT_EQ(harness::EtaText(120, 0, 4210, 0, 3), "?");
+  EXPECT_EQ(harness::EtaText(7200, 100, 400, 0, 1), "6h00m");
+}
+
+}  // namespace
