@@ -38,13 +38,35 @@ void CheckInputs(const JointLimits& limits, const Eigen::VectorXd& start, const 
   if (config.planner != "aitstar" && config.planner != "rrtconnect")
     throw std::invalid_argument(fmt::format("planning::PlanJointPath: unknown planner '{}' (valid: aitstar, rrtconnect)",
                                             config.planner));
-  if (!(config.time_s > 0) || !(config.resolution_rad > 0) || !(config.max_step_rad > 0))
-    throw std::invalid_argument("planning::PlanJointPath: time_s, resolution_rad and max_step_rad must be > 0");
+  if (!(config.time_s > 0) || !(config.resolution_rad > 0) || !(config.max_step_rad > 0) || !(config.sweep_m > 0))
+    throw std::invalid_argument("planning::PlanJointPath: time_s, resolution_rad, sweep_m and max_step_rad must be > 0");
 }
 
-ob::SpaceInformationPtr MakeSpace(const CollisionChecker& checker, const JointLimits& limits, double resolution_rad) {
+// A joint space whose edges are cut by the checker's travel bound: OMPL asks validSegmentCount for every edge
+// it checks (the planners' motion checks and the path simplifier), so no checked point travels more than
+// sweep_m between two checked states.
+class SweepSpace final : public ob::RealVectorStateSpace {
+ public:
+  SweepSpace(int n, const CollisionChecker& checker, const JointPlannerConfig& config)
+      : ob::RealVectorStateSpace(n), checker_(checker), config_(config) {}
+  unsigned int validSegmentCount(const ob::State* a, const ob::State* b) const override {
+    const int n = static_cast<int>(getDimension());
+    return static_cast<unsigned int>(EdgeSteps(checker_, ToEigen(a, n), ToEigen(b, n), config_));
+  }
+
+ private:
+  const CollisionChecker& checker_;
+  JointPlannerConfig config_;
+};
+
+bool BoundsTravel(const CollisionChecker& checker, int n) { return checker.SweepBound(Eigen::VectorXd::Ones(n)) > 0; }
+
+ob::SpaceInformationPtr MakeSpace(const CollisionChecker& checker, const JointLimits& limits,
+                                  const JointPlannerConfig& config) {
   const int n = static_cast<int>(limits.lower.size());
-  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  const double resolution_rad = config.resolution_rad;
+  auto space = BoundsTravel(checker, n) ? std::make_shared<SweepSpace>(n, checker, config)
+                                        : std::make_shared<ob::RealVectorStateSpace>(n);
   ob::RealVectorBounds bounds(n);
   for (int i = 0; i < n; ++i) {
     bounds.setLow(i, limits.lower[i]);
@@ -93,6 +115,13 @@ std::string AsString(PlanStatus status) {
   return "unknown";
 }
 
+int EdgeSteps(const CollisionChecker& checker, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+              const JointPlannerConfig& config) {
+  const double travel = checker.SweepBound(b - a);
+  const double steps = travel > 0 ? travel / config.sweep_m : (b - a).norm() / config.resolution_rad;
+  return std::max(1, static_cast<int>(std::ceil(steps)));
+}
+
 bool SegmentIsValid(const CollisionChecker& checker, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                     double resolution_rad) {
   const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / resolution_rad)));
@@ -120,7 +149,7 @@ JointPath PlanJointPath(const CollisionChecker& checker, const JointLimits& limi
   JointPath result;
   const int n = static_cast<int>(start.size());
   // Endpoint checks first: OMPL would report them too, but less specifically.
-  const ob::SpaceInformationPtr si = MakeSpace(checker, limits, config.resolution_rad);
+  const ob::SpaceInformationPtr si = MakeSpace(checker, limits, config);
   ob::ScopedState<ob::RealVectorStateSpace> s(si->getStateSpace()), g(si->getStateSpace());
   for (int i = 0; i < n; ++i) s[i] = start[i], g[i] = goal[i];
   if (!si->isValid(s.get())) return {PlanStatus::kStartInvalid, {}, elapsed(), 0};
@@ -141,9 +170,13 @@ JointPath PlanJointPath(const CollisionChecker& checker, const JointLimits& limi
   if (config.simplify_time_s > 0) og::PathSimplifier(si).simplify(path, config.simplify_time_s);
   std::vector<Eigen::VectorXd> waypoints;
   for (size_t i = 0; i < path.getStateCount(); ++i) waypoints.push_back(ToEigen(path.getState(i), n));
-  for (size_t i = 1; i < waypoints.size(); ++i)
-    if (!SegmentIsValid(checker, waypoints[i - 1], waypoints[i], config.resolution_rad))
-      return {PlanStatus::kTimeout, {}, elapsed(), 0};
+  const bool by_travel = BoundsTravel(checker, n);
+  for (size_t i = 1; i < waypoints.size(); ++i) {
+    const Eigen::VectorXd &a = waypoints[i - 1], &b = waypoints[i];
+    // Same spacing as the search's (a step of exactly |b - a| / steps checks each edge at that many states).
+    const double step = by_travel ? (b - a).norm() / EdgeSteps(checker, a, b, config) + 1e-12 : config.resolution_rad;
+    if (!SegmentIsValid(checker, a, b, step)) return {PlanStatus::kTimeout, {}, elapsed(), 0};
+  }
   waypoints.front() = start;
   waypoints.back() = goal;
   result.status = PlanStatus::kSolved;

@@ -27,6 +27,9 @@ struct JointPlannerConfig {
   std::string planner = "aitstar";  // aitstar | rrtconnect
   double time_s = 1.0;              // wall-clock budget of the search, s
   double resolution_rad = 0.01;     // largest joint-space step (Euclidean, rad) between checked states on an edge
+  double sweep_m = 0.008;           // with a checker that bounds its travel (CollisionChecker::SweepBound): largest
+                                    // travel of any checked point between checked states on an edge, m (used
+                                    // instead of resolution_rad; keep it below twice the checker's margin)
   double simplify_time_s = 0.05;    // budget of the shortcutting pass, s (0: none)
   double max_step_rad = 0.05;       // largest joint step between returned waypoints (Euclidean, rad)
   uint64_t seed = 0;                // OMPL's global seed; applied only if OMPL has not drawn a number yet
@@ -47,6 +50,10 @@ JointPath PlanJointPath(const CollisionChecker& checker, const JointLimits& limi
 // True when every state on the straight segment a -> b, at steps of at most resolution_rad, is valid.
 bool SegmentIsValid(const CollisionChecker& checker, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                     double resolution_rad);
+// Steps PlanJointPath checks the edge a -> b in: by the checker's travel bound when it gives one (at most sweep_m
+// of travel per step), else by joint angle (at most resolution_rad per step). At least 1.
+int EdgeSteps(const CollisionChecker& checker, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+              const JointPlannerConfig& config);
 
 // Inserts states so that consecutive waypoints are at most max_step_rad apart (Euclidean).
 std::vector<Eigen::VectorXd> Densify(const std::vector<Eigen::VectorXd>& path, double max_step_rad);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <mujoco/mujoco.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
@@ -28,7 +29,29 @@ struct PointCloudChecker::Impl {
     std::vector<int> spheres;
   };
   std::vector<Bound> bounds;
+  std::vector<int> geoms;  // robot geoms the spheres cover (tested exactly against the support plane)
+  // Per body with spheres (robot or carried): a sphere at the body origin that holds all of them, for SweepBound.
+  std::vector<Sphere> reach;
+  void Reach(const Sphere& sphere) {
+    auto it = std::find_if(reach.begin(), reach.end(), [&](const Sphere& r) { return r.body == sphere.body; });
+    if (it == reach.end()) it = reach.insert(reach.end(), Sphere{sphere.body, -1, Eigen::Vector3d::Zero(), 0});
+    it->radius = std::max(it->radius, sphere.center_b.norm() + sphere.radius);
+  }
 
+  // Lowest world z of geom g in the scratch data's pose (primitives exactly; a mesh by its bounding box).
+  double LowestZ(int g) const {
+    const mjtNum* size = model->geom_size + 3 * g;
+    const mjtNum* R = scratch->geom_xmat + 9 * g;  // row-major; row 2 = world z of the geom axes
+    const double z = scratch->geom_xpos[3 * g + 2];
+    const double ax = std::abs(R[6]), ay = std::abs(R[7]), az = std::abs(R[8]);
+    switch (model->geom_type[g]) {
+      case mjGEOM_SPHERE: return z - size[0];
+      case mjGEOM_CAPSULE: return z - az * size[1] - size[0];
+      case mjGEOM_CYLINDER: return z - az * size[1] - std::sqrt(std::max(0.0, 1 - az * az)) * size[0];
+      case mjGEOM_BOX: case mjGEOM_ELLIPSOID: return z - ax * size[0] - ay * size[1] - az * size[2];
+      default: return z - model->geom_rbound[g];  // meshes: their bounding sphere
+    }
+  }
   ~Impl() {
     if (scratch) mj_deleteData(scratch);
   }
@@ -68,6 +91,11 @@ PointCloudChecker::PointCloudChecker(const RobotSpheres& robot, const mjData* re
     for (int i : b.spheres) b.center_b += all[i].center_b / b.spheres.size();
     for (int i : b.spheres) b.radius = std::max(b.radius, (all[i].center_b - b.center_b).norm() + all[i].radius);
   }
+  for (const Sphere& sphere : all) {
+    if (std::find(impl_->geoms.begin(), impl_->geoms.end(), sphere.geom) == impl_->geoms.end())
+      impl_->geoms.push_back(sphere.geom);
+    impl_->Reach(sphere);
+  }
   impl_->q_ref.resize(robot.arm_qpos_adr().size());
   for (int i = 0; i < impl_->q_ref.size(); ++i) impl_->q_ref[i] = reference->qpos[robot.arm_qpos_adr()[i]];
   if (config.self_collision) impl_->self_pairs = robot.SelfCollisionPairs(impl_->q_ref, impl_->scratch);
@@ -80,8 +108,10 @@ void PointCloudChecker::AttachPoints(const std::vector<Eigen::Vector3d>& object_
   const int hand = impl_->robot->hand_body();
   const Eigen::Map<const Eigen::Vector3d> xpos(impl_->scratch->xpos + 3 * hand);
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> xmat(impl_->scratch->xmat + 9 * hand);
-  for (const Eigen::Vector3d& p : object_w)
+  for (const Eigen::Vector3d& p : object_w) {
     impl_->carried.push_back({hand, -1, xmat.transpose() * (p - xpos), impl_->config.carried_point_radius_m});
+    impl_->Reach(impl_->carried.back());
+  }
 }
 
 bool PointCloudChecker::IsValid(const Eigen::VectorXd& q) const {
@@ -98,12 +128,23 @@ bool PointCloudChecker::IsValid(const Eigen::VectorXd& q) const {
       if (near && s.Touches(s.centers[i], all[i].radius + margin)) return false;
     }
   }
-  for (const Sphere& sphere : s.carried)
-    if (s.Touches(s.robot->WorldCenter(sphere, s.scratch), sphere.radius + margin)) return false;
+  const double floor = s.config.support_z + s.config.support_margin_m;
+  for (int g : s.geoms)
+    if (s.LowestZ(g) < floor) return false;
+  for (const Sphere& sphere : s.carried) {
+    const Eigen::Vector3d c = s.robot->WorldCenter(sphere, s.scratch);
+    if (c.z() - sphere.radius < floor || s.Touches(c, sphere.radius + margin)) return false;
+  }
   for (const auto& [i, j] : s.self_pairs)
     if ((s.centers[i] - s.centers[j]).squaredNorm() < (all[i].radius + all[j].radius) * (all[i].radius + all[j].radius))
       return false;
   return true;
+}
+
+double PointCloudChecker::SweepBound(const Eigen::VectorXd& dq) const {
+  double travel = 0;
+  for (const Sphere& reach : impl_->reach) travel = std::max(travel, impl_->robot->Travel(reach, dq));
+  return travel;
 }
 
 }  // namespace planning

@@ -82,6 +82,32 @@ RobotSpheres::RobotSpheres(const mjModel* model, std::vector<int> arm_qpos_adr, 
     }
   }
   if (hand_body_ < 0) hand_body_ = last_body;
+  // Levers for Travel: |anchor in the joint's body frame| + the body offsets down the chain to each body.
+  lever_.assign(model_->nbody, std::vector<double>(arm_qpos_adr_.size(), -1.0));
+  for (size_t j = 0; j < arm_qpos_adr_.size(); ++j) {
+    const int joint = JointOfQposAdr(model_, arm_qpos_adr_[j]);
+    slide_.push_back(model_->jnt_type[joint] == mjJNT_SLIDE);
+    const int joint_body = model_->jnt_bodyid[joint];
+    const double anchor = Eigen::Map<const Eigen::Vector3d>(model_->jnt_pos + 3 * joint).norm();
+    for (int b = 0; b < model_->nbody; ++b) {
+      if (!IsAncestor(model_, joint_body, b)) continue;
+      double lever = anchor;
+      for (int a = b; a != joint_body; a = model_->body_parentid[a])
+        lever += Eigen::Map<const Eigen::Vector3d>(model_->body_pos + 3 * a).norm();
+      lever_[b][j] = lever;
+    }
+  }
+}
+
+double RobotSpheres::Travel(const Sphere& s, const Eigen::VectorXd& dq) const {
+  double travel = 0;
+  const double reach = s.center_b.norm() + s.radius;  // body origin to the farthest point of the sphere
+  for (size_t j = 0; j < arm_qpos_adr_.size(); ++j) {
+    const double lever = lever_[s.body][j];
+    if (lever < 0) continue;
+    travel += std::abs(dq[j]) * (slide_[j] ? 1.0 : lever + reach);
+  }
+  return travel;
 }
 
 void RobotSpheres::CoverGeom(int g, double cell_m) {

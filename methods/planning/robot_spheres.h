@@ -45,6 +45,10 @@ class RobotSpheres {
   void SetArm(const Eigen::VectorXd& q, mjData* data) const;
   // World centre of a sphere after SetArm (or any kinematics) on `data`.
   Eigen::Vector3d WorldCenter(const Sphere& s, const mjData* data) const;
+  // An upper bound (m) on how far any point of sphere s travels along the straight joint motion q -> q + dq, from
+  // any q: sum over the arm joints that move its body of |dq_j| times the longest the lever from joint j's anchor
+  // to the sphere's surface can be (the link offsets along the chain, whatever the joints in between do).
+  double Travel(const Sphere& s, const Eigen::VectorXd& dq) const;
   // Index pairs of spheres on bodies that MuJoCo would test against each other (different, non-parent-child
   // bodies with compatible contype/conaffinity, no <exclude>) and that do not already overlap at configuration
   // q_ref (covers are conservative; overlaps at a known-good configuration are cover artefacts).
@@ -57,6 +61,10 @@ class RobotSpheres {
   std::vector<int> arm_qpos_adr_;
   std::vector<Sphere> spheres_;
   std::vector<bool> robot_body_;  // per body
+  // Per body x arm joint: longest distance from the joint's anchor to the body's origin over all configurations
+  // (-1: the joint does not move the body); slide joints: 0 (their travel is |dq| itself, see Travel).
+  std::vector<std::vector<double>> lever_;
+  std::vector<bool> slide_;       // per arm joint
   int hand_body_ = -1;
 };
 

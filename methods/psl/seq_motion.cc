@@ -16,6 +16,7 @@ constexpr double kTrackStepRad = 0.12;     // joint-space spacing of tracked way
 constexpr int kTrackSettleSteps = 8;       // at most this many extra steps at the goal
 constexpr double kTrackSettledRad = 0.01;  // |q - goal|_inf below this ends settling
 constexpr double kStartEscapeRad = 0.2;    // joint-space radius around a start in contact that counts as free
+constexpr double kFillStepM = 0.005;       // spacing of the points filled under seen surfaces (the voxel size), m
 
 // Resamples so that consecutive waypoints differ by at most max_step in every joint.
 std::vector<Eigen::VectorXd> ResampleInf(const std::vector<Eigen::VectorXd>& path, double max_step) {
@@ -78,13 +79,22 @@ std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionC
   if (config_.collision != "pointcloud")
     throw std::logic_error(fmt::format("seq.collision = '{}' (valid: pointcloud, sim)", config_.collision));
   if (!c.cloud) throw std::logic_error("seq.collision = pointcloud needs a scene cloud (vision snapshot)");
-  // The held and the target object leave the scene; the held one travels with the hand.
+  // The held and the target object leave the scene; the held one travels with the hand. (-1 means "none" there
+  // and is also kLabelScene: compare only real object indices, or the whole scene would be dropped.)
+  const auto leaves = [&](int label) {
+    return label >= 0 && (label == c.held_object || label == c.target_object);
+  };
   std::vector<Eigen::Vector3d> scene;
-  for (size_t i = 0; i < c.cloud->points.size(); ++i) {
-    const int label = c.cloud->labels[i];
-    if (label != c.held_object && label != c.target_object) scene.push_back(c.cloud->points[i]);
+  for (size_t i = 0; i < c.cloud->points.size(); ++i)
+    if (!leaves(c.cloud->labels[i])) scene.push_back(c.cloud->points[i]);
+  // The support the scene stands on is an obstacle beyond its visible edges too, and what stands on it is solid
+  // down to it (the cameras see tops and near faces only: bin walls' inner faces, a can's far side).
+  planning::PointCloudCheckerConfig pc;
+  if (const std::optional<double> support = vision::EstimateSupportHeight(c.cloud->PointsWithLabel(vision::kLabelScene))) {
+    pc.support_z = *support;
+    scene = vision::VoxelDownsample(vision::FillBelow(scene, *support, kFillStepM), kFillStepM);
   }
-  auto checker = std::make_unique<planning::PointCloudChecker>(*robot_, env_->data(), scene);
+  auto checker = std::make_unique<planning::PointCloudChecker>(*robot_, env_->data(), scene, pc);
   if (c.held_object >= 0) checker->AttachPoints(c.cloud->PointsWithLabel(c.held_object));
   return checker;
 }
@@ -98,7 +108,7 @@ MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionConte
   const bool start_free = checker->IsValid(q_start);
   const planning::FunctionChecker escape([&](const Eigen::VectorXd& q) {
     return checker->IsValid(q) || (q - q_start).norm() < kStartEscapeRad;
-  });
+  }, checker.get());
   const planning::CollisionChecker& used = start_free ? *checker : static_cast<const planning::CollisionChecker&>(escape);
   planning::JointPlannerConfig pc;
   pc.planner = config_.planner;

@@ -5,6 +5,8 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <stdexcept>
+#include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -61,6 +63,29 @@ Points RemoveStatisticalOutliers(const Points& points, int k, double std_mul) {
 Points FilterCloud(const Points& points, const CloudFilterConfig& config) {
   return RemoveStatisticalOutliers(VoxelDownsample(CropToBox(points, config.workspace), config.voxel_m),
                                    config.sor_neighbours, config.sor_std);
+}
+
+std::optional<double> EstimateSupportHeight(const Points& points, double slab_m, double min_fraction, int min_points) {
+  if (static_cast<int>(points.size()) < min_points || !(slab_m > 0)) return std::nullopt;
+  std::vector<double> z;
+  z.reserve(points.size());
+  for (const Eigen::Vector3d& p : points) z.push_back(p.z());
+  std::sort(z.begin(), z.end());
+  // Slide a slab up from the lowest point; the first that holds enough points is the support.
+  const size_t need = std::max<size_t>(1, static_cast<size_t>(std::ceil(min_fraction * z.size())));
+  for (size_t lo = 0, hi = 0; lo < z.size(); ++lo) {
+    while (hi < z.size() && z[hi] < z[lo] + slab_m) ++hi;
+    if (hi - lo >= need) return z[lo + (hi - lo) / 2];
+  }
+  return std::nullopt;
+}
+
+Points FillBelow(const Points& points, double floor_z, double step_m) {
+  if (!(step_m > 0)) throw std::invalid_argument(fmt::format("vision::FillBelow: step {} must be > 0", step_m));
+  Points out = points;
+  for (const Eigen::Vector3d& p : points)
+    for (double z = p.z() - step_m; z > floor_z + 1e-9; z -= step_m) out.emplace_back(p.x(), p.y(), z);
+  return out;
 }
 
 }  // namespace vision

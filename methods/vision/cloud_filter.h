@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "methods/vision/depth_cloud.h"
 
@@ -26,5 +27,15 @@ Points VoxelDownsample(const Points& points, double voxel_m);
 Points RemoveStatisticalOutliers(const Points& points, int k, double std_mul);
 // Crop, then voxel, then outlier removal, as configured.
 Points FilterCloud(const Points& points, const CloudFilterConfig& config);
+
+// Height of the support the scene stands on (table top, bin floors): the lowest z slab `slab_m` thick that holds
+// at least `min_fraction` of the points (a large horizontal surface), as the median z of its points. nullopt when
+// no slab qualifies or there are fewer than `min_points` points.
+std::optional<double> EstimateSupportHeight(const Points& points, double slab_m = 0.005, double min_fraction = 0.1,
+                                            int min_points = 100);
+// The points plus, under each point higher than floor_z + step_m, a column of points every step_m down to floor_z:
+// what a camera sees of a surface hides what is under it, and on a support that is the rest of the object (the
+// inner faces of bin walls, the far side of a can). Call VoxelDownsample afterwards to merge the columns.
+Points FillBelow(const Points& points, double floor_z, double step_m);
 
 }  // namespace vision

@@ -45,6 +45,62 @@ TEST(RobotSpheres, SpheresCoverTheCapsuleAxesAtAnyConfiguration) {
   }
 }
 
+TEST(RobotSpheres, TravelBoundsHowFarEverySphereMovesAlongAStraightMotion) {
+  ToyArm arm;
+  planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Vector3d q(u(rng), u(rng), u(rng)), dq(u(rng), u(rng), u(rng));
+    arm.Set(q);
+    std::vector<Eigen::Vector3d> start;
+    for (const planning::Sphere& s : robot.spheres()) start.push_back(robot.WorldCenter(s, arm.data));
+    std::vector<double> moved(start.size(), 0.0);
+    for (double t = 0.02; t <= 1.0 + 1e-9; t += 0.02) {
+      arm.Set(q + t * dq);
+      for (size_t i = 0; i < start.size(); ++i)
+        moved[i] = std::max(moved[i], (robot.WorldCenter(robot.spheres()[i], arm.data) - start[i]).norm());
+    }
+    for (size_t i = 0; i < start.size(); ++i) ASSERT_LE(moved[i], robot.Travel(robot.spheres()[i], dq) + 1e-9) << trial;
+  }
+  // Joints 2 and 3 do not move link1's spheres.
+  const int link1 = mj_name2id(arm.model, mjOBJ_BODY, "link1");
+  for (const planning::Sphere& s : robot.spheres()) {
+    if (s.body == link1) {
+      EXPECT_EQ(robot.Travel(s, Eigen::Vector3d(0, 1, 1)), 0.0);
+    }
+  }
+}
+
+TEST(Checkers, PointCloudSweepBoundCoversEverySphere) {
+  ToyArm arm;
+  planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);
+  const planning::PointCloudChecker cloud(robot, arm.data, {});
+  const Eigen::Vector3d dq(0.2, -0.1, 0.3);
+  double most = 0;
+  for (const planning::Sphere& s : robot.spheres()) most = std::max(most, robot.Travel(s, dq));
+  EXPECT_GE(cloud.SweepBound(dq), most - 1e-12);
+  EXPECT_GT(cloud.SweepBound(dq), 0.0);
+  EXPECT_EQ(cloud.SweepBound(Eigen::Vector3d::Zero()), 0.0);
+}
+
+TEST(Checkers, SupportPlaneIsAnObstacleWhereTheCloudHasNoPoints) {
+  ToyArm arm;
+  planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);
+  // Pointing away from the wall and down: the hand ends a few cm above the floor, far from any cloud point.
+  const Eigen::Vector3d down(3.0, 0.8, 0.0);
+  arm.Set(down);
+  ASSERT_TRUE(planning::SimChecker(robot, arm.data).IsValid(down));  // clear of MuJoCo's floor
+  ASSERT_LT(arm.data->xpos[3 * mj_name2id(arm.model, mjOBJ_BODY, "hand") + 2], 0.06);
+  planning::PointCloudCheckerConfig config;
+  EXPECT_TRUE(planning::PointCloudChecker(robot, arm.data, {}, config).IsValid(down));
+  config.support_z = 0.1;  // a support seen at 0.1 m (below link1): the lowered hand reaches under its height
+  EXPECT_FALSE(planning::PointCloudChecker(robot, arm.data, {}, config).IsValid(down));
+  EXPECT_TRUE(planning::PointCloudChecker(robot, arm.data, {}, config).IsValid(Eigen::Vector3d(3.0, -0.5, 0.0)));
+  config.support_z = 0.0;  // the real floor: the hand stays above it (exact geoms, not their covering spheres)
+  EXPECT_TRUE(planning::PointCloudChecker(robot, arm.data, {}, config).IsValid(down));
+}
+
 TEST(Checkers, SimAndPointCloudAgreeOnObviousCases) {
   ToyArm arm;
   planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);

@@ -77,6 +77,40 @@ TEST(JointPlanner, BadConfigurationIsAnError) {
   EXPECT_THROW(planning::PlanJointPath(all, ToyLimits(), Eigen::Vector2d(0, 0), kGoal, {}), std::invalid_argument);
 }
 
+TEST(JointPlanner, EdgeStepsFollowTheTravelBoundWhenTheCheckerGivesOne) {
+  planning::JointPlannerConfig config;
+  config.resolution_rad = 0.1;
+  config.sweep_m = 0.01;
+  const Eigen::Vector3d a(0, 0, 0), b(0.3, -0.4, 0);
+  EXPECT_EQ(planning::EdgeSteps(planning::AllValidChecker{}, a, b, config), 5);  // |b - a| = 0.5 rad
+  // 1 m of travel per radian of |dq|_1: 0.7 m -> 70 steps of 1 cm.
+  const planning::AllValidChecker all;
+  struct Bounded final : planning::CollisionChecker {
+    bool IsValid(const Eigen::VectorXd&) const override { return true; }
+    double SweepBound(const Eigen::VectorXd& dq) const override { return dq.cwiseAbs().sum(); }
+  } bounded;
+  EXPECT_EQ(planning::EdgeSteps(bounded, a, b, config), 70);
+  EXPECT_EQ(planning::EdgeSteps(bounded, a, a, config), 1);
+  // A wrapper lends the wrapped checker's bound.
+  const planning::FunctionChecker wrapped([](const Eigen::VectorXd&) { return true; }, &bounded);
+  EXPECT_EQ(planning::EdgeSteps(wrapped, a, b, config), 70);
+}
+
+TEST(JointPlanner, PointCloudPathsStayCleanWithACoarseJointResolution) {
+  // resolution_rad = 3 would check the straight edge through the wall only at its (valid) ends; the point-cloud
+  // checker's travel bound makes the planner check edges every sweep_m of travel instead.
+  ToyArm arm;
+  arm.Set(kStart);
+  planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);
+  const planning::SimChecker truth(robot, arm.data);
+  const planning::PointCloudChecker cloud(robot, arm.data, planning_test::ToySceneCloud(0.01));
+  planning::JointPlannerConfig config;
+  config.resolution_rad = 3.0;
+  config.time_s = 5.0;
+  EXPECT_GT(planning::EdgeSteps(cloud, kStart, kGoal, config), 100);
+  ExpectDenselyValid(planning::PlanJointPath(cloud, ToyLimits(), kStart, kGoal, config), truth);
+}
+
 TEST(JointPlanner, DensifyBoundsTheStep) {
   const std::vector<Eigen::VectorXd> path = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 0.3)};
   const auto dense = planning::Densify(path, 0.1);

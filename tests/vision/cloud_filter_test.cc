@@ -44,3 +44,35 @@ TEST(CloudFilter, CropKeepsOnlyPointsInsideTheBox) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CloudFilter, SupportHeightIsTheLowestLargeHorizontalSurface) {
+  // A floor square at z = 0.8, a wall rising from it to 0.9 and a few stray points below the floor.
+  vision::Points points = vision::VoxelDownsample(DenseSquare(), 0.005);
+  for (int i = 0; i < 20; ++i)
+    for (int k = 0; k < 20; ++k) points.emplace_back(0.005 * i, 0.1, 0.8 + 0.005 * k);
+  for (int i = 0; i < 5; ++i) points.emplace_back(0.01 * i, 0.05, 0.70 + 0.01 * i);
+  const std::optional<double> z = vision::EstimateSupportHeight(points);
+  ASSERT_TRUE(z.has_value());
+  EXPECT_NEAR(*z, 0.8, 0.003);
+  // Too few points, or nothing flat and large enough: no support.
+  EXPECT_FALSE(vision::EstimateSupportHeight(vision::Points(points.begin(), points.begin() + 50)).has_value());
+  vision::Points column;
+  for (int k = 0; k < 400; ++k) column.emplace_back(0, 0, 0.8 + 0.005 * k);
+  EXPECT_FALSE(vision::EstimateSupportHeight(column).has_value());
+}
+
+TEST(CloudFilter, FillBelowAddsColumnsDownToTheFloor) {
+  const vision::Points top = {{0.1, 0.2, 0.9}, {0.3, 0.2, 0.81}};
+  const vision::Points filled = vision::FillBelow(top, 0.8, 0.005);
+  // 0.9 -> 19 points strictly between the floor and the top; 0.81 -> 1 (0.805).
+  EXPECT_EQ(filled.size(), 2u + 19u + 1u);
+  for (const Eigen::Vector3d& p : filled) EXPECT_GT(p.z(), 0.8);
+  int under_first = 0;
+  for (const Eigen::Vector3d& p : filled) under_first += p.head<2>().isApprox(Eigen::Vector2d(0.1, 0.2)) && p.z() < 0.9;
+  EXPECT_EQ(under_first, 19);
+  EXPECT_THROW(vision::FillBelow(top, 0.8, 0.0), std::invalid_argument);
+}
+
+}  // namespace

@@ -1,0 +1,69 @@
+// The pointcloud checker that ArmMotion builds from a vision snapshot of a real robosuite scene (RS-Can).
+#include <gtest/gtest.h>
+
+#include <mujoco/mujoco.h>
+
+#include "envs/registry.h"
+#include "methods/planning/sim_checker.h"
+#include "methods/psl/seq_ik.h"
+#include "methods/psl/seq_motion.h"
+#include "methods/psl/seq_pose_source.h"
+
+namespace {
+
+methods::psl::SeqConfig VisionConfig() {
+  methods::psl::SeqConfig c;
+  c.pose = "vision";
+  c.collision = "pointcloud";
+  return c;
+}
+
+// Arm joints that put the grip site at p with the reset orientation (position only if need be).
+Eigen::VectorXd ArmAt(const envs::Env& env, const envs::Obs& reset, const Eigen::Vector3d& p) {
+  const methods::psl::IkArm arm{env.model(), env.arm_qpos_adr(), env.arm_dof_adr(), env.ee_site_id()};
+  const methods::psl::IkResult ik = methods::psl::SolveIk(arm, env.data(), p, reset.ee_quat_w, reset.joint_pos);
+  EXPECT_LT(ik.pos_err_m, 0.01);
+  return ik.q;
+}
+
+TEST(ArmMotionPointCloud, BinWallsAndTheSupportAreObstaclesWhenNothingIsHeldOrTargeted) {
+  const auto env = envs::MakeEnv("RS-Can");
+  const envs::Obs reset = env->Reset(0);
+  methods::psl::ArmMotion motion(env.get(), VisionConfig(), 1);
+  const methods::psl::SceneSnapshot snap = methods::psl::VisionSnapshot(*env, methods::psl::VisionViews{});
+  methods::psl::MotionContext context;  // held_object = target_object = -1, which is also vision::kLabelScene
+  context.cloud = &snap.cloud;
+  const auto checker = motion.MakeChecker(context);
+  const planning::SimChecker truth(motion.robot(), env->data());
+  EXPECT_TRUE(checker->IsValid(reset.joint_pos));
+  // The grip site in the source bin's +x wall (x 0.29..0.31, top at 0.90), and between the robot and the bins under
+  // the height of their floors (an invisible support plane in the model: the cameras see only the bin floors).
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.30, -0.25, 0.87), Eigen::Vector3d(-0.25, 0.0, 0.79)}) {
+    const Eigen::VectorXd q = ArmAt(*env, reset, p);
+    EXPECT_FALSE(truth.IsValid(q)) << p.transpose();
+    EXPECT_FALSE(checker->IsValid(q)) << p.transpose();
+  }
+  // Above the wall it is free.
+  const Eigen::VectorXd above = ArmAt(*env, reset, Eigen::Vector3d(0.30, -0.25, 1.05));
+  EXPECT_TRUE(truth.IsValid(above));
+  EXPECT_TRUE(checker->IsValid(above));
+}
+
+TEST(ArmMotionPointCloud, TheTargetObjectLeavesTheSceneAndTheBinsStay) {
+  const auto env = envs::MakeEnv("RS-Can");
+  const envs::Obs reset = env->Reset(1);
+  methods::psl::ArmMotion motion(env.get(), VisionConfig(), 1);
+  const methods::psl::SceneSnapshot snap = methods::psl::VisionSnapshot(*env, methods::psl::VisionViews{});
+  ASSERT_TRUE(snap.object_pos_w[0].has_value());
+  const Eigen::Vector3d can = *snap.object_pos_w[0];
+  methods::psl::MotionContext context;
+  context.cloud = &snap.cloud;
+  const Eigen::VectorXd at_can = ArmAt(*env, reset, can + Eigen::Vector3d(0, 0, 0.03));  // fingers around its top
+  EXPECT_FALSE(motion.MakeChecker(context)->IsValid(at_can));  // the can is an obstacle
+  context.target_object = 0;
+  const auto grasp = motion.MakeChecker(context);
+  EXPECT_TRUE(grasp->IsValid(at_can));  // about to be grasped: allowed
+  EXPECT_FALSE(grasp->IsValid(ArmAt(*env, reset, Eigen::Vector3d(0.30, -0.25, 0.87))));  // the wall stays
+}
+
+}  // namespace
