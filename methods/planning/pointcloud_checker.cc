@@ -18,6 +18,7 @@ struct PointCloudChecker::Impl {
   bool has_scene = false;
   std::vector<std::pair<int, int>> self_pairs;
   std::vector<Sphere> carried;  // on robot->hand_body()
+  Sphere carried_bound;         // holds every carried sphere: far from the scene, none of them is queried
   Eigen::VectorXd q_ref;        // arm joints of the reference data
   mutable std::vector<Eigen::Vector3d> centers;  // world centres of robot spheres at the last checked q
   // Per body with spheres: a bounding sphere of its spheres (body frame); a body whose bound touches no point
@@ -112,6 +113,10 @@ void PointCloudChecker::AttachPoints(const std::vector<Eigen::Vector3d>& object_
     impl_->carried.push_back({hand, -1, xmat.transpose() * (p - xpos), impl_->config.carried_point_radius_m});
     impl_->Reach(impl_->carried.back());
   }
+  Sphere& bound = impl_->carried_bound;
+  bound = {hand, -1, Eigen::Vector3d::Zero(), 0};
+  for (const Sphere& c : impl_->carried) bound.center_b += c.center_b / impl_->carried.size();
+  for (const Sphere& c : impl_->carried) bound.radius = std::max(bound.radius, (c.center_b - bound.center_b).norm() + c.radius);
 }
 
 bool PointCloudChecker::IsValid(const Eigen::VectorXd& q) const {
@@ -131,9 +136,15 @@ bool PointCloudChecker::IsValid(const Eigen::VectorXd& q) const {
   const double floor = s.config.support_z + s.config.support_margin_m;
   for (int g : s.geoms)
     if (s.LowestZ(g) < floor) return false;
-  for (const Sphere& sphere : s.carried) {
-    const Eigen::Vector3d c = s.robot->WorldCenter(sphere, s.scratch);
-    if (c.z() - sphere.radius < floor || s.Touches(c, sphere.radius + margin)) return false;
+  if (!s.carried.empty()) {
+    const Eigen::Vector3d bound = s.robot->WorldCenter(s.carried_bound, s.scratch);
+    const bool near = s.Touches(bound, s.carried_bound.radius + margin);
+    if (near || bound.z() - s.carried_bound.radius < floor) {
+      for (const Sphere& sphere : s.carried) {
+        const Eigen::Vector3d c = s.robot->WorldCenter(sphere, s.scratch);
+        if (c.z() - sphere.radius < floor || (near && s.Touches(c, sphere.radius + margin))) return false;
+      }
+    }
   }
   for (const auto& [i, j] : s.self_pairs)
     if ((s.centers[i] - s.centers[j]).squaredNorm() < (all[i].radius + all[j].radius) * (all[i].radius + all[j].radius))
