@@ -35,6 +35,7 @@ constexpr double kWallMargin = 0.02;         // keep objects this far inside com
 constexpr double kElbowStretched = -0.25;   // joint 4 above this: near full stretch (limit -0.0698), rad
 constexpr double kAroundPeg = 0.02;         // nut origin this far below the peg top: its ring is around the peg, m
 constexpr double kObjectClearance = 0.02;   // carried object's bottom above other objects' tops, m
+constexpr double kSettledStep = 0.002;      // hand moved less than this in the last step: it has stopped, m
 constexpr int kCloseSteps = 10;              // at most this many steps closing (a full stroke is 8)
 constexpr int kReleaseSteps = 4;
 constexpr int kPhaseTimeout = 60;            // any phase: move on after this many steps
@@ -113,6 +114,11 @@ PickPlaceScript::PickPlaceScript(const envs::Env& env, const envs::Obs& reset_ob
   }
   plan_steps_ = static_cast<int>(info.plan.size());
   reset_rot_ = reset_obs.ee_quat_w.toRotationMatrix();
+  // The grip site's z axis points from the hand to the fingertips.
+  const Eigen::Vector3d approach = reset_rot_.col(2);
+  vertical_rot_ = Eigen::Quaterniond::FromTwoVectors(approach, -Eigen::Vector3d::UnitZ()).toRotationMatrix() * reset_rot_;
+  const Eigen::Vector2d reset_out = (reset_obs.ee_pos_w.head<2>() - BodyPosition(env, envs::panda::kBaseBody).head<2>()).normalized();
+  reset_tilt_ = std::acos(std::clamp(-approach.z(), -1.0, 1.0)) * (approach.head<2>().dot(reset_out) >= 0 ? 1.0 : -1.0);
   const Eigen::Vector3d closing = ClosingAxis(env);
   reset_closing_yaw_ = std::atan2(closing.y(), closing.x());
   closing_yaw_prev_ = reset_closing_yaw_;
@@ -189,7 +195,8 @@ double PickPlaceScript::ChooseCarryYaw(const envs::Env& env, const Pick& pick, d
 
 // The remaining turn is taken on the unwrapped object yaw, so a chosen turn of more than pi goes the chosen way
 // round (wrapping it to the shortest way, as before, turned the hand the other way into joint 7's limit).
-Eigen::Matrix3d PickPlaceScript::CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error) {
+Eigen::Matrix3d PickPlaceScript::CarryRotation(const envs::Env& env, const Pick& pick, const Eigen::Vector3d& ee,
+                                               double* yaw_error) {
   const GraspSpec& spec = GraspSpecFor(env.task().objects[pick.object].name);
   *yaw_error = 0;
   if (!spec.handle_to_robot && !spec.square) return held_rot_;
@@ -197,7 +204,20 @@ Eigen::Matrix3d PickPlaceScript::CarryRotation(const envs::Env& env, const Pick&
   carry_obj_yaw_ += WrapAngle(yaw - carry_obj_yaw_, 2 * M_PI);
   *yaw_error = carry_yaw_ - carry_obj_yaw_;
   const double step = std::clamp(*yaw_error, -kMaxTurn, kMaxTurn);
-  return RotZ(ee_yaw_rel_ + step) * reset_rot_;
+  return HandRotation(spec, ee_yaw_rel_ + step, ee);
+}
+
+// The reset hand leans reset_tilt_ (~0.13 rad) off vertical with its fingertips away from the base, which puts the grip site
+// ~2.6 cm farther out than a vertical hand for the same wrist. Turned by yaw alone, a hand turned half round
+// leans toward the base instead and loses ~5 cm of reach: over the far pegs that put the elbow at full stretch.
+// Nut carries therefore keep the lean pointing away from the base whatever the yaw.
+Eigen::Matrix3d PickPlaceScript::HandRotation(const GraspSpec& spec, double yaw_rel, const Eigen::Vector3d& ee) const {
+  if (!spec.handle_to_robot) return RotZ(yaw_rel) * reset_rot_;
+  Eigen::Vector2d out = ee.head<2>() - base_xy_;
+  out = out.norm() > 1e-6 ? out.normalized() : Eigen::Vector2d::UnitX();
+  const Eigen::Vector3d lean(std::sin(reset_tilt_) * out.x(), std::sin(reset_tilt_) * out.y(), -std::cos(reset_tilt_));
+  const Eigen::Matrix3d tilt = Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), lean).toRotationMatrix();
+  return tilt * RotZ(yaw_rel) * vertical_rot_;
 }
 
 Eigen::Vector3d PickPlaceScript::GraspPoint(const envs::Env& env, const Pick& pick) const {
@@ -286,7 +306,9 @@ Eigen::VectorXd PickPlaceScript::Act(const envs::Env& env, const envs::Obs& obs)
   ee_yaw_rel_ += WrapAngle(closing_yaw - closing_yaw_prev_, 2 * M_PI);
   closing_yaw_prev_ = closing_yaw;
   wrist_q_ = obs.joint_pos[6];
-  return Step(env, obs, picks_[current_]);
+  const Eigen::VectorXd action = Step(env, obs, picks_[current_]);
+  prev_ee_ = obs.ee_pos_w;
+  return action;
 }
 
 Eigen::VectorXd PickPlaceScript::Step(const envs::Env& env, const envs::Obs& obs, const Pick& pick) {
@@ -357,12 +379,15 @@ Eigen::VectorXd PickPlaceScript::Step(const envs::Env& env, const envs::Obs& obs
       return PoseAction(ee, ee_rot, target, held_rot_, kGripperClose);
     }
     case Phase::kCarry: {  // object origin over the place point at carry height (nuts: handle turned to the base)
+      double yaw_error = 0;
+      const Eigen::Matrix3d rot = CarryRotation(env, pick, ee, &yaw_error);
       const Eigen::Vector3d target = ee + Eigen::Vector3d(pick.place_xy.x() - obj.x(), pick.place_xy.y() - obj.y(),
                                                           carry_z_ - obj.z());
-      double yaw_error = 0;
-      const Eigen::Matrix3d rot = CarryRotation(env, pick, &yaw_error);
       const double xy_error = (pick.place_xy - obj.head<2>()).norm();
-      if ((xy_error < kOverTarget && std::abs(yaw_error) < 0.03) || timeout) {
+      // Over a peg the hand must also have stopped: lowering while still moving out overshot the peg by ~1 cm
+      // near the arm's reach, where the OSC then could not pull the hand back.
+      const bool settled = pick.peg_top_z <= 0 || (ee - prev_ee_).head<2>().norm() < kSettledStep;
+      if ((xy_error < kOverTarget && std::abs(yaw_error) < 0.03 && settled) || timeout) {
         Enter(Phase::kLower);
         held_rot_ = rot;
       }

@@ -58,11 +58,15 @@ class PickPlaceScript final : public OraclePolicy {
   // Picks the object yaw to carry at (set once when the carry starts) within the wrist's range (wrist_q: joint 7 now).
   double ChooseCarryYaw(const envs::Env& env, const Pick& pick, double wrist_q) const;
   // Carry orientation: level, turning the hand (at most kMaxTurn a step) toward carry_yaw_.
-  Eigen::Matrix3d CarryRotation(const envs::Env& env, const Pick& pick, double* yaw_error);
+  Eigen::Matrix3d CarryRotation(const envs::Env& env, const Pick& pick, const Eigen::Vector3d& ee, double* yaw_error);
+  // The hand turned to `yaw_rel` (relative to reset) about world z at grip-site position `ee`.
+  Eigen::Matrix3d HandRotation(const GraspSpec& spec, double yaw_rel, const Eigen::Vector3d& ee) const;
   void Enter(Phase phase);
 
   std::vector<Pick> picks_;
   Eigen::Matrix3d reset_rot_ = Eigen::Matrix3d::Identity();  // grip-site orientation at reset (points down)
+  Eigen::Matrix3d vertical_rot_ = Eigen::Matrix3d::Identity();  // reset_rot_ turned to point straight down
+  double reset_tilt_ = 0;                                    // reset hand's lean off vertical, + = fingertips away from the base, rad
   double reset_closing_yaw_ = 0;                             // closing-axis yaw at reset, rad
   size_t current_ = 0;                                       // index into picks_
   Phase phase_ = Phase::kHover;
@@ -72,6 +76,7 @@ class PickPlaceScript final : public OraclePolicy {
   bool lift_counted_ = false;
   Eigen::Matrix3d held_rot_ = Eigen::Matrix3d::Identity();   // commanded orientation while holding
   Eigen::Vector3d hold_pos_ = Eigen::Vector3d::Zero();       // commanded position for release/hold phases
+  Eigen::Vector3d prev_ee_ = Eigen::Vector3d::Zero();        // grip-site position at the previous step
   int stages_completed_ = 0;
   int plan_steps_ = 0;                                       // length of the plan (caps stages_completed)
   double closing_yaw_prev_ = 0;                              // closing-axis yaw at the previous step, rad

@@ -64,6 +64,7 @@ struct EvalRun {
   bool success = false;
   int stages = 0;
   double max_wrist = 0;  // largest |joint 7| over the episode, rad
+  double max_elbow = -10;  // largest joint 4 over the episode (straight elbow near -0.47, limit -0.0698), rad
 };
 EvalRun RunEvalEpisode(envs::Env& env, int64_t i, double scale) {
   envs::Obs obs = env.Reset(EvalEpisodeSeed(0, i));
@@ -75,6 +76,7 @@ EvalRun RunEvalEpisode(envs::Env& env, int64_t i, double scale) {
     obs = r.obs;
     run.success = run.success || r.success;
     run.max_wrist = std::max(run.max_wrist, std::abs(obs.joint_pos[6]));
+    run.max_elbow = std::max(run.max_elbow, obs.joint_pos[3]);
   }
   run.stages = policy->stages_completed();
   return run;
@@ -102,11 +104,16 @@ TEST(OracleFixes, TurnedSquareNutKeepsTheWristInsideItsRange) {
 TEST(OracleFixes, NutAssemblyReachesTheSecondNutAfterTheFarPeg) {
   // Eval episode 0: after the round nut's release the arm was at full stretch (elbow at its limit) and the
   // OSC stalled on the way to the square nut, whose grasp turn (the shortest way round) then ran joint 7
-  // into its limit. (Joint 7 still touches its limit for a few steps on the way back; it does not stall.)
+  // into its limit. Eval episodes 3 and 13: the hand, turned half round with the reset lean, leaned toward the
+  // base over the far peg; the elbow went past straight to its limit and the OSC stalled there for good.
+  // With the lean kept away from the base the elbow stays well bent.
   auto env = envs::MakeEnv("RS-NutAssembly");
-  const EvalRun run = RunEvalEpisode(*env, 0, 4);
-  EXPECT_TRUE(run.success);
-  EXPECT_EQ(run.stages, 4);
+  for (int64_t i : {0, 3, 13}) {
+    const EvalRun run = RunEvalEpisode(*env, i, 4);
+    EXPECT_TRUE(run.success) << "eval episode " << i;
+    EXPECT_EQ(run.stages, 4) << "eval episode " << i;
+    EXPECT_LT(run.max_elbow, -0.8) << "elbow near or past straight in eval episode " << i;
+  }
 }
 
 TEST(OracleScripts, UnknownObjectHasNoGraspSpec) {
