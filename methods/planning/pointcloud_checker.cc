@@ -62,6 +62,43 @@ struct PointCloudChecker::Impl {
     std::vector<float> d2;
     return tree.radiusSearch(pcl::PointXYZ(c.x(), c.y(), c.z()), r, idx, d2, 1) > 0;
   }
+  // Distance from world point p to geom g in the scratch pose (negative inside), for the primitives the robot
+  // is made of; NaN for other types (their covering spheres decide).
+  double GeomDistance(int g, const Eigen::Vector3d& p) const {
+    const Eigen::Map<const Eigen::Vector3d> pos(scratch->geom_xpos + 3 * g);
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(scratch->geom_xmat + 9 * g);
+    const Eigen::Vector3d l = R.transpose() * (p - pos);
+    const mjtNum* size = model->geom_size + 3 * g;
+    switch (model->geom_type[g]) {
+      case mjGEOM_SPHERE: return l.norm() - size[0];
+      case mjGEOM_CAPSULE: return Eigen::Vector3d(l.x(), l.y(), l.z() - std::clamp(l.z(), -size[1], size[1])).norm() - size[0];
+      case mjGEOM_CYLINDER: {
+        const double radial = l.head<2>().norm() - size[0], axial = std::abs(l.z()) - size[1];
+        return radial > 0 && axial > 0 ? std::hypot(radial, axial) : std::max(radial, axial);
+      }
+      case mjGEOM_BOX: {
+        const Eigen::Vector3d out = l.cwiseAbs() - Eigen::Vector3d(size[0], size[1], size[2]);
+        return out.maxCoeff() > 0 ? out.cwiseMax(0.0).norm() : out.maxCoeff();
+      }
+      default: return std::nan("");
+    }
+  }
+  // True when a scene point lies within `margin` of the geom that `sphere` covers: the points within the sphere's
+  // radius + margin of its centre are candidates, then the geom's exact distance decides (the covers overshoot
+  // their geoms by up to ~1 cm, enough to make fingertips at a grasp touch the support under the object).
+  bool GeomTouches(const Sphere& sphere, const Eigen::Vector3d& c, double margin) const {
+    if (!has_scene) return false;
+    pcl::Indices idx;
+    std::vector<float> d2;
+    if (tree.radiusSearch(pcl::PointXYZ(c.x(), c.y(), c.z()), sphere.radius + margin, idx, d2) == 0) return false;
+    if (sphere.geom < 0) return true;
+    const pcl::PointCloud<pcl::PointXYZ>& cloud = *tree.getInputCloud();
+    for (const auto i : idx) {
+      const double d = GeomDistance(sphere.geom, Eigen::Vector3d(cloud[i].x, cloud[i].y, cloud[i].z));
+      if (!(d >= margin)) return true;  // NaN (no exact distance): the sphere's word stands
+    }
+    return false;
+  }
 };
 
 PointCloudChecker::PointCloudChecker(const RobotSpheres& robot, const mjData* reference,
@@ -76,6 +113,7 @@ PointCloudChecker::PointCloudChecker(const RobotSpheres& robot, const mjData* re
   if (!scene_w.empty()) {
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     for (const Eigen::Vector3d& p : scene_w) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    impl_->tree.setSortedResults(false);
     impl_->tree.setInputCloud(cloud);
     impl_->has_scene = true;
   }
@@ -130,7 +168,7 @@ bool PointCloudChecker::IsValid(const Eigen::VectorXd& q) const {
     const bool near = s.Touches(s.robot->WorldCenter(bound, s.scratch), b.radius + margin);
     for (int i : b.spheres) {
       s.centers[i] = s.robot->WorldCenter(all[i], s.scratch);
-      if (near && s.Touches(s.centers[i], all[i].radius + margin)) return false;
+      if (near && s.GeomTouches(all[i], s.centers[i], margin)) return false;
     }
   }
   const double floor = s.config.support_z + s.config.support_margin_m;

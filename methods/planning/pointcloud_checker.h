@@ -1,5 +1,6 @@
 // Collision checking from vision (paper App. D.2): the robot's link spheres at q against a k-d tree
-// (pcl::KdTreeFLANN) of the robot-free scene cloud, plus sphere self-collision. A grasped object is removed from
+// (pcl::KdTreeFLANN) of the robot-free scene cloud (the spheres find candidate points, the exact distance to the
+// robot's primitive geoms decides), plus sphere self-collision. A grasped object is removed from
 // the scene by the caller and carried with the hand as a set of small spheres around its points. Optionally a
 // support plane seen in the cloud (vision::EstimateSupportHeight) is an obstacle everywhere: the robot's geoms
 // (exact, from its own model) must stay above it. SweepBound bounds the travel of every sphere, so the planner
@@ -17,7 +18,7 @@
 namespace planning {
 
 struct PointCloudCheckerConfig {
-  double margin_m = 0.01;             // clearance added to every robot sphere, m
+  double margin_m = 0.01;             // clearance kept between every robot geom and the cloud, m
   bool self_collision = true;         // also test sphere pairs of non-adjacent robot bodies
   double carried_point_radius_m = 0.006;  // radius of the sphere around each carried object point, m
   // Height of a horizontal support (table top, bin floors) estimated from the cloud, world z, m: the half-space

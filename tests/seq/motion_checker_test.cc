@@ -51,14 +51,15 @@ TEST(ArmMotionPointCloud, BinWallsAndTheSupportAreObstaclesWhenNothingIsHeldOrTa
 
 TEST(ArmMotionPointCloud, TheTargetObjectLeavesTheSceneAndTheBinsStay) {
   const auto env = envs::MakeEnv("RS-Can");
-  const envs::Obs reset = env->Reset(1);
+  const envs::Obs reset = env->Reset(0);  // the can stands near the source bin's centre, ~20 cm from its walls
   methods::psl::ArmMotion motion(env.get(), VisionConfig(), 1);
   const methods::psl::SceneSnapshot snap = methods::psl::VisionSnapshot(*env, methods::psl::VisionViews{});
   ASSERT_TRUE(snap.object_pos_w[0].has_value());
   const Eigen::Vector3d can = *snap.object_pos_w[0];
   methods::psl::MotionContext context;
   context.cloud = &snap.cloud;
-  const Eigen::VectorXd at_can = ArmAt(*env, reset, can + Eigen::Vector3d(0, 0, 0.03));  // fingers around its top
+  // The grasp pose (grip site at the can's centre): the fingers straddle it, the palm is a few mm over its top.
+  const Eigen::VectorXd at_can = ArmAt(*env, reset, can);
   EXPECT_FALSE(motion.MakeChecker(context)->IsValid(at_can));  // the can is an obstacle
   context.target_object = 0;
   const auto grasp = motion.MakeChecker(context);
