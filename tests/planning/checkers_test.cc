@@ -101,6 +101,32 @@ TEST(Checkers, SupportPlaneIsAnObstacleWhereTheCloudHasNoPoints) {
   EXPECT_TRUE(planning::PointCloudChecker(robot, arm.data, {}, config).IsValid(down));
 }
 
+TEST(Checkers, PointCloudMarginIsMeasuredFromTheGeomNotItsCoveringSpheres) {
+  ToyArm arm;
+  planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);
+  const Eigen::Vector3d q(3.0, -0.5, 0.0);  // raised, pointing away from the wall
+  arm.Set(q);
+  const int hand_geom = arm.model->body_geomadr[mj_name2id(arm.model, mjOBJ_BODY, "hand")];
+  const Eigen::Map<const Eigen::Vector3d> c(arm.data->geom_xpos + 3 * hand_geom);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(arm.data->geom_xmat + 9 * hand_geom);
+  const double half_z = arm.model->geom_size[3 * hand_geom + 2];
+  auto valid_with_point_at = [&](double gap) {
+    const Eigen::Vector3d p = c + R.col(2) * (half_z + gap);  // `gap` m off the hand box's +z face
+    planning::PointCloudCheckerConfig config;
+    config.self_collision = false;
+    return planning::PointCloudChecker(robot, arm.data, {p}, config).IsValid(q);
+  };
+  // 1.5 cm off the face: inside the covering spheres' reach plus the 1 cm margin, but clear of the box itself.
+  bool inside_a_sphere = false;
+  for (const planning::Sphere& s : robot.spheres())
+    inside_a_sphere |= s.geom == hand_geom &&
+                       (robot.WorldCenter(s, arm.data) - (c + R.col(2) * (half_z + 0.015))).norm() < s.radius + 0.01;
+  ASSERT_TRUE(inside_a_sphere);
+  EXPECT_TRUE(valid_with_point_at(0.015));
+  EXPECT_FALSE(valid_with_point_at(0.005));
+  EXPECT_FALSE(valid_with_point_at(-0.005));  // inside the box
+}
+
 TEST(Checkers, SimAndPointCloudAgreeOnObviousCases) {
   ToyArm arm;
   planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);
