@@ -71,7 +71,9 @@ void RunPoseBench(const PoseBenchArgs& args) {
         continue;
       }
       const int region = RegionOf(task, static_cast<int>(o));
-      if (task.objects[o].movable || region < 0) {
+      // Truth as the Sequencer uses the estimate: body origin for what moves (its target adds site - origin),
+      // the region's centre (x, y) for fixed bins and pegs.
+      if (methods::psl::ObjectMoves(*env, static_cast<int>(o)) || region < 0) {
         const Eigen::Vector3d e = *snap.object_pos_w[o] - methods::psl::BodyPosition(*env, static_cast<int>(o));
         errors[o].push_back(e.norm());
         bias[o] += e / args.resets;
@@ -83,7 +85,7 @@ void RunPoseBench(const PoseBenchArgs& args) {
   nlohmann::json out = {{"task", task.name}, {"resets", args.resets}, {"width", args.width}, {"height", args.height},
                         {"estimator", args.estimator}, {"estimate_s_mean", wall / args.resets}, {"objects", nlohmann::json::array()}};
   for (size_t o = 0; o < task.objects.size(); ++o) {
-    const bool xy = !task.objects[o].movable && RegionOf(task, static_cast<int>(o)) >= 0;
+    const bool xy = !methods::psl::ObjectMoves(*env, static_cast<int>(o)) && RegionOf(task, static_cast<int>(o)) >= 0;
     out["objects"].push_back({{"object", task.objects[o].name}, {"truth", xy ? "region_xy" : "body_origin"},
                               {"n", errors[o].size()}, {"unseen", unseen[o]}, {"median_m", Quantile(errors[o], 0.5)},
                               {"p95_m", Quantile(errors[o], 0.95)},

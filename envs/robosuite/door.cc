@@ -89,7 +89,10 @@ class DoorTask final : public Task {
     info->objects[0].body_id = door;
     info->objects[0].geom_ids = GeomsOfSubtree(model, RequireId(model, mjOBJ_BODY, "door_frame", "RS-Door"));
     info->objects[1].body_id = latch_body;
-    info->objects[1].geom_ids = GeomsOfSubtree(model, latch_body);
+    // The handle bar only: the latch's hook sits behind the panel and its stem is visual, so neither is what a
+    // camera sees or a hand grasps (a subtree box moved the vision estimate's model offset by ~6 cm); they keep
+    // the door's segmentation id.
+    info->objects[1].geom_ids = {RequireId(model, mjOBJ_GEOM, "door_handle", "RS-Door")};
     // Nominal handle position (door at the middle of its reset ranges); the live one is in State.
     info->regions[0].center_w = NominalHandlePos();
   }

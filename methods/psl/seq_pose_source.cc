@@ -21,9 +21,7 @@ SceneSnapshot VisionSnapshot(envs::Env& env, const VisionViews& views) {
   if (views.model_center_offset && views.estimate.estimator == vision::PositionEstimator::kBoxCenter) {
     for (int i = 0; i < n; ++i) {
       // Objects that move (free or hinged) are estimated as their body origin; fixed bins and pegs as seen.
-      const int body = env.task().objects[i].body_id;
-      const bool moves = env.task().objects[i].movable || (body >= 0 && env.model()->body_jntnum[body] > 0);
-      if (estimate.object_pos_w[i] && moves) *estimate.object_pos_w[i] -= ShapeCenterOffset(env, i);
+      if (estimate.object_pos_w[i] && ObjectMoves(env, i)) *estimate.object_pos_w[i] -= ShapeCenterOffset(env, i);
     }
   }
   return {std::move(estimate.object_pos_w), std::move(estimate.scene)};
@@ -47,6 +45,11 @@ Eigen::Vector3d BodyPosition(const envs::Env& env, int object_index) {
     throw std::logic_error(fmt::format("task {}: object '{}' has no body id", env.task().name,
                                        env.task().objects.at(object_index).name));
   return Eigen::Map<const Eigen::Vector3d>(env.data()->xpos + 3 * body);
+}
+
+bool ObjectMoves(const envs::Env& env, int object_index) {
+  const envs::ObjectInfo& object = env.task().objects.at(object_index);
+  return object.movable || (object.body_id >= 0 && env.model()->body_jntnum[object.body_id] > 0);
 }
 
 Eigen::Vector3d ShapeCenterOffset(const envs::Env& env, int object_index) {

@@ -51,6 +51,9 @@ SceneSnapshot OracleSnapshot(const envs::Env& env);
 std::optional<Eigen::Vector3d> SitePosition(const envs::Env& env, const std::string& site);
 // Origin of a TaskInfo object's body from the simulator.
 Eigen::Vector3d BodyPosition(const envs::Env& env, int object_index);
+// True for objects that move (free, or hinged like a door or its latch): vision estimates them as their body
+// origin. Fixed bins and pegs are estimated as seen and compared with their region.
+bool ObjectMoves(const envs::Env& env, int object_index);
 // World-frame offset from the body origin of a TaskInfo object to the centre of the axis-aligned box around its
 // collision geoms at the current simulator pose (box, sphere, capsule, cylinder, ellipsoid bounds).
 Eigen::Vector3d ShapeCenterOffset(const envs::Env& env, int object_index);
