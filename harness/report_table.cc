@@ -110,7 +110,9 @@ struct Collected {
 void AddCell(const Cell& cell, const StoredCell* stored, Collected* out) {
   out->entry.expected++;
   if (stored == nullptr) return;
-  if (stored->curve.empty()) {
+  // Only a done cell's last point is its final one: a running, interrupted or failed cell counts as pending
+  // or failed, however far its curve got.
+  if (stored->status != "done" || stored->curve.empty()) {
     if (stored->status == "failed") out->entry.failed++;
     if (stored->status == "done") out->entry.done_empty++;
     return;

@@ -158,6 +158,20 @@ TEST(BuildTable, ADoneCellWithoutEvaluationPointsIsNotPending) {
   EXPECT_EQ(OursText(t.entries[0][0], false), "done, no evaluation point (1/1)");
 }
 
+TEST(BuildTable, ARunningCellsLatestPointIsNotItsFinalOne) {
+  Grid grid;
+  grid.name = "g";
+  grid.budget_name = "quick";
+  for (uint64_t seed : {0, 1, 2}) grid.cells.push_back(MakeCell("psl", "RS-Lift", seed, 0));
+  ResultTable t = BuildTable(grid,
+                             {Stored(grid.cells[0], {{0, 0.0}, {4000, 1.0}}),
+                              Stored(grid.cells[1], {{0, 0.0}, {3800, 0.1}}, "running"),
+                              Stored(grid.cells[2], {{0, 0.0}, {200, 0.9}}, "interrupted")},
+                             {});
+  EXPECT_EQ(t.entries[0][0].finished, 1);
+  EXPECT_EQ(OursText(t.entries[0][0], false), "1.00 ± 0.00 (n=1/3)");
+}
+
 TEST(BuildTable, CellsOfAnotherBudgetAreNamedInANote) {
   Grid grid;
   grid.name = "g";
