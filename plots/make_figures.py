@@ -70,18 +70,23 @@ def main(argv):
     written = []
     title = f"{args.experiment}: success rate vs training episodes (mean over seeds, 95% bootstrap band)"
     written += curves.plot_curves(finished, label_of, args.out, reps=2000, rng=rng, title=title)
-    strata = aggregates.final_strata(finished, label_of)
+    # Final-point figures use done cells only: a running cell's latest point is not its final one.
+    done = [c for c in finished if c.status == "done"]
+    strata = aggregates.final_strata(done, label_of)
     written += aggregates.plot_aggregates(strata, args.out, reps=args.reps, rng=rng, experiment=args.experiment)
     written += aggregates.plot_profiles(strata, args.out, reps=2000, rng=rng, experiment=args.experiment)
     written += aggregates.plot_improvement(strata, args.out, reps=2000, rng=rng, experiment=args.experiment) or []
     for key in keys:
         others = [k for k in keys if k != key]
         series_of = lambda c, others=others: store.group_label(c, others)  # noqa: E731
-        written += ablations.plot_sweep(finished, key, series_of, paper, args.out, rng=rng,
+        written += ablations.plot_sweep(done, key, series_of, paper, args.out, rng=rng,
                                          experiment=args.experiment)
     skipped = len(cells) - len(finished)
     if skipped:
         print(f"make_figures: {skipped} of {len(cells)} cells have no evaluation point yet and are not shown")
+    if len(done) < len(finished):
+        print(f"make_figures: {len(finished) - len(done)} cells are not done: their curves are drawn so far, "
+              "the final-point figures leave them out")
     for path in written:
         print(path)
     return 0
