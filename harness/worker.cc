@@ -123,19 +123,9 @@ int RunClaimed(Store& store, const WorkerOptions& o, const CellRow& row, int64_t
 
 }  // namespace
 
-std::string CodeVersion() {
-  static const std::string version = [] {
-    const std::string cmd = fmt::format("git -C '{}' describe --always --dirty 2>/dev/null", PSL_SOURCE_DIR);
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return std::string("unknown");
-    char buf[256] = {};
-    std::string out = fgets(buf, sizeof(buf), pipe) ? buf : "";
-    const int rc = pclose(pipe);
-    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-    return rc == 0 && !out.empty() ? out : std::string("unknown");
-  }();
-  return version;
-}
+extern const char* const kBuildCodeVersion;  // generated at build time (harness/CMakeLists.txt)
+
+std::string CodeVersion() { return kBuildCodeVersion; }
 
 int RunWorker(const WorkerOptions& o) {
   InstallStopHandlers();
