@@ -41,7 +41,7 @@ def draw_panel(ax, task, groups, colors, reps, rng):
     seeds = sorted(set(len(cells) for cells in groups.values()))
     n = str(seeds[0]) if len(seeds) == 1 else f"{seeds[0]}-{seeds[-1]}"
     ax.set_title(f"{task} (n={n} seed{'' if n == '1' else 's'})")
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.xaxis.set_major_locator(MaxNLocator(nbins=5, integer=True))  # 4000-episode labels must not collide
     ax.set_xlim(0, x_max)
     ax.set_ylim(-0.03, 1.03)
     ax.grid(alpha=0.3)
