@@ -1,7 +1,9 @@
 """Success rate against training episodes: one panel per task, one line per group (method and ablation
 setting), the mean over seeds with a 95% bootstrap band over seeds (paper Fig. 3 / Fig. C.2 style).
 
-Planners (one evaluation point, no training) are drawn as a dashed horizontal line with their band.
+Planners (one evaluation point, no training) are drawn as a dashed horizontal line with their band; their dashes
+interleave, so planners at the same level (often 1.0 or 0.0) all stay visible instead of the last one covering
+the others.
 """
 
 import math
@@ -29,11 +31,16 @@ def seed_band(cells, reps, rng):
 def draw_panel(ax, task, groups, colors, reps, rng):
     """groups: label -> cells of this task with at least one curve point."""
     x_max = max([max(c.episodes) for cells in groups.values() for c in cells] + [1])
+    levels = [label for label in sorted(groups) if len(set(x for c in groups[label] for x in c.episodes)) == 1]
+    dash = 3.0
     for label in sorted(groups):
         x, m, lo, hi = seed_band(groups[label], reps, rng)
         name = label
         if len(x) == 1:  # no training: a level line across the panel
-            ax.axhline(m[0], color=colors[label], ls="--", lw=1.5, label=name)
+            # dash on, (k-1) dashes off, shifted by one dash per planner: k equal levels alternate colours
+            k, i = len(levels), levels.index(label)
+            style = (dash * i, (dash, dash * max(1, k - 1)))
+            ax.axhline(m[0], color=colors[label], ls=style, lw=1.8, label=name)
             ax.axhspan(lo[0], hi[0], color=colors[label], alpha=0.12, lw=0)
         else:
             ax.plot(x, m, color=colors[label], lw=1.8, marker="o", ms=3, label=name)
