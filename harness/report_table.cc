@@ -5,21 +5,24 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 namespace harness {
 namespace {
 
 using Setting = std::map<std::string, std::string>;
 
-// The swept keys: parameters that take more than one (normalized) value within one method, sorted. A key
-// whose value differs only between methods (two defaults of a shared key) is no axis.
+// The swept keys: parameters that take more than one (normalized) value within one (method, task), sorted. A
+// key whose value differs only between methods (two defaults of a shared key) or only between tasks (a per-task
+// setting zipped with the task axis) is no axis: it belongs to the method's row or to the task's column.
 std::vector<std::string> SweptKeys(const Grid& grid) {
-  std::map<std::pair<std::string, std::string>, std::set<std::string>> values;
+  std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> values;
   for (const Cell& c : grid.cells)
-    for (const auto& [key, value] : c.params.values()) values[{c.method, key}].insert(NormalizeValue(value));
+    for (const auto& [key, value] : c.params.values())
+      values[{c.method, c.task, key}].insert(NormalizeValue(value));
   std::set<std::string> keys;
-  for (const auto& [method_key, seen] : values)
-    if (seen.size() > 1) keys.insert(method_key.second);
+  for (const auto& [method_task_key, seen] : values)
+    if (seen.size() > 1) keys.insert(std::get<2>(method_task_key));
   return {keys.begin(), keys.end()};
 }
 

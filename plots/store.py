@@ -74,13 +74,14 @@ def stored_budgets(db_path, experiment):
 
 
 def varying_keys(cells):
-    """The grid's ablation axes: keys that take more than one value within one method, sorted. A key whose
-    value differs only between methods (two defaults of a shared key) is no axis."""
+    """The grid's ablation axes: keys that take more than one value within one (method, task), sorted. A key
+    whose value differs only between methods (two defaults of a shared key) or only between tasks (a per-task
+    setting zipped with the task axis) is no axis."""
     values = {}
     for c in cells:
         for k, v in c.params.items():
-            values.setdefault((c.method, k), set()).add(json.dumps(v))
-    return sorted(set(k for (_, k), vs in values.items() if len(vs) > 1))
+            values.setdefault((c.method, c.task, k), set()).add(json.dumps(v))
+    return sorted(set(k for (_, _, k), vs in values.items() if len(vs) > 1))
 
 
 def group_label(cell, keys):

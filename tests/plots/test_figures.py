@@ -4,6 +4,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import types
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -40,6 +41,14 @@ class FiguresTest(unittest.TestCase):
         self.assertEqual(store.varying_keys(cells), ["seq.pose_noise_sigma"])
         self.assertEqual(store.load_cells(self.db, fixture.EXPERIMENT, budget="quick"), [])
         self.assertEqual(store.stored_budgets(self.db, fixture.EXPERIMENT), ["smoke"])
+
+    def test_a_setting_that_changes_only_with_the_task_is_no_axis(self):
+        def cell(task, params):
+            return types.SimpleNamespace(method="psl", task=task, params=params)
+        per_task = [cell("RS-Lift", {"rl.stddev_schedule": "a"}), cell("RS-Can", {"rl.stddev_schedule": "b"})]
+        self.assertEqual(store.varying_keys(per_task), [])
+        swept = per_task + [cell("RS-Can", {"rl.stddev_schedule": "c"})]
+        self.assertEqual(store.varying_keys(swept), ["rl.stddev_schedule"])
 
     def test_every_figure_is_written(self):
         out = os.path.join(self.tmp.name, "figs")

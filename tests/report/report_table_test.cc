@@ -110,6 +110,29 @@ TEST(BuildTable, TasksAsColumnsKeepPaperRowsAndColumnsThatDoNotRun) {
   EXPECT_EQ(OursText(t.entries[2][0], false), "pending (0/1)");
 }
 
+// learn_rs zips the exploration schedule with the task: a value that follows the task is no ablation axis, so
+// each method keeps one row.
+TEST(BuildTable, ASettingThatChangesOnlyWithTheTaskSplitsNoRow) {
+  Grid grid;
+  grid.name = "per_task";
+  grid.budget_name = "quick";
+  for (uint64_t seed : {0, 1}) {
+    grid.cells.push_back(MakeCell("psl", "RS-Lift", seed, 0.01));
+    grid.cells.push_back(MakeCell("psl", "RS-Can", seed, 0.02));
+  }
+  std::vector<StoredCell> stored;
+  for (const Cell& c : grid.cells) stored.push_back(Stored(c, {{100, c.task == "RS-Lift" ? 1.0 : 0.5}}));
+  ResultTable t = BuildTable(grid, stored, {});
+  EXPECT_EQ(t.column_key, "task");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0].label, "psl");
+  EXPECT_EQ(OursText(t.entries[0][0], false), "1.00 ± 0.00 (n=2)");  // columns in first-seen order: RS-Lift
+  EXPECT_EQ(OursText(t.entries[0][1], false), "0.50 ± 0.00 (n=2)");
+  // The same key swept within a task is an axis again: one row per value (0.01, 0.02, 0.5).
+  grid.cells.push_back(MakeCell("psl", "RS-Can", 0, 0.5));
+  EXPECT_EQ(BuildTable(grid, stored, {}).rows.size(), 3u);
+}
+
 // Table 3's layout: one task, a swept parameter the paper also sweeps: its values become the columns.
 TEST(BuildTable, OneTaskSweepPutsTheParameterInTheColumns) {
   Grid grid;
