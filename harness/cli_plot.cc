@@ -10,6 +10,8 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <system_error>
 
 #include "harness/cli.h"
 #include "harness/grid.h"
@@ -51,6 +53,32 @@ int RunChild(const std::vector<std::string>& argv) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// The grid's cell ids, one per line, in a temporary file that lives as long as this object.
+class CellIdFile {
+ public:
+  explicit CellIdFile(const Grid& grid) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "psl-plot-cells-XXXXXX").string();
+    int fd = mkstemp(pattern.data());
+    if (fd < 0) throw std::runtime_error("plot: cannot create a temporary file in " + pattern);
+    path_ = pattern;
+    std::string text;
+    for (const Cell& c : grid.cells) text += c.id + "\n";
+    bool ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+    close(fd);
+    if (!ok) throw std::runtime_error("plot: cannot write " + path_);
+  }
+  ~CellIdFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path_, ignored);
+  }
+  CellIdFile(const CellIdFile&) = delete;
+  CellIdFile& operator=(const CellIdFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 void RunPlot(const PlotArgs& args) {
   Grid grid = LoadGrid(args.grid, args.budget);
   if (!std::filesystem::exists(args.db))
@@ -58,8 +86,11 @@ void RunPlot(const PlotArgs& args) {
                                  args.grid, args.db));
   std::string script = std::string(PSL_SOURCE_DIR) + "/plots/make_figures.py";
   std::string out = args.out.empty() ? "results/figures/" + grid.name : args.out;
+  // Only the grid's current cells: cells an earlier version of the file registered under the same name stay
+  // in the store (with their results) but must not be mixed into today's figures.
+  CellIdFile ids(grid);
   std::vector<std::string> argv = {Python(), script, "--db", args.db, "--experiment", grid.name,
-                                   "--budget", grid.budget_name, "--out", out,
+                                   "--budget", grid.budget_name, "--out", out, "--cells", ids.path(),
                                    "--reps", std::to_string(args.reps), "--paper"};
   for (const PaperTable& t : PaperTablesForGrid(DefaultPaperDir(), grid.name)) argv.push_back(t.path);
   int rc = RunChild(argv);

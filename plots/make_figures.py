@@ -34,7 +34,19 @@ def parse_args(argv):
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument("--paper", nargs="*", default=[], help="paper CSVs (results/paper/*.csv) to show beside ours")
     p.add_argument("--reps", type=int, default=50000, help="bootstrap resamples for the aggregate CIs")
+    p.add_argument("--cells", help="file with one cell id per line: only these cells (psl-harness plot passes the "
+                                   "grid's current cells; default: every cell ever registered under the name)")
     return p.parse_args(argv)
+
+
+def read_ids(path):
+    if path is None:
+        return None
+    try:
+        with open(path) as f:
+            return set(line.strip() for line in f if line.strip())
+    except OSError as e:
+        fail(f"--cells {path}: {e.strerror}")
 
 
 def fail(message):
@@ -45,7 +57,7 @@ def fail(message):
 def load_finished(args):
     """Cells with at least one curve point; exits 2 with a reason when there are none."""
     try:
-        cells = store.load_cells(args.db, args.experiment, args.budget)
+        cells = store.load_cells(args.db, args.experiment, args.budget, read_ids(args.cells))
     except FileNotFoundError as e:
         fail(str(e))
     if not cells:

@@ -35,8 +35,10 @@ def open_read_only(db_path):
     return sqlite3.connect(f"file:{db_path}?mode=ro", uri=True)
 
 
-def load_cells(db_path, experiment, budget=None):
-    """All stored cells of `experiment` (optionally only those run at `budget`), with their curves."""
+def load_cells(db_path, experiment, budget=None, ids=None):
+    """The stored cells of `experiment`, with their curves: all of them, or only those run at `budget`, or only
+    those whose id is in `ids` (the grid's current cells: a cell registered by an earlier version of the grid
+    file stays in the store but is no longer the grid's)."""
     con = open_read_only(db_path)
     try:
         rows = con.execute(
@@ -47,6 +49,8 @@ def load_cells(db_path, experiment, budget=None):
             config = json.loads(config_text)
             name = config.get("budget", {}).get("name", "")
             if budget is not None and name != budget:
+                continue
+            if ids is not None and cid not in ids:
                 continue
             cells[cid] = CellResult(cid, method, task, int(seed), status, config.get("params", {}), name, [], [])
         points = con.execute(

@@ -41,6 +41,9 @@ class FiguresTest(unittest.TestCase):
         self.assertEqual(store.varying_keys(cells), ["seq.pose_noise_sigma"])
         self.assertEqual(store.load_cells(self.db, fixture.EXPERIMENT, budget="quick"), [])
         self.assertEqual(store.stored_budgets(self.db, fixture.EXPERIMENT), ["smoke"])
+        # ids: only the grid's current cells (an older version of the grid registered others under its name)
+        kept = store.load_cells(self.db, fixture.EXPERIMENT, ids={cells[0].id, cells[3].id})
+        self.assertEqual([c.id for c in kept], [cells[0].id, cells[3].id])
 
     def test_a_setting_that_changes_only_with_the_task_is_no_axis(self):
         def cell(task, params):
@@ -61,6 +64,18 @@ class FiguresTest(unittest.TestCase):
                 self.assertTrue(os.path.isfile(path), path)
                 self.assertGreater(os.path.getsize(path), 1000, path)
         self.assertIn("curves.png", result.stdout)
+
+    def test_cells_file_selects_the_cells_drawn(self):
+        ids = os.path.join(self.tmp.name, "ids.txt")
+        cells = store.load_cells(self.db, fixture.EXPERIMENT)
+        with open(ids, "w") as f:
+            f.write("\n".join(c.id for c in cells if c.method == "psl") + "\n")
+        out = os.path.join(self.tmp.name, "figs_psl")
+        result = self.run_script("--experiment", fixture.EXPERIMENT, "--out", out, "--reps", "200", "--cells", ids)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        missing = self.run_script("--experiment", fixture.EXPERIMENT, "--out", out, "--cells", ids + ".missing")
+        self.assertEqual(missing.returncode, 2)
+        self.assertIn("--cells", missing.stderr)
 
     def test_unknown_experiment_is_a_clear_error(self):
         result = self.run_script("--experiment", "no_such_grid", "--out", os.path.join(self.tmp.name, "x"))
