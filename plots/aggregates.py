@@ -76,11 +76,17 @@ def plot_profiles(strata_by_label, out_dir, reps=2000, rng=None, experiment=""):
 
 
 def comparable_pairs(strata_by_label):
-    """(a, b, common tasks) for every pair of groups that share at least one task."""
+    """(a, b, common tasks) for every pair of groups that share at least one task; a is the group with the higher
+    mean on those tasks, so each bar reads P(better > worse) (a tie keeps alphabetical order)."""
+    def mean_on(label, tasks):
+        return float(np.mean([np.mean(strata_by_label[label][t]) for t in tasks]))
+
     pairs = []
     for a, b in itertools.combinations(sorted(strata_by_label), 2):
         common = sorted(set(strata_by_label[a]) & set(strata_by_label[b]))
         if common:
+            if mean_on(b, common) > mean_on(a, common):
+                a, b = b, a
             pairs.append((a, b, common))
     return pairs[:MAX_POI_PAIRS]
 

@@ -53,6 +53,14 @@ class FiguresTest(unittest.TestCase):
         swept = per_task + [cell("RS-Can", {"rl.stddev_schedule": "c"})]
         self.assertEqual(store.varying_keys(swept), ["rl.stddev_schedule"])
 
+    def test_improvement_pairs_read_better_over_worse(self):
+        import aggregates
+        strata = {"e2e": {"RS-Can": [0.0, 0.1], "RS-Lift": [0.0]}, "psl": {"RS-Can": [1.0, 0.9]},
+                  "random": {"RS-Door": [0.0]}}
+        self.assertEqual(aggregates.comparable_pairs(strata), [("psl", "e2e", ["RS-Can"])])
+        tie = {"a": {"T": [0.5]}, "b": {"T": [0.5]}}
+        self.assertEqual(aggregates.comparable_pairs(tie), [("a", "b", ["T"])])
+
     def test_every_figure_is_written(self):
         out = os.path.join(self.tmp.name, "figs")
         result = self.run_script("--experiment", fixture.EXPERIMENT, "--out", out, "--reps", "500",
