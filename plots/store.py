@@ -89,8 +89,11 @@ def varying_keys(cells):
 
 
 def group_label(cell, keys):
-    """'method' or 'method key=value ...' for the ablation keys this cell's method declares."""
-    parts = [f"{k}={format_value(cell.params[k])}" for k in keys if k in cell.params]
+    """'method' or 'method key=value ...' for the ablation keys this cell's method declares; a key in the method's
+    own namespace loses the prefix ('psl stage_termination=timeout', not 'psl psl.stage_termination=timeout')."""
+    def short(k):
+        return k[len(cell.method) + 1:] if k.startswith(cell.method + ".") else k
+    parts = [f"{short(k)}={format_value(cell.params[k])}" for k in keys if k in cell.params]
     return cell.method + (" " + " ".join(parts) if parts else "")
 
 

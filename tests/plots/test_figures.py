@@ -61,6 +61,12 @@ class FiguresTest(unittest.TestCase):
         tie = {"a": {"T": [0.5]}, "b": {"T": [0.5]}}
         self.assertEqual(aggregates.comparable_pairs(tie), [("a", "b", ["T"])])
 
+    def test_group_label_drops_the_methods_own_prefix(self):
+        cell = types.SimpleNamespace(method="psl", task="RS-Can",
+                                     params={"psl.stage_termination": "timeout", "seq.pose_noise_sigma": 0.1})
+        self.assertEqual(store.group_label(cell, ["psl.stage_termination", "seq.pose_noise_sigma"]),
+                         "psl stage_termination=timeout seq.pose_noise_sigma=0.1")
+
     def test_every_figure_is_written(self):
         out = os.path.join(self.tmp.name, "figs")
         result = self.run_script("--experiment", fixture.EXPERIMENT, "--out", out, "--reps", "500",
