@@ -31,12 +31,12 @@ def seed_band(cells, reps, rng):
 def draw_panel(ax, task, groups, colors, reps, rng):
     """groups: label -> cells of this task with at least one curve point."""
     x_max = max([max(c.episodes) for cells in groups.values() for c in cells] + [1])
-    levels = [label for label in sorted(groups) if len(set(x for c in groups[label] for x in c.episodes)) == 1]
+    bands = {label: seed_band(groups[label], reps, rng) for label in sorted(groups)}
+    levels = [label for label, band in bands.items() if len(band[0]) == 1]
     dash = 3.0
-    for label in sorted(groups):
-        x, m, lo, hi = seed_band(groups[label], reps, rng)
+    for label, (x, m, lo, hi) in bands.items():
         name = label
-        if len(x) == 1:  # no training: a level line across the panel
+        if label in levels:  # no training: a level line across the panel
             # dash on, (k-1) dashes off, shifted by one dash per planner: k equal levels alternate colours
             k, i = len(levels), levels.index(label)
             style = (dash * i, (dash, dash * max(1, k - 1)))
