@@ -35,7 +35,11 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # The source tree root is the include root: #include "envs/env.h", "harness/params.h", ...
 include_directories(${CMAKE_SOURCE_DIR})
-add_compile_definitions(PSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# PSL_SOURCE_DIR (where experiments/, prompts/, results/paper live) is defined only for the files that read it, so
+# every other object file is the same in any clone and ccache (CCACHE_BASEDIR) shares it between checkouts.
+function(psl_uses_source_dir)
+  set_source_files_properties(${ARGN} PROPERTIES COMPILE_DEFINITIONS PSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endfunction()
 
 # Every module folder with a CMakeLists.txt is added; each defines its own library.
 macro(psl_add_modules parent)

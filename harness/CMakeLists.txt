@@ -5,6 +5,7 @@ target_link_libraries(psl_params PUBLIC fmt::fmt)
 # psl_harness: grids, cell identity, the SQLite store, schedulers, worker, reports and CLI subcommands.
 file(GLOB PSL_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(REMOVE_ITEM PSL_HARNESS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/params.cc ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
+psl_uses_source_dir(cli_plot.cc report_paper.cc budgets.cc)
 # The code version workers store with each cell, taken at build time (cmake/code_version.cmake runs every build).
 set(PSL_CODE_VERSION_CC ${CMAKE_BINARY_DIR}/generated/code_version.cc)
 add_custom_target(psl_code_version
