@@ -1,5 +1,5 @@
 file(GLOB SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-psl_uses_source_dir(budgets_test.cc)
+psl_uses_source_dir(budgets_test.cc committed_grids_test.cc)
 add_executable(test_grid ${SRC})
 target_link_libraries(test_grid PRIVATE psl_harness GTest::gtest_main)
 gtest_discover_tests(test_grid DISCOVERY_MODE PRE_TEST)
