@@ -33,7 +33,7 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-# The source tree root is the include root: #include "envs/env.h", "harness/params.h", ...
+# The source tree root is the include root: #include "envs/env.h", "harness/api/params.h", ...
 include_directories(${CMAKE_SOURCE_DIR})
 # PSL_SOURCE_DIR (where experiments/, prompts/, results/paper live) is defined only for the files that read it, so
 # every other object file is the same in any clone and ccache (CCACHE_BASEDIR) shares it between checkouts.

@@ -1,7 +1,7 @@
 # Budget presets: how much work each cell of a grid does. A grid names one with `budget: quick`;
 # `psl-harness run GRID --budget smoke` replaces it (the preset and any budget keys the grid sets).
 #
-# Budget keys (declared in harness/budgets.cc, one field of methods::Budget each; every preset sets all):
+# Budget keys (declared in harness/grid/budgets.cc, one field of methods::Budget each; every preset sets all):
 #   train_episodes  int >= 0   training episodes per cell (pure planners ignore it)
 #   eval_every      int >= 1   evaluate every this many training episodes
 #   eval_episodes   int >= 1   episodes per evaluation point

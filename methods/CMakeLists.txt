@@ -20,7 +20,7 @@ endforeach()
 # psl_methods: the registry (registry.cc) and the shared evaluation protocol, linked with every method library.
 file(GLOB PSL_METHODS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(psl_methods STATIC ${PSL_METHODS_SOURCES})
-target_link_libraries(psl_methods PUBLIC psl_params psl_envs)
+target_link_libraries(psl_methods PUBLIC psl_harness_api psl_envs)
 foreach(_lib psl_llm psl_vision psl_planning psl_rl psl_plan psl_seq psl_learn
              psl_random psl_scripted psl_e2e psl_saycan psl_tamp)
   if(TARGET ${_lib})

@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "envs/env.h"
-#include "harness/recorder.h"
+#include "harness/api/recorder.h"
 #include "methods/method.h"
 
 namespace methods {

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "envs/env.h"
-#include "harness/params.h"
-#include "harness/recorder.h"
+#include "harness/api/params.h"
+#include "harness/api/recorder.h"
 
 namespace methods {
 

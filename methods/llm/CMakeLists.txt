@@ -8,7 +8,7 @@ find_package(OpenSSL REQUIRED COMPONENTS SSL Crypto)
 file(GLOB PSL_LLM_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 psl_uses_source_dir(prompt_library.cc response_store.cc)
 add_library(psl_llm STATIC ${PSL_LLM_SRC})
-target_link_libraries(psl_llm PUBLIC psl_params fmt::fmt yaml-cpp nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
+target_link_libraries(psl_llm PUBLIC psl_harness_api fmt::fmt yaml-cpp nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
   OpenSSL::SSL OpenSSL::Crypto Threads::Threads)
 
 # psl-llm: print prompts, list recorded answers, ask a live endpoint and record its answers (README, llm section).

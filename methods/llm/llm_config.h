@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/params.h"
+#include "harness/api/params.h"
 #include "methods/llm/backend.h"
 
 namespace llm {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "envs/env.h"
-#include "harness/params.h"
+#include "harness/api/params.h"
 #include "methods/psl/seq_sequencer.h"
 
 namespace methods::psl {

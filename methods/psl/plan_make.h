@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "envs/env.h"
-#include "harness/params.h"
+#include "harness/api/params.h"
 #include "methods/llm/backend.h"
 #include "methods/llm/prompt_library.h"
 #include "methods/psl/plan_filter.h"

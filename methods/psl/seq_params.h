@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/params.h"
+#include "harness/api/params.h"
 
 namespace methods::psl {
 

@@ -3,6 +3,6 @@
 file(GLOB PSL_RL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(psl_rl STATIC ${PSL_RL_SOURCES})
 # psl_methods provides the shared evaluation protocol (methods/evaluation.h); static libraries may form a cycle.
-target_link_libraries(psl_rl PUBLIC psl_params psl_envs psl_methods fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(psl_rl PUBLIC psl_harness_api psl_envs psl_methods fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE ${TORCH_LIBRARIES})
 target_include_directories(psl_rl PRIVATE ${TORCH_INCLUDE_DIRS})

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/params.h"
+#include "harness/api/params.h"
 
 namespace methods::rl {
 

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <string>
 
-#include "harness/recorder.h"
+#include "harness/api/recorder.h"
 #include "methods/method.h"
 #include "methods/rl/agent_env.h"
 #include "methods/rl/config.h"

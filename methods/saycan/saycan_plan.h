@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "envs/env.h"
-#include "harness/params.h"
+#include "harness/api/params.h"
 #include "methods/psl/plan_ground.h"
 #include "methods/psl/plan_skills.h"
 #include "methods/psl/seq_sequencer.h"

@@ -6,7 +6,7 @@
 #include <regex>
 
 #include "grid_fixture.h"
-#include "harness/cli.h"
+#include "harness/api/errors.h"
 
 namespace grid_test {
 namespace {

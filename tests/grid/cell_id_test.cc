@@ -5,7 +5,7 @@
 #include <regex>
 
 #include "grid_fixture.h"
-#include "harness/cli.h"
+#include "harness/api/errors.h"
 
 namespace grid_test {
 namespace {

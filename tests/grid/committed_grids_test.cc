@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/grid.h"
+#include "harness/grid/grid.h"
 
 namespace harness {
 namespace {

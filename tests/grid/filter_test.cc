@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "grid_fixture.h"
-#include "harness/cli.h"
+#include "harness/api/errors.h"
 
 namespace grid_test {
 namespace {

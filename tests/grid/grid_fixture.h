@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "harness/budgets.h"
-#include "harness/grid.h"
+#include "harness/grid/budgets.h"
+#include "harness/grid/grid.h"
 
 namespace grid_test {
 

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "harness/store.h"
+#include "harness/store/store.h"
 
 namespace harness {
 namespace {

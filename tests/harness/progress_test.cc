@@ -1,7 +1,7 @@
-// The run's ETA (harness/scheduler_progress.h) and the episode count it is measured in (methods/evaluation.h).
+// The run's ETA (harness/run/progress.h) and the episode count it is measured in (methods/evaluation.h).
 #include <gtest/gtest.h>
 
-#include "harness/scheduler_progress.h"
+#include "harness/run/progress.h"
 #include "methods/evaluation.h"
 #include "methods/method.h"
 

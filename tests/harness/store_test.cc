@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "harness/sqlite_recorder.h"
-#include "harness/store.h"
-#include "harness/store_cells.h"
+#include "harness/store/cells.h"
+#include "harness/store/sqlite_recorder.h"
+#include "harness/store/store.h"
 
 namespace harness {
 namespace {

@@ -1,8 +1,8 @@
-#include "harness/report_paper.h"
+#include "harness/report/paper.h"
 
 #include <gtest/gtest.h>
 
-#include "harness/cli.h"
+#include "harness/api/errors.h"
 
 namespace harness {
 namespace {

@@ -1,4 +1,4 @@
-#include "harness/report_store.h"
+#include "harness/report/stored_cells.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 
 #include <filesystem>
 
-#include "harness/cli.h"
+#include "harness/api/errors.h"
 
 namespace harness {
 namespace {

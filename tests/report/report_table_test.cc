@@ -1,11 +1,11 @@
-#include "harness/report_table.h"
+#include "harness/report/table.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "harness/report_format.h"
+#include "harness/report/format.h"
 
 namespace harness {
 namespace {

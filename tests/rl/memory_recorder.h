@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/recorder.h"
+#include "harness/api/recorder.h"
 
 namespace methods::rl::testing {
 

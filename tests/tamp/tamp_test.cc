@@ -5,7 +5,7 @@
 #include <map>
 
 #include "envs/registry.h"
-#include "harness/recorder.h"
+#include "harness/api/recorder.h"
 #include "methods/scripted/pose_control.h"
 #include "methods/tamp/domain.h"
 #include "methods/tamp/planner.h"

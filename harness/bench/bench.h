@@ -1,0 +1,14 @@
+// The `psl-harness bench` subcommands (each takes --json). The benches are the one part of the harness allowed to
+// reach into method internals (planners, pose sources, the learner): they time and measure those parts directly.
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace harness::cli {
+void AddBenchEnvCommand(CLI::App& bench);    // bench env   (env.cc)
+void AddBenchPoseCommand(CLI::App& bench);   // bench pose  (pose.cc)
+void AddBenchPlanCommand(CLI::App& bench);   // bench plan  (plan.cc)
+void AddBenchLearnCommand(CLI::App& bench);  // bench learn (learn.cc)
+}  // namespace harness::cli

@@ -1,0 +1,146 @@
+// `psl-harness bench env --task T [--steps N] [--frames F] [--seed S] [--json]`: env steps/s without rendering
+// (uniform random actions, Step calls only), raw mj_step/s on the same model replaying the env's own states and
+// controls (the physics limit: 25 mj_step per env step), their ratio, and render frames/s for 84x84 wrist RGB
+// and 128x128 agentview RGB-D.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <mujoco/mujoco.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "envs/core/mujoco_env.h"
+#include "envs/core/table_cube_task.h"
+#include "harness/api/errors.h"
+#include "harness/bench/bench.h"
+
+namespace harness::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct EnvBenchOptions {
+  std::string task;
+  int steps = 1000;
+  int frames = 200;
+  uint64_t seed = 0;
+  bool json = false;
+};
+
+// The physics state at the start of one env step, to replay with raw mj_step.
+struct Snapshot {
+  std::vector<double> qpos, qvel, ctrl, warmstart;
+};
+
+Snapshot Take(const mjModel* m, const mjData* d) {
+  return {{d->qpos, d->qpos + m->nq},
+          {d->qvel, d->qvel + m->nv},
+          {d->ctrl, d->ctrl + m->nu},
+          {d->qacc_warmstart, d->qacc_warmstart + m->nv}};
+}
+
+// Env steps with random actions; resets at the horizon (reset time excluded). Records each step's start state.
+double TimeEnvSteps(envs::Env* env, const EnvBenchOptions& o, std::vector<Snapshot>* snapshots, int* warnings) {
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd a(env->task().action_dim);
+  const int horizon = env->task().horizon > 0 ? env->task().horizon : 50;
+  double seconds = 0;
+  env->Reset(o.seed);
+  for (int t = 0; t < o.steps; ++t) {
+    if (t > 0 && t % horizon == 0) {
+      *warnings += env->sim_warnings();
+      env->Reset(o.seed + t);
+    }
+    for (int i = 0; i < a.size(); ++i) a[i] = u(rng);
+    snapshots->push_back(Take(env->model(), env->data()));
+    const auto t0 = Clock::now();
+    const envs::StepResult r = env->Step(a);
+    seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (r.terminated) throw std::runtime_error(fmt::format("bench env: episode terminated: {}", r.error));
+  }
+  *warnings += env->sim_warnings();
+  return seconds;
+}
+
+// 25 raw mj_step per snapshot with the snapshot's controls held (the last substep's torques of the previous
+// step) and its solver warm start: the same model, states and contacts as the env run.
+double TimeRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots) {
+  mjData* d = mj_makeData(m);
+  double seconds = 0;
+  for (const Snapshot& s : snapshots) {
+    mj_resetData(m, d);
+    std::copy(s.qpos.begin(), s.qpos.end(), d->qpos);
+    std::copy(s.qvel.begin(), s.qvel.end(), d->qvel);
+    std::copy(s.ctrl.begin(), s.ctrl.end(), d->ctrl);
+    std::copy(s.warmstart.begin(), s.warmstart.end(), d->qacc_warmstart);
+    const auto t0 = Clock::now();
+    for (int k = 0; k < envs::kSubstepsPerStep; ++k) mj_step(m, d);
+    seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  mj_deleteData(d);
+  return seconds;
+}
+
+double FramesPerSecond(envs::Env* env, const envs::CameraRequest& request, int frames) {
+  env->Render(request);  // warm-up: GL context and shader compilation
+  const auto t0 = Clock::now();
+  for (int i = 0; i < frames; ++i) env->Render(request);
+  return frames / std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void RunEnvBench(const EnvBenchOptions& o) {
+  std::unique_ptr<envs::Env> env;
+  try {
+    env = envs::MakeEnvOrCoreTask(o.task);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  std::vector<Snapshot> snapshots;
+  snapshots.reserve(o.steps);
+  int warnings = 0;
+  const double env_s = TimeEnvSteps(env.get(), o, &snapshots, &warnings);
+  const double raw_s = TimeRawPhysics(env->model(), snapshots);
+  const double wrist_fps = FramesPerSecond(env.get(), {"eye_in_hand", 84, 84, true, false, false}, o.frames);
+  const double rgbd_fps = FramesPerSecond(env.get(), {"agentview", 128, 128, true, true, false}, o.frames);
+  const double raw_steps_per_s = o.steps * envs::kSubstepsPerStep / raw_s;
+  nlohmann::json out = {{"task", o.task},
+                        {"env_steps", o.steps},
+                        {"substeps_per_env_step", envs::kSubstepsPerStep},
+                        {"env_steps_per_s", o.steps / env_s},
+                        {"raw_mj_steps_per_s", raw_steps_per_s},
+                        {"raw_env_equivalent_steps_per_s", raw_steps_per_s / envs::kSubstepsPerStep},
+                        {"env_over_raw_cost_ratio", env_s / raw_s},
+                        {"sim_warnings", warnings},
+                        {"render_fps_wrist_rgb_84", wrist_fps},
+                        {"render_fps_agentview_rgbd_128", rgbd_fps}};
+  if (o.json) {
+    fmt::print("{}\n", out.dump(2));
+    return;
+  }
+  fmt::print("task {}: {} env steps (random actions, no rendering), {} substeps of {} s each\n", o.task, o.steps,
+             envs::kSubstepsPerStep, envs::kSimTimestep);
+  fmt::print("  env steps/s                 {:10.1f}\n", o.steps / env_s);
+  fmt::print("  raw mj_step/s (same states) {:10.1f}  (= {:.1f} env steps/s of physics alone)\n", raw_steps_per_s,
+             raw_steps_per_s / envs::kSubstepsPerStep);
+  fmt::print("  env / raw cost per env step {:10.3f}\n", env_s / raw_s);
+  fmt::print("  MuJoCo warnings in the run  {:10d}\n", warnings);
+  fmt::print("  render fps, 84x84 eye_in_hand RGB      {:8.1f}\n", wrist_fps);
+  fmt::print("  render fps, 128x128 agentview RGB-D    {:8.1f}\n", rgbd_fps);
+}
+
+}  // namespace
+
+void AddBenchEnvCommand(CLI::App& bench) {
+  auto opts = std::make_shared<EnvBenchOptions>();
+  CLI::App* cmd = bench.add_subcommand("env", "env steps/s vs raw mj_step/s, and render frames/s");
+  cmd->add_option("--task", opts->task, "task name (psl-harness list tasks, or Core-TableCube)")->required();
+  cmd->add_option("--steps", opts->steps, "env steps to time")->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", opts->frames, "frames per render benchmark")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", opts->seed, "seed for resets and random actions");
+  cmd->add_flag("--json", opts->json, "print JSON");
+  cmd->callback([opts] { RunEnvBench(*opts); });
+}
+
+}  // namespace harness::cli

@@ -1,0 +1,161 @@
+// `psl-harness bench learn`: DrQ-v2 speed on this machine. Updates/s for the state and pixel variants at each
+// batch size, acting steps/s, and the share of an update spent outside the network's forward/backward/Adam
+// (replay sampling with stacking and augmentation, tensor building). Synthetic replay data; no env involved.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "harness/api/errors.h"
+#include "harness/bench/bench.h"
+#include "methods/rl/drqv2.h"
+#include "methods/rl/replay.h"
+
+namespace harness::cli {
+namespace {
+
+namespace rl = methods::rl;
+using Clock = std::chrono::steady_clock;
+
+struct LearnBenchOptions {
+  bool json = false;
+  int threads = 1;
+  int hidden = rl::DrQV2Config{}.hidden_dim;
+  int state_dim = 30;
+  int action_dim = 7;
+  int image = 84;
+  int state_updates = 200;
+  int pixel_updates = 2;
+  bool skip_pixel = false;
+  std::string batches = "256,128";
+};
+
+// A replay of random data shaped like `spec` (frames of random bytes, random-walk states).
+void FillReplay(const rl::ObsSpec& spec, int action_dim, int steps, rl::ReplayBuffer* rb) {
+  rl::Rng rng(1);
+  std::normal_distribution<float> n;
+  rl::Observation o{std::vector<float>(spec.state_dim), std::vector<uint8_t>(spec.frame_bytes())};
+  for (int t = 0; t < steps; ++t) {
+    for (auto& v : o.state) v = n(rng);
+    for (auto& v : o.frame) v = static_cast<uint8_t>(rng());
+    if (t % 50 == 0) {
+      rb->AddFirst(o);
+      continue;
+    }
+    std::vector<float> a(action_dim);
+    for (auto& v : a) v = std::tanh(n(rng));
+    rb->Add(a, n(rng), false, t % 50 == 49, o);
+  }
+}
+
+// Times `updates` sample+update rounds after one warm-up round.
+nlohmann::json TimeUpdates(rl::DrQV2* agent, const rl::ReplayBuffer& rb, int batch, int pad, int updates) {
+  rl::Rng rng(2);
+  rl::Batch b;
+  double sample_s = 0, prep_s = 0, nn_s = 0;
+  for (int i = 0; i <= updates; ++i) {
+    const auto t0 = Clock::now();
+    rb.Sample(batch, 3, 0.99, pad, &rng, &b);
+    const auto t1 = Clock::now();
+    const rl::Metrics m = agent->Update(b, 100000 + i);
+    if (i == 0) continue;  // warm-up (allocator, oneDNN primitive caches)
+    sample_s += std::chrono::duration<double>(t1 - t0).count();
+    prep_s += m.at("time.update_prep_s");
+    nn_s += m.at("time.update_nn_s");
+  }
+  const double total = sample_s + prep_s + nn_s;
+  return {{"batch", batch},
+          {"updates", updates},
+          {"updates_per_s", updates / total},
+          {"ms_per_update", 1e3 * total / updates},
+          {"ms_sample_augment", 1e3 * sample_s / updates},
+          {"ms_tensor_prep", 1e3 * prep_s / updates},
+          {"ms_network", 1e3 * nn_s / updates},
+          {"outside_network_share", (sample_s + prep_s) / total}};
+}
+
+double ActingStepsPerSecond(rl::DrQV2* agent, const rl::ObsSpec& spec, int iters) {
+  std::vector<float> s(spec.state_dim, 0.1f);
+  std::vector<uint8_t> px(spec.frame_bytes() * spec.frame_stack, 100);
+  agent->Act(s.data(), px.data(), 100000, false);
+  const auto t0 = Clock::now();
+  for (int i = 0; i < iters; ++i) agent->Act(s.data(), px.data(), 100000 + i, false);
+  return iters / std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::vector<int> ParseBatches(const std::string& text) {
+  std::vector<int> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      out.push_back(std::stoi(item));
+    } catch (const std::exception&) {
+      throw UsageError(fmt::format("bench learn: --batches '{}': '{}' is not an integer", text, item));
+    }
+    if (out.back() < 1) throw UsageError(fmt::format("bench learn: --batches '{}': sizes must be >= 1", text));
+  }
+  return out;
+}
+
+nlohmann::json BenchVariant(const LearnBenchOptions& o, const rl::ObsSpec& spec, int updates, int act_iters) {
+  rl::DrQV2Config cfg;
+  cfg.hidden_dim = o.hidden;
+  cfg.threads = o.threads;
+  cfg.num_expl_steps = 0;
+  rl::DrQV2 agent(cfg, spec, o.action_dim, 0);
+  rl::ReplayBuffer rb(spec, o.action_dim, 4000);
+  FillReplay(spec, o.action_dim, spec.pixels() ? 300 : 4000, &rb);
+  nlohmann::json v = {{"obs", spec.ToString()},
+                      {"parameters", agent.parameter_count()},
+                      {"device", agent.device_name()},
+                      {"act_steps_per_s", ActingStepsPerSecond(&agent, spec, act_iters)},
+                      {"by_batch", nlohmann::json::array()}};
+  for (int batch : ParseBatches(o.batches))
+    v["by_batch"].push_back(TimeUpdates(&agent, rb, batch, spec.pixels() ? cfg.augment_pad : 0, updates));
+  return v;
+}
+
+void PrintText(const nlohmann::json& r) {
+  fmt::print("bench learn: DrQ-v2, hidden {}, {} thread(s), action dim {}\n", r["hidden_dim"].get<int>(),
+             r["threads"].get<int>(), r["action_dim"].get<int>());
+  fmt::print("{:<28} {:>6} {:>10} {:>9} {:>10} {:>9} {:>9} {:>8} {:>10}\n", "variant", "batch", "updates/s", "ms/upd",
+             "sample+aug", "prep", "network", "outside", "act/s");
+  for (const auto& v : r["variants"])
+    for (const auto& b : v["by_batch"])
+      fmt::print("{:<28} {:>6} {:>10.2f} {:>9.1f} {:>10.1f} {:>9.1f} {:>9.1f} {:>7.1f}% {:>10.0f}\n",
+                 v["obs"].get<std::string>(), b["batch"].get<int>(), b["updates_per_s"].get<double>(),
+                 b["ms_per_update"].get<double>(), b["ms_sample_augment"].get<double>(),
+                 b["ms_tensor_prep"].get<double>(), b["ms_network"].get<double>(),
+                 100 * b["outside_network_share"].get<double>(), v["act_steps_per_s"].get<double>());
+}
+
+}  // namespace
+
+void AddBenchLearnCommand(CLI::App& bench) {
+  auto opt = std::make_shared<LearnBenchOptions>();
+  CLI::App* cmd = bench.add_subcommand("learn", "DrQ-v2 updates/s (state, pixel), acting steps/s, update overhead");
+  cmd->add_flag("--json", opt->json, "print one JSON object");
+  cmd->add_option("--threads", opt->threads, "torch threads (workers use rl.threads, default 1)")->check(CLI::Range(1, 256));
+  cmd->add_option("--hidden", opt->hidden, "actor/critic hidden units (paper 1024)")->check(CLI::Range(1, 8192));
+  cmd->add_option("--state-dim", opt->state_dim, "state observation size")->check(CLI::Range(1, 100000));
+  cmd->add_option("--image", opt->image, "pixel frame size (square)")->check(CLI::Range(16, 512));
+  cmd->add_option("--state-updates", opt->state_updates, "timed updates per state batch size")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--pixel-updates", opt->pixel_updates, "timed updates per pixel batch size")->check(CLI::Range(1, 10000));
+  cmd->add_option("--batches", opt->batches, "comma-separated batch sizes");
+  cmd->add_flag("--no-pixel", opt->skip_pixel, "skip the pixel variant (about 10 s per batch size at 256)");
+  cmd->callback([opt] {
+    nlohmann::json r = {{"hidden_dim", opt->hidden}, {"threads", opt->threads}, {"action_dim", opt->action_dim},
+                        {"variants", nlohmann::json::array()}};
+    r["variants"].push_back(BenchVariant(*opt, rl::ObsSpec{opt->state_dim, 0, 0, 0, 1}, opt->state_updates, 2000));
+    if (!opt->skip_pixel)
+      r["variants"].push_back(BenchVariant(*opt, rl::ObsSpec{0, opt->image, opt->image, 3, 3}, opt->pixel_updates, 50));
+    if (opt->json) fmt::print("{}\n", r.dump(1));
+    else PrintText(r);
+  });
+}
+
+}  // namespace harness::cli

@@ -1,0 +1,117 @@
+// `psl-harness plot GRID`: runs plots/make_figures.py (matplotlib, /usr/bin/python3) on the grid's stored
+// results and writes PNG and PDF figures: learning curves, aggregates, performance profiles, ablation sweeps.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+#include "harness/cli/cli.h"
+#include "harness/grid/grid.h"
+#include "harness/report/paper.h"
+
+namespace harness::cli {
+namespace {
+
+struct PlotArgs {
+  std::string grid;
+  std::string db = "results/psl.db";
+  std::string out;  // default results/figures/<grid name>
+  std::optional<std::string> budget;
+  int reps = 50000;
+};
+
+// The interpreter with matplotlib: /usr/bin/python3 (Debian's), unless PSL_PYTHON names another.
+std::string Python() {
+  const char* env = std::getenv("PSL_PYTHON");
+  return env && *env ? env : "/usr/bin/python3";
+}
+
+// Runs argv with MPLBACKEND=Agg and returns its exit status; stdout and stderr pass through.
+int RunChild(const std::vector<std::string>& argv) {
+  std::fflush(stdout);
+  pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("plot: fork failed");
+  if (pid == 0) {
+    setenv("MPLBACKEND", "Agg", 1);
+    std::vector<char*> cargv;
+    for (const std::string& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+    cargv.push_back(nullptr);
+    execv(cargv[0], cargv.data());
+    std::fprintf(stderr, "plot: cannot run %s\n", cargv[0]);
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) throw std::runtime_error("plot: waitpid failed");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// The grid's cell ids, one per line, in a temporary file that lives as long as this object.
+class CellIdFile {
+ public:
+  explicit CellIdFile(const Grid& grid) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "psl-plot-cells-XXXXXX").string();
+    int fd = mkstemp(pattern.data());
+    if (fd < 0) throw std::runtime_error("plot: cannot create a temporary file in " + pattern);
+    path_ = pattern;
+    std::string text;
+    for (const Cell& c : grid.cells) text += c.id + "\n";
+    bool ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+    close(fd);
+    if (!ok) throw std::runtime_error("plot: cannot write " + path_);
+  }
+  ~CellIdFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path_, ignored);
+  }
+  CellIdFile(const CellIdFile&) = delete;
+  CellIdFile& operator=(const CellIdFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+void RunPlot(const PlotArgs& args) {
+  Grid grid = LoadGrid(args.grid, args.budget);
+  if (!std::filesystem::exists(args.db))
+    throw UsageError(fmt::format("{}: no such database (run the grid first: psl-harness run {} --db {})", args.db,
+                                 args.grid, args.db));
+  std::string script = std::string(PSL_SOURCE_DIR) + "/plots/make_figures.py";
+  std::string out = args.out.empty() ? "results/figures/" + grid.name : args.out;
+  // Only the grid's current cells: cells an earlier version of the file registered under the same name stay
+  // in the store (with their results) but must not be mixed into today's figures.
+  CellIdFile ids(grid);
+  std::vector<std::string> argv = {Python(), script, "--db", args.db, "--experiment", grid.name,
+                                   "--budget", grid.budget_name, "--out", out, "--cells", ids.path(),
+                                   "--reps", std::to_string(args.reps), "--paper"};
+  for (const PaperTable& t : PaperTablesForGrid(DefaultPaperDir(), grid.name)) argv.push_back(t.path);
+  int rc = RunChild(argv);
+  if (rc == 2) throw UsageError("plot: nothing to plot (see the message above)");
+  if (rc != 0) throw std::runtime_error(fmt::format("plot: {} exited with status {}", script, rc));
+  std::printf("plot: figures in %s/\n", out.c_str());
+}
+
+}  // namespace
+
+void AddPlotCommand(CLI::App& app) {
+  auto args = std::make_shared<PlotArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "figures for GRID (PNG + PDF): success curves, IQM/mean with bootstrap CIs, profiles, ablation sweeps");
+  cmd->add_option("grid", args->grid, "grid file, e.g. experiments/noise_ablation.yaml")->required();
+  cmd->add_option("--db", args->db, "SQLite store")->capture_default_str();
+  cmd->add_option("--out", args->out, "output directory (default: results/figures/<grid name>)");
+  cmd->add_option("--budget", args->budget, "the budget the grid ran at (default: the grid's own)");
+  cmd->add_option("--reps", args->reps, "bootstrap resamples for the aggregate CIs")->capture_default_str()
+      ->check(CLI::Range(100, 1000000));
+  cmd->callback([args] { RunPlot(*args); });
+}
+
+}  // namespace harness::cli

@@ -1,0 +1,238 @@
+#include "harness/report/format.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "harness/api/errors.h"
+
+namespace harness {
+namespace {
+
+std::string ColumnTitle(const ResultTable& t, const std::string& column) {
+  return t.column_key == "task" ? column : fmt::format("{}={}", t.column_key, column);
+}
+
+std::string BudgetLine(const ResultTable& t) {
+  const methods::Budget& b = t.budget;
+  return fmt::format("budget `{}`: {} training episodes, an evaluation of {} episodes every {} training episodes",
+                     b.name, b.train_episodes, b.eval_episodes, b.eval_every);
+}
+
+// The legend under every table: what each number means and what is missing.
+std::vector<std::string> Legend(const ResultTable& t, const TableOptions& o) {
+  std::vector<std::string> lines = {
+      fmt::format("ours: success rate at the final evaluation point, mean ± sample std over n seeds ({}).",
+                  BudgetLine(t)),
+      "paper: the printed number (the paper trains 10K episodes, 7 seeds, 10 evaluation episodes; Sec. 4.3).",
+      "not run: the project has no cell for this row and column (method or task not available yet); "
+      "pending (k/N): k of N cells finished; failed: cells failed before any evaluation point; done, no evaluation "
+      "point: cells marked done that stored no curve (see psl-harness status); —: not printed."};
+  if (o.show_max)
+    lines.push_back("ours max: the maximum over evaluation points per seed, then mean ± std (optimistic; what the "
+                    "official code logs as 'Max overall success rate').");
+  for (const std::string& title : t.paper_titles)
+    if (!title.empty()) lines.push_back("paper source: " + title);
+  for (const std::string& note : t.notes) lines.push_back("note: " + note);
+  return lines;
+}
+
+bool AnyFailures(const ResultTable& t) {
+  for (const auto& row : t.entries)
+    for (const TableEntry& e : row)
+      if (!e.failures.empty()) return true;
+  return false;
+}
+
+// Methods that record why episodes failed (fail.* metrics: planners, the Seq module) get a second table.
+std::string FailureSection(const ResultTable& t) {
+  if (!AnyFailures(t)) return "";
+  std::string out = "\n### Why evaluation episodes failed\n\nShare of the evaluation episodes of the finished cells, "
+                    "pooled over seeds, per recorded reason (`fail.<reason>` metrics).\n\n";
+  std::string header = "| method |", rule = "|---|";
+  for (const std::string& c : t.columns) {
+    header += fmt::format(" {} |", ColumnTitle(t, c));
+    rule += "---|";
+  }
+  out += header + "\n" + rule + "\n";
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    std::string line = fmt::format("| {} |", t.rows[r].label);
+    bool any = false;
+    for (const TableEntry& e : t.entries[r]) {
+      line += fmt::format(" {} |", FailureText(e));
+      any = any || !e.failures.empty();
+    }
+    if (any) out += line + "\n";
+  }
+  return out;
+}
+
+std::string Markdown(const ResultTable& t, const TableOptions& o) {
+  std::string out = fmt::format("## {}\n\n", t.grid_name);
+  if (!t.description.empty()) out += t.description + "\n\n";
+  std::string header = "| method |", rule = "|---|";
+  for (const std::string& c : t.columns) {
+    std::string title = ColumnTitle(t, c);
+    header += fmt::format(" {0} ours |{1} {0} paper |", title, o.show_max ? fmt::format(" {} ours max |", title) : "");
+    rule += o.show_max ? "---|---|---|" : "---|---|";
+  }
+  out += header + "\n" + rule + "\n";
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    out += fmt::format("| {} |", t.rows[r].label);
+    for (const TableEntry& e : t.entries[r]) {
+      out += fmt::format(" {} |", OursText(e, false));
+      if (o.show_max) out += fmt::format(" {} |", OursText(e, true));
+      out += fmt::format(" {} |", PaperText(e));
+    }
+    out += "\n";
+  }
+  out += "\n";
+  for (const std::string& line : Legend(t, o)) out += "- " + line + "\n";
+  return out + FailureSection(t);
+}
+
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string quoted = "\"";
+  for (char ch : s) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return quoted + "\"";
+}
+
+std::string Number(double v) { return fmt::format("{:.4f}", v); }
+
+std::string Csv(const ResultTable& t) {
+  std::string out =
+      "row,method,setting,column_key,column,ours_final_mean,ours_final_std,ours_max_mean,ours_max_std,ours_n,"
+      "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget,eval_episodes,failures\n";
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    std::string setting;
+    for (const auto& [k, v] : t.rows[r].setting) {
+      if (!setting.empty()) setting += ';';
+      setting += fmt::format("{}={}", k, v);
+    }
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const TableEntry& e = t.entries[r][c];
+      bool has = e.finished > 0;
+      std::vector<std::string> f = {
+          t.rows[r].label, t.rows[r].method, setting, t.column_key, t.columns[c],
+          has ? Number(e.final_success.mean) : "", has ? Number(e.final_success.std) : "",
+          has ? Number(e.max_success.mean) : "", has ? Number(e.max_success.std) : "",
+          std::to_string(e.finished), std::to_string(e.expected), std::to_string(e.failed), OursText(e, false),
+          e.paper ? Number(e.paper->mean) : "", e.paper && e.paper->spread ? Number(*e.paper->spread) : "",
+          e.paper ? e.paper->spread_kind : "", t.budget.name, std::to_string(e.eval_episodes), FailureCounts(e)};
+      for (std::string& field : f) field = CsvField(field);
+      out += fmt::format("{}\n", fmt::join(f.begin(), f.end(), ","));
+    }
+  }
+  return out;
+}
+
+std::string Latex(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (std::string("&%$#_{}").find(ch) != std::string::npos) out += std::string("\\") + ch;
+    else if (ch == '~') out += "\\textasciitilde{}";
+    else if (ch == '^') out += "\\textasciicircum{}";
+    else if (ch == '\\') out += "\\textbackslash{}";
+    else out += ch;
+  }
+  return out;
+}
+
+// "0.85 ± 0.21 (n=3)" -> "$0.85 \pm 0.21$ (n=3)"; the em dash becomes "--".
+std::string LatexNumber(const std::string& text) {
+  if (text == "—") return "--";
+  const std::string pm = "±";
+  size_t at = text.find(pm);
+  if (at == std::string::npos) return Latex(text);
+  size_t paren = text.find(" (", at);
+  std::string mean = text.substr(0, at);
+  std::string spread = text.substr(at + pm.size(), paren == std::string::npos ? paren : paren - at - pm.size());
+  std::string rest = paren == std::string::npos ? "" : text.substr(paren);
+  return "$" + mean + "\\pm" + spread + "$" + Latex(rest);
+}
+
+std::string LatexTable(const ResultTable& t, const TableOptions& o) {
+  int per = o.show_max ? 3 : 2;
+  std::string spec = "l";
+  for (size_t c = 0; c < t.columns.size(); ++c) spec += o.show_max ? "|ccc" : "|cc";
+  std::string out = fmt::format("% psl-harness table: {} ({})\n\\begin{{tabular}}{{{}}}\n\\hline\n", Latex(t.grid_name),
+                                Latex(BudgetLine(t)), spec);
+  std::string top, sub = "method";
+  for (size_t c = 0; c < t.columns.size(); ++c) {
+    top += fmt::format(" & \\multicolumn{{{}}}{{c{}}}{{{}}}", per, c + 1 < t.columns.size() ? "|" : "",
+                       Latex(ColumnTitle(t, t.columns[c])));
+    sub += o.show_max ? " & ours & ours max & paper" : " & ours & paper";
+  }
+  out += top + " \\\\\n" + sub + " \\\\\n\\hline\n";
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    out += Latex(t.rows[r].label);
+    for (const TableEntry& e : t.entries[r]) {
+      out += " & " + LatexNumber(OursText(e, false));
+      if (o.show_max) out += " & " + LatexNumber(OursText(e, true));
+      out += " & " + LatexNumber(PaperText(e));
+    }
+    out += " \\\\\n";
+  }
+  out += "\\hline\n\\end{tabular}\n";
+  for (const std::string& line : Legend(t, o)) out += "% " + line + "\n";
+  return out;
+}
+
+}  // namespace
+
+TableFormat ParseTableFormat(const std::string& name) {
+  if (name == "md") return TableFormat::kMarkdown;
+  if (name == "csv") return TableFormat::kCsv;
+  if (name == "latex") return TableFormat::kLatex;
+  throw UsageError(fmt::format("--format: unknown format '{}' (use md, csv or latex)", name));
+}
+
+std::string OursText(const TableEntry& e, bool max_over_evals) {
+  if (e.expected == 0) return "not run";
+  if (e.finished == 0 && e.failed > 0) return fmt::format("failed ({}/{})", e.failed, e.expected);
+  if (e.finished == 0 && e.done_empty > 0) return fmt::format("done, no evaluation point ({}/{})", e.done_empty, e.expected);
+  if (e.finished == 0) return fmt::format("pending (0/{})", e.expected);
+  const SeedSummary& s = max_over_evals ? e.max_success : e.final_success;
+  std::string n = e.finished == e.expected ? fmt::format("n={}", s.n) : fmt::format("n={}/{}", s.n, e.expected);
+  if (e.failed > 0) n += fmt::format(", {} failed", e.failed);
+  return fmt::format("{:.2f} ± {:.2f} ({})", s.mean, s.std, n);
+}
+
+std::string FailureText(const TableEntry& e) {
+  if (e.failures.empty()) return e.finished > 0 && e.eval_episodes > 0 ? "none" : "—";
+  std::vector<std::pair<double, std::string>> by_count;
+  for (const auto& [reason, count] : e.failures) by_count.push_back({-count, reason});
+  std::sort(by_count.begin(), by_count.end());
+  std::string out;
+  for (const auto& [neg, reason] : by_count) {
+    if (!out.empty()) out += ", ";
+    out += e.eval_episodes > 0 ? fmt::format("{} {:.2f}", reason, -neg / static_cast<double>(e.eval_episodes))
+                               : fmt::format("{} {:g}", reason, -neg);
+  }
+  return e.eval_episodes > 0 ? fmt::format("{} (of {})", out, e.eval_episodes) : out;
+}
+
+std::string FailureCounts(const TableEntry& e) {
+  std::string out;
+  for (const auto& [reason, count] : e.failures) out += fmt::format("{}{}={:g}", out.empty() ? "" : ";", reason, count);
+  return out;
+}
+
+std::string PaperText(const TableEntry& e) {
+  if (!e.paper) return "—";
+  if (!e.paper->spread) return fmt::format("{:.2f}", e.paper->mean);
+  return fmt::format("{:.2f} ± {:.2f}", e.paper->mean, *e.paper->spread);
+}
+
+std::string RenderTable(const ResultTable& table, TableFormat format, const TableOptions& options) {
+  switch (format) {
+    case TableFormat::kMarkdown: return Markdown(table, options);
+    case TableFormat::kCsv: return Csv(table);
+    case TableFormat::kLatex: return LatexTable(table, options);
+  }
+  return "";
+}
+
+}  // namespace harness

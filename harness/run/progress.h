@@ -1,0 +1,45 @@
+// Progress of a local run on stderr: on a terminal one live line (cells done/running/failed, episodes/s, ETA)
+// redrawn in place, with finished cells printed above it; otherwise plain log lines, one per event plus a
+// summary line every 30 s.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "harness/store/store.h"
+
+namespace harness {
+
+// Remaining time of a run, as shown on the live line: from episodes (training and evaluation) recorded since the
+// run began against the episodes its cells plan (methods::PlannedEpisodes), so that one long cell still gets an
+// estimate; from finished cells while no episode has been recorded yet; "?" when neither is known.
+std::string EtaText(double elapsed_s, int64_t episodes_done, int64_t episodes_planned, int cells_finished,
+                    int cells_total);
+
+class ProgressReporter {
+ public:
+  // `planned_episodes`: episodes the `total` cells to run will record, all together.
+  ProgressReporter(Store* store, std::string experiment, int total, int64_t planned_episodes);
+  // A line that stays: a cell started, finished or failed.
+  void Event(const std::string& line);
+  // Current counts; redraws the live line at most every 0.5 s (terminal) or logs every 30 s.
+  void Update(int done, int running, int failed);
+  // Clears the live line.
+  void Finish();
+
+ private:
+  std::string StatusLine(int done, int running, int failed);
+  int64_t EpisodeCount();
+
+  Store* store_;
+  std::string experiment_;
+  int total_;
+  int64_t planned_episodes_;
+  bool tty_;
+  bool line_shown_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_draw_;
+  int64_t episodes_at_start_ = 0;
+};
+
+}  // namespace harness
