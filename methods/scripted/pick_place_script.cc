@@ -245,38 +245,44 @@ Eigen::Matrix3d PickPlaceScript::GraspRotation(const envs::Env& env, const Pick&
   const double nearest = WrapAngle(face_yaw - reset_closing_yaw_, period);  // goal yaw relative to reset
   if (!grasp_goal_set_) {
     grasp_goal_set_ = true;
-    const auto wrist_end = [&](double goal) { return wrist_q_ - (goal - ee_yaw_rel_); };
-    grasp_goal_ = nearest;
-    if (spec.handle_to_robot && pick.place) {
-      // Pick the grasp turn whose later carry turn keeps joint 7 inside its range at the place (the two hand
-      // yaws that fit the handle leave joint 7 pi apart, so one of them usually allows the full turn).
-      const double yaw = AxisYaw(q, 0);
-      const double toward = Toward(pick);
-      double best = 1e9;
-      for (int k = -2; k <= 2; ++k) {
-        const double g = nearest + k * period;
-        const double wg = wrist_end(g);
-        // During the approach the arm's translation turns joint 7 too (measured: up to ~1.5x the hand's turn).
-        if (std::abs(wrist_q_ - kApproachWristGain * (g - ee_yaw_rel_)) > kWristLimit - kWristMargin) continue;
-        for (double turn : CarryTurnCandidates(spec, yaw, toward, current_ + 1 < picks_.size())) {
-          const double wf = wg - turn;
-          if (std::abs(wf) > kWristLimit - kGraspWristMargin) continue;
-          const double cost = CarryTurnCost(spec, yaw, toward, turn) + 0.1 * std::abs(wf) + 0.1 * std::abs(g);
-          if (cost < best) {
-            best = cost;
-            grasp_goal_ = g;
-          }
-        }
-      }
-    } else if (std::abs(wrist_end(nearest)) > kWristLimit - kGraspWristMargin) {
-      for (int k = -3; k <= 3; ++k)
-        if (std::abs(wrist_end(nearest + k * period)) < std::abs(wrist_end(grasp_goal_))) grasp_goal_ = nearest + k * period;
-    }
+    grasp_goal_ = ChooseGraspGoal(spec, pick, q, nearest, period);
   } else {
     grasp_goal_ += WrapAngle(nearest - grasp_goal_, period);  // follow the object, keeping the chosen way round
   }
   const double step = std::clamp(grasp_goal_ - ee_yaw_rel_, -kMaxTurn, kMaxTurn);
   return RotZ(ee_yaw_rel_ + step) * reset_rot_;
+}
+
+double PickPlaceScript::ChooseGraspGoal(const GraspSpec& spec, const Pick& pick, const Eigen::Quaterniond& q,
+                                        double nearest, double period) const {
+  const auto wrist_end = [&](double goal) { return wrist_q_ - (goal - ee_yaw_rel_); };
+  double goal = nearest;
+  if (spec.handle_to_robot && pick.place) {
+    // Pick the grasp turn whose later carry turn keeps joint 7 inside its range at the place (the two hand
+    // yaws that fit the handle leave joint 7 pi apart, so one of them usually allows the full turn).
+    const double yaw = AxisYaw(q, 0);
+    const double toward = Toward(pick);
+    double best = 1e9;
+    for (int k = -2; k <= 2; ++k) {
+      const double g = nearest + k * period;
+      const double wg = wrist_end(g);
+      // During the approach the arm's translation turns joint 7 too (measured: up to ~1.5x the hand's turn).
+      if (std::abs(wrist_q_ - kApproachWristGain * (g - ee_yaw_rel_)) > kWristLimit - kWristMargin) continue;
+      for (double turn : CarryTurnCandidates(spec, yaw, toward, current_ + 1 < picks_.size())) {
+        const double wf = wg - turn;
+        if (std::abs(wf) > kWristLimit - kGraspWristMargin) continue;
+        const double cost = CarryTurnCost(spec, yaw, toward, turn) + 0.1 * std::abs(wf) + 0.1 * std::abs(g);
+        if (cost < best) {
+          best = cost;
+          goal = g;
+        }
+      }
+    }
+  } else if (std::abs(wrist_end(nearest)) > kWristLimit - kGraspWristMargin) {
+    for (int k = -3; k <= 3; ++k)
+      if (std::abs(wrist_end(nearest + k * period)) < std::abs(wrist_end(goal))) goal = nearest + k * period;
+  }
+  return goal;
 }
 
 void PickPlaceScript::Enter(Phase phase) {
@@ -286,7 +292,7 @@ void PickPlaceScript::Enter(Phase phase) {
 }
 
 std::string PickPlaceScript::phase_name() const {
-  static const char* const kNames[] = {"hover", "descend", "close", "lift", "carry", "lower", "release", "retreat", "hold"};
+  static const char* const kNames[] = {"hover", "descend", "close", "lift", "carry", "lower", "release", "retreat"};
   if (current_ >= picks_.size()) return "done";
   return fmt::format("{}{}", kNames[static_cast<int>(phase_)], current_);
 }
@@ -311,120 +317,154 @@ Eigen::VectorXd PickPlaceScript::Act(const envs::Env& env, const envs::Obs& obs)
   return action;
 }
 
+// One step of the current pick: read the scene once, send a pick whose object slipped out back to grasping it,
+// then let the phase choose the action (and the next phase).
 Eigen::VectorXd PickPlaceScript::Step(const envs::Env& env, const envs::Obs& obs, const Pick& pick) {
-  const GraspSpec& spec = GraspSpecFor(env.task().objects[pick.object].name);
-  const Eigen::Vector3d ee = obs.ee_pos_w;
-  const Eigen::Matrix3d ee_rot = obs.ee_quat_w.toRotationMatrix();
-  const Eigen::Vector3d obj = env.GetState().objects[pick.object].pos_w;
-  const bool grasped = env.IsGrasped(pick.object);
-  const bool timeout = phase_steps_ > kPhaseTimeout;
-  switch (phase_) {
-    case Phase::kHover: {  // over the grasp point (fingertips clear of the object top), turned, gripper open; sink as the xy error shrinks
-      const Eigen::Vector3d grasp = GraspPoint(env, pick);
-      const Eigen::Matrix3d rot = GraspRotation(env, pick);
-      const double xy_error = (grasp - ee).head<2>().norm();
-      const double sink = std::clamp(1.0 - (xy_error - kFunnelXY) / kFunnelXY, 0.0, 1.0);
-      const Eigen::Vector3d obj_pos = env.GetState().objects[pick.object].pos_w;
-      const double hover = std::max(kHoverHeight, obj_pos.z() + spec.top + kTopClearance - grasp.z());
-      Eigen::Vector3d target = grasp + Eigen::Vector3d(0, 0, hover * (1.0 - sink));
-      if (xy_error > kTravelXY) {  // far away: travel above walls and pegs, rising first if below that height
-        if (ee.z() < kTravelZ - kReachedPos) target = Eigen::Vector3d(ee.x(), ee.y(), kTravelZ);
-        else target.z() = std::max(target.z(), kTravelZ);
-      }
-      if ((xy_error < kFunnelXY && RotationError(rot, ee_rot).norm() < kReachedRot) || timeout) Enter(Phase::kDescend);
-      return PoseAction(ee, ee_rot, target, rot, kGripperOpen);
-    }
-    case Phase::kDescend: {  // straight down onto the grasp point; start closing just above it
-      const Eigen::Vector3d target = GraspPoint(env, pick);
-      const Eigen::Matrix3d rot = GraspRotation(env, pick);
-      if ((target - ee).norm() < kCloseAbove || timeout) {
-        Enter(Phase::kClose);
-        held_rot_ = rot;
-        hold_pos_ = target;
-      }
-      return PoseAction(ee, ee_rot, target, rot, kGripperOpen);
-    }
-    case Phase::kClose:  // close the fingers in place
-      if ((grasped && phase_steps_ >= 3) || phase_steps_ >= kCloseSteps) {
-        Enter(Phase::kLift);
-        lift_start_z_ = obj.z();
-        lift_counted_ = false;
-        lost_grasp_steps_ = 0;
-      }
-      return PoseAction(ee, ee_rot, hold_pos_, held_rot_, kGripperClose);
-    default:
-      break;
-  }
-  // Carrying phases: lose the object and the script goes back to grasping it.
-  if (phase_ == Phase::kLift || phase_ == Phase::kCarry || phase_ == Phase::kLower) {
-    lost_grasp_steps_ = grasped ? 0 : lost_grasp_steps_ + 1;
-    if (lost_grasp_steps_ >= kLostGraspSteps) {
-      Enter(Phase::kHover);
-      return PoseAction(ee, ee_rot, ee + Eigen::Vector3d(0, 0, 0.03), ee_rot, kGripperOpen);
-    }
+  const Now now = Observe(env, obs, pick);
+  if (LostGrasp(now.grasped)) {
+    Enter(Phase::kHover);
+    return PoseAction(now.ee, now.ee_rot, now.ee + Eigen::Vector3d(0, 0, 0.03), now.ee_rot, kGripperOpen);
   }
   switch (phase_) {
-    case Phase::kLift: {  // straight up until the object origin is at carry height
-      if (!lift_counted_ && grasped && obj.z() > lift_start_z_ + 0.01) {
-        lift_counted_ = true;
-        ++stages_completed_;
-      }
-      if (phase_steps_ == 1) carry_z_ = CarryHeight(env, pick);
-      const Eigen::Vector3d target(hold_pos_.x(), hold_pos_.y(), ee.z() + carry_z_ - obj.z());
-      if (pick.place && (obj.z() > carry_z_ - 0.015 || timeout)) {
-        Enter(Phase::kCarry);
-        carry_yaw_ = ChooseCarryYaw(env, pick, obs.joint_pos[6]);
-        carry_obj_yaw_ = AxisYaw(env.GetState().objects[pick.object].quat_w, 0);
-      }
-      return PoseAction(ee, ee_rot, target, held_rot_, kGripperClose);
-    }
-    case Phase::kCarry: {  // object origin over the place point at carry height (nuts: handle turned to the base)
-      double yaw_error = 0;
-      const Eigen::Matrix3d rot = CarryRotation(env, pick, ee, &yaw_error);
-      const Eigen::Vector3d target = ee + Eigen::Vector3d(pick.place_xy.x() - obj.x(), pick.place_xy.y() - obj.y(),
-                                                          carry_z_ - obj.z());
-      const double xy_error = (pick.place_xy - obj.head<2>()).norm();
-      // Over a peg the hand must also have stopped: lowering while still moving out overshot the peg by ~1 cm
-      // near the arm's reach, where the OSC then could not pull the hand back.
-      const bool settled = pick.peg_top_z <= 0 || (ee - prev_ee_).head<2>().norm() < kSettledStep;
-      if ((xy_error < kOverTarget && std::abs(yaw_error) < 0.03 && settled) || timeout) {
-        Enter(Phase::kLower);
-        held_rot_ = rot;
-      }
-      return PoseAction(ee, ee_rot, target, rot, kGripperClose);
-    }
-    case Phase::kLower: {  // down to the release height, still centred
-      const Eigen::Vector3d target = ee + Eigen::Vector3d(pick.place_xy.x() - obj.x(), pick.place_xy.y() - obj.y(),
-                                                          spec.release_z - obj.z());
-      // Over a far peg the arm can reach full stretch before the release height (elbow at its limit, where the
-      // OSC cannot pull the hand back any more): a nut already around the peg is let go there and drops down it.
-      const bool stretched = obs.joint_pos[3] > kElbowStretched;
-      const bool around_peg = pick.peg_top_z > 0 && obj.z() < pick.peg_top_z - kAroundPeg &&
-                              (pick.place_xy - obj.head<2>()).norm() < kOverTarget;
-      if (obj.z() < spec.release_z + 0.006 || (stretched && around_peg) || timeout) {
-        Enter(Phase::kRelease);
-        hold_pos_ = ee;
-      }
-      return PoseAction(ee, ee_rot, target, held_rot_, kGripperClose);
-    }
-    case Phase::kRelease:  // open in place
-      if (phase_steps_ >= kReleaseSteps) {
-        Enter(Phase::kRetreat);
-        ++stages_completed_;
-      }
-      return PoseAction(ee, ee_rot, hold_pos_, held_rot_, kGripperOpen);
-    case Phase::kRetreat: {  // straight up, away from the placed object
-      const Eigen::Vector3d target = hold_pos_ + Eigen::Vector3d(0, 0, kRetreatHeight);
-      if ((target - ee).norm() < kReachedPos * 2 || timeout) {
-        hold_pos_ = target;
-        ++current_;
-        Enter(Phase::kHover);
-      }
-      return PoseAction(ee, ee_rot, target, held_rot_, kGripperOpen);
-    }
-    default:
-      return PoseAction(ee, ee_rot, hold_pos_, held_rot_, kGripperClose);
+    case Phase::kHover: return Hover(env, pick, now);
+    case Phase::kDescend: return Descend(env, pick, now);
+    case Phase::kClose: return Close(now);
+    case Phase::kLift: return Lift(env, pick, now);
+    case Phase::kCarry: return Carry(env, pick, now);
+    case Phase::kLower: return Lower(pick, now);
+    case Phase::kRelease: return Release(now);
+    case Phase::kRetreat: return Retreat(now);
   }
+  throw std::logic_error(fmt::format("scripted: pick-place phase {} has no step", static_cast<int>(phase_)));
+}
+
+PickPlaceScript::Now PickPlaceScript::Observe(const envs::Env& env, const envs::Obs& obs, const Pick& pick) const {
+  Now now;
+  now.spec = &GraspSpecFor(env.task().objects[pick.object].name);
+  now.ee = obs.ee_pos_w;
+  now.ee_rot = obs.ee_quat_w.toRotationMatrix();
+  now.obj = env.GetState().objects[pick.object].pos_w;
+  now.grasped = env.IsGrasped(pick.object);
+  now.timeout = phase_steps_ > kPhaseTimeout;
+  now.elbow_q = obs.joint_pos[3];
+  now.wrist_q = obs.joint_pos[6];
+  return now;
+}
+
+bool PickPlaceScript::LostGrasp(bool grasped) {
+  if (phase_ != Phase::kLift && phase_ != Phase::kCarry && phase_ != Phase::kLower) return false;
+  lost_grasp_steps_ = grasped ? 0 : lost_grasp_steps_ + 1;
+  return lost_grasp_steps_ >= kLostGraspSteps;
+}
+
+// Over the grasp point (fingertips clear of the object top), turned, gripper open; sink as the xy error shrinks.
+Eigen::VectorXd PickPlaceScript::Hover(const envs::Env& env, const Pick& pick, const Now& now) {
+  const Eigen::Vector3d grasp = GraspPoint(env, pick);
+  const Eigen::Matrix3d rot = GraspRotation(env, pick);
+  const double xy_error = (grasp - now.ee).head<2>().norm();
+  const double sink = std::clamp(1.0 - (xy_error - kFunnelXY) / kFunnelXY, 0.0, 1.0);
+  const double hover = std::max(kHoverHeight, now.obj.z() + now.spec->top + kTopClearance - grasp.z());
+  Eigen::Vector3d target = grasp + Eigen::Vector3d(0, 0, hover * (1.0 - sink));
+  if (xy_error > kTravelXY) {  // far away: travel above walls and pegs, rising first if below that height
+    if (now.ee.z() < kTravelZ - kReachedPos) target = Eigen::Vector3d(now.ee.x(), now.ee.y(), kTravelZ);
+    else target.z() = std::max(target.z(), kTravelZ);
+  }
+  if ((xy_error < kFunnelXY && RotationError(rot, now.ee_rot).norm() < kReachedRot) || now.timeout)
+    Enter(Phase::kDescend);
+  return PoseAction(now.ee, now.ee_rot, target, rot, kGripperOpen);
+}
+
+// Straight down onto the grasp point; start closing just above it.
+Eigen::VectorXd PickPlaceScript::Descend(const envs::Env& env, const Pick& pick, const Now& now) {
+  const Eigen::Vector3d target = GraspPoint(env, pick);
+  const Eigen::Matrix3d rot = GraspRotation(env, pick);
+  if ((target - now.ee).norm() < kCloseAbove || now.timeout) {
+    Enter(Phase::kClose);
+    held_rot_ = rot;
+    hold_pos_ = target;
+  }
+  return PoseAction(now.ee, now.ee_rot, target, rot, kGripperOpen);
+}
+
+// Close the fingers in place (at least 3 steps, until the object is grasped or kCloseSteps have passed).
+Eigen::VectorXd PickPlaceScript::Close(const Now& now) {
+  if ((now.grasped && phase_steps_ >= 3) || phase_steps_ >= kCloseSteps) {
+    Enter(Phase::kLift);
+    lift_start_z_ = now.obj.z();
+    lift_counted_ = false;
+    lost_grasp_steps_ = 0;
+  }
+  return PoseAction(now.ee, now.ee_rot, hold_pos_, held_rot_, kGripperClose);
+}
+
+// Straight up until the object origin is at carry height; the grasp stage counts once the object rose 1 cm.
+Eigen::VectorXd PickPlaceScript::Lift(const envs::Env& env, const Pick& pick, const Now& now) {
+  if (!lift_counted_ && now.grasped && now.obj.z() > lift_start_z_ + 0.01) {
+    lift_counted_ = true;
+    ++stages_completed_;
+  }
+  if (phase_steps_ == 1) carry_z_ = CarryHeight(env, pick);
+  const Eigen::Vector3d target(hold_pos_.x(), hold_pos_.y(), now.ee.z() + carry_z_ - now.obj.z());
+  if (pick.place && (now.obj.z() > carry_z_ - 0.015 || now.timeout)) {
+    Enter(Phase::kCarry);
+    carry_yaw_ = ChooseCarryYaw(env, pick, now.wrist_q);
+    carry_obj_yaw_ = AxisYaw(env.GetState().objects[pick.object].quat_w, 0);
+  }
+  return PoseAction(now.ee, now.ee_rot, target, held_rot_, kGripperClose);
+}
+
+// Object origin over the place point at carry height (nuts: handle turned toward the base).
+Eigen::VectorXd PickPlaceScript::Carry(const envs::Env& env, const Pick& pick, const Now& now) {
+  double yaw_error = 0;
+  const Eigen::Matrix3d rot = CarryRotation(env, pick, now.ee, &yaw_error);
+  const Eigen::Vector3d target = now.ee + Eigen::Vector3d(pick.place_xy.x() - now.obj.x(),
+                                                          pick.place_xy.y() - now.obj.y(), carry_z_ - now.obj.z());
+  const double xy_error = (pick.place_xy - now.obj.head<2>()).norm();
+  // Over a peg the hand must also have stopped: lowering while still moving out overshot the peg by ~1 cm
+  // near the arm's reach, where the OSC then could not pull the hand back.
+  const bool settled = pick.peg_top_z <= 0 || (now.ee - prev_ee_).head<2>().norm() < kSettledStep;
+  if ((xy_error < kOverTarget && std::abs(yaw_error) < 0.03 && settled) || now.timeout) {
+    Enter(Phase::kLower);
+    held_rot_ = rot;
+  }
+  return PoseAction(now.ee, now.ee_rot, target, rot, kGripperClose);
+}
+
+// Down to the release height, still centred over the place point.
+Eigen::VectorXd PickPlaceScript::Lower(const Pick& pick, const Now& now) {
+  const double release_z = now.spec->release_z;
+  const Eigen::Vector3d target = now.ee + Eigen::Vector3d(pick.place_xy.x() - now.obj.x(),
+                                                          pick.place_xy.y() - now.obj.y(), release_z - now.obj.z());
+  // Over a far peg the arm can reach full stretch before the release height (elbow at its limit, where the
+  // OSC cannot pull the hand back any more): a nut already around the peg is let go there and drops down it.
+  const bool stretched = now.elbow_q > kElbowStretched;
+  const bool around_peg = pick.peg_top_z > 0 && now.obj.z() < pick.peg_top_z - kAroundPeg &&
+                          (pick.place_xy - now.obj.head<2>()).norm() < kOverTarget;
+  if (now.obj.z() < release_z + 0.006 || (stretched && around_peg) || now.timeout) {
+    Enter(Phase::kRelease);
+    hold_pos_ = now.ee;
+  }
+  return PoseAction(now.ee, now.ee_rot, target, held_rot_, kGripperClose);
+}
+
+// Open in place; the place stage counts after kReleaseSteps.
+Eigen::VectorXd PickPlaceScript::Release(const Now& now) {
+  if (phase_steps_ >= kReleaseSteps) {
+    Enter(Phase::kRetreat);
+    ++stages_completed_;
+  }
+  return PoseAction(now.ee, now.ee_rot, hold_pos_, held_rot_, kGripperOpen);
+}
+
+// Straight up, away from the placed object; then the next pick.
+Eigen::VectorXd PickPlaceScript::Retreat(const Now& now) {
+  const Eigen::Vector3d target = hold_pos_ + Eigen::Vector3d(0, 0, kRetreatHeight);
+  if ((target - now.ee).norm() < kReachedPos * 2 || now.timeout) {
+    hold_pos_ = target;
+    ++current_;
+    Enter(Phase::kHover);
+  }
+  return PoseAction(now.ee, now.ee_rot, target, held_rot_, kGripperOpen);
 }
 
 }  // namespace methods::scripted

@@ -37,7 +37,8 @@ class PickPlaceScript final : public OraclePolicy {
   std::string phase_name() const;
 
  private:
-  enum class Phase { kHover, kDescend, kClose, kLift, kCarry, kLower, kRelease, kRetreat, kHold };
+  // A pick's phases in order; Retreat ends in the next pick's Hover, a lost grasp goes back to Hover.
+  enum class Phase { kHover, kDescend, kClose, kLift, kCarry, kLower, kRelease, kRetreat };
   // One grasp step and its optional place step.
   struct Pick {
     int object = -1;             // TaskInfo object index
@@ -49,7 +50,35 @@ class PickPlaceScript final : public OraclePolicy {
 
   Eigen::Vector3d GraspPoint(const envs::Env& env, const Pick& pick) const;
   Eigen::Matrix3d GraspRotation(const envs::Env& env, const Pick& pick);  // latches the goal yaw per approach
+  // The closing-axis goal yaw (relative to reset, unwrapped) of a new approach: `nearest` (the faces' yaw, mod
+  // `period`) or an equivalent turn that keeps joint 7 inside its range now and during the later carry.
+  double ChooseGraspGoal(const GraspSpec& spec, const Pick& pick, const Eigen::Quaterniond& q, double nearest,
+                         double period) const;
+  // What the phases read at one step (Observe fills it once per step).
+  struct Now {
+    const GraspSpec* spec = nullptr;                     // the picked object's grasp spec
+    Eigen::Vector3d ee = Eigen::Vector3d::Zero();        // grip-site position, world, m
+    Eigen::Matrix3d ee_rot = Eigen::Matrix3d::Identity();  // grip-site orientation, world
+    Eigen::Vector3d obj = Eigen::Vector3d::Zero();       // picked object's origin, world, m
+    bool grasped = false;                                // Env::IsGrasped(pick.object)
+    bool timeout = false;                                // the phase has run longer than kPhaseTimeout steps
+    double elbow_q = 0;                                  // joint 4, rad
+    double wrist_q = 0;                                  // joint 7, rad
+  };
+  // The action for the current pick: Observe, the lost-grasp check, then the phase's own step.
   Eigen::VectorXd Step(const envs::Env& env, const envs::Obs& obs, const Pick& pick);
+  Now Observe(const envs::Env& env, const envs::Obs& obs, const Pick& pick) const;
+  // Lift, carry and lower: counts the steps without a grasp; true once the object has slipped out.
+  bool LostGrasp(bool grasped);
+  // One function per phase: the action for this step, entering the next phase once its test holds.
+  Eigen::VectorXd Hover(const envs::Env& env, const Pick& pick, const Now& now);
+  Eigen::VectorXd Descend(const envs::Env& env, const Pick& pick, const Now& now);
+  Eigen::VectorXd Close(const Now& now);
+  Eigen::VectorXd Lift(const envs::Env& env, const Pick& pick, const Now& now);
+  Eigen::VectorXd Carry(const envs::Env& env, const Pick& pick, const Now& now);
+  Eigen::VectorXd Lower(const Pick& pick, const Now& now);
+  Eigen::VectorXd Release(const Now& now);
+  Eigen::VectorXd Retreat(const Now& now);
   // Object-origin height to carry at: the spec's, raised so the carried object (held level) clears the tops
   // of the other objects by kObjectClearance (a cereal box carried over the milk knocked it over).
   double CarryHeight(const envs::Env& env, const Pick& pick) const;
