@@ -2,6 +2,13 @@
 // nuts start on the left of the table and must be dropped over their pegs (square/gold nut on the square gold
 // peg, round/silver nut on the round silver peg) and released. Variants: RS-NutSquare, RS-NutRound,
 // RS-NutAssembly (robosuite_tasks.cc).
+//
+// Physics cost (envs/robosuite/README.md, "physics cost"): a nut's walls (the bars or ring boxes) do not touch the
+// table. Against a flat support only a body's convex hull matters, so each nut carries an invisible, massless
+// "sole" (one box for the square ring, two boxes turned 45 degrees apart for the round ring, whose corners are the
+// ring's outer corners) that touches the table and nothing else; the handle touches the table itself. A resting
+// nut then makes 8 (square) or 12 (round) table contacts instead of 20 and 36. Walls still meet the robot, the
+// pegs and the other nut with their own shape.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -18,6 +25,43 @@ namespace {
 using P = PegsGeometry;
 using N = NutGeometry;
 using M = StagedMultipliers;
+
+// Collision classes (contype / conaffinity bits). The robot is contype 2 / conaffinity 1 (envs/core); the pegs,
+// the floor and the nut walls keep MuJoCo's default 1 / 1, so they meet the robot and each other but not the
+// table plane (8 / 2), which meets the robot (contype 2), the handles (conaffinity 1|8) and the soles (0 / 8).
+constexpr const char* kTablePlaneAttrs = "contype=\"8\" conaffinity=\"2\"";
+constexpr const char* kHandleCollision = "conaffinity=\"9\"";
+constexpr const char* kSoleCollision = "contype=\"0\" conaffinity=\"8\"";
+// Soles are in a geom group the renderer hides (like the support plane) and are not part of the nut's shape.
+constexpr int kSoleGroup = 4;
+// Table contacts of a nut lying flat that one sole contact stands in for: 4 bars x 4 corners -> 4 sole corners,
+// 8 ring boxes x 4 -> 2 soles x 4.
+constexpr double kWallContactsPerSoleContact = 4;
+
+std::string ContactAttrs() {
+  return fmt::format("friction=\"{:.6g} {:.6g} {:.6g}\" solref=\"{:.6g} {:.6g}\"", N::kFriction[0], N::kFriction[1],
+                     N::kFriction[2], N::kSolref[0], N::kSolref[1]);
+}
+
+// Contact parameters of a sole, so that a nut lying flat is held as firmly by its sole contacts as it was by
+// the wall contacts they replace. A resting soft contact yields under load in proportion to (1 - d) / d, d being
+// its impedance (solimp), so d is raised until that is 4 times smaller; solref then keeps the reference
+// damping 2 / (dmax tc) and stiffness d / (dmax tc zeta)^2 (at full depth) of the wall contacts. Friction: the
+// elementwise max of nut and table, what MuJoCo gave the wall contacts; priority 1 makes the sole's parameters
+// the contact's.
+std::string SoleContactAttrs() {
+  mjtNum solref[mjNREF], solimp[mjNIMP];
+  mj_defaultSolRefImp(solref, solimp);  // what the walls and the table use (solref then set per nut)
+  const auto firmer = [](double d) { return 1 / (1 + (1 - d) / d / kWallContactsPerSoleContact); };
+  const double dmax = solimp[1], dmax_sole = firmer(dmax);
+  const double tc = N::kSolref[0] * dmax / dmax_sole, zeta = N::kSolref[1] * std::sqrt(dmax_sole / dmax);
+  return fmt::format(
+      "friction=\"{:.6g} {:.6g} {:.6g}\" solref=\"{:.6g} {:.6g}\" solimp=\"{:.6g} {:.6g} {:.6g} {:.6g} {:.6g}\" "
+      "priority=\"1\"",
+      std::max(N::kFriction[0], kSupportFriction[0]), std::max(N::kFriction[1], kSupportFriction[1]),
+      std::max(N::kFriction[2], kSupportFriction[2]), tc, zeta, firmer(solimp[0]), dmax_sole, solimp[2], solimp[3],
+      solimp[4]);
+}
 
 // One nut kind: its name, its peg, its reset range and look.
 struct NutKind {
@@ -53,8 +97,35 @@ std::string PegsXml() {
   return xml + "</body>\n";
 }
 
+// The sole boxes of a nut (see the file comment): yaw about the nut's z axis (rad) and half sizes (m).
+struct Sole {
+  double yaw;
+  Eigen::Vector3d half;
+};
+std::vector<Sole> Soles(bool square) {
+  if (square) return {{0.0, {N::kSquareBarA[1], N::kSquareBarA[1], N::kBarHalfZ}}};  // the ring's outer square
+  // The ring's hull is an octagon whose faces are the boxes' outer faces (apothem ring radius + half depth) and
+  // whose corners are the pairs of adjacent box corners (each pair 0.5 mm apart, so the octagon's corners are
+  // within 0.2 mm of them). Two squares turned +-22.5 degrees have the octagon's 8 corners as their own.
+  const double corner_radius = (N::kRingRadius + N::kRingBox[0]) / std::cos(M_PI / 8);
+  const Eigen::Vector3d half(corner_radius / std::sqrt(2.0), corner_radius / std::sqrt(2.0), N::kBarHalfZ);
+  return {{-M_PI / 8, half}, {M_PI / 8, half}};
+}
+
+std::string SolesXml(bool square) {
+  std::string xml;
+  for (const Sole& sole : Soles(square)) {
+    const Eigen::Quaterniond q = YawQuat(sole.yaw);
+    xml += fmt::format(
+        "<geom type=\"box\" size=\"{}\" quat=\"{:.9g} 0 0 {:.9g}\" density=\"0\" {} {} group=\"{}\" "
+        "rgba=\"0 0 0 0\"/>\n",
+        Vec3(sole.half.x(), sole.half.y(), sole.half.z()), q.w(), q.z(), SoleContactAttrs(), kSoleCollision, kSoleGroup);
+  }
+  return xml;
+}
+
 std::string NutXml(const NutKind& kind, bool square) {
-  const std::string attrs = fmt::format("density=\"{}\" {} rgba=\"{}\"", N::kDensity, N::kContactAttrs, kind.rgba);
+  const std::string attrs = fmt::format("density=\"{}\" {} rgba=\"{}\"", N::kDensity, ContactAttrs(), kind.rgba);
   std::string xml = fmt::format("<body name=\"{0}\" pos=\"{1}\">\n<freejoint name=\"{0}_joint\"/>\n", kind.name,
                                 Vec3(-0.11, kind.y_lo, P::kNutInitZ));
   if (square) {
@@ -73,10 +144,18 @@ std::string NutXml(const NutKind& kind, bool square) {
   }
   const double handle_x = square ? N::kSquareHandleX : N::kRoundHandleX;
   xml += BoxGeom(std::string(kind.name) + "_handle", {handle_x, 0, 0}, {N::kHandleHalf[0], N::kHandleHalf[1], N::kHandleHalf[2]},
-                 attrs);
+                 attrs + " " + kHandleCollision);
+  xml += SolesXml(square);
   xml += fmt::format("<site name=\"{}_handle_site\" pos=\"{:.6g} 0 0\" size=\"0.005\" rgba=\"0 1 0 0\"/>\n", kind.name,
                      handle_x);
   return xml + "</body>\n";
+}
+
+// The geoms that make up a nut's shape (its soles left out): what grasp tests, segmentation and planners see.
+std::vector<int> ShapeGeoms(const mjModel* model, int body) {
+  std::vector<int> geoms = GeomsOfSubtree(model, body);
+  std::erase_if(geoms, [model](int g) { return model->geom_group[g] == kSoleGroup; });
+  return geoms;
 }
 
 class NutAssemblyTask final : public Task {
@@ -108,7 +187,8 @@ class NutAssemblyTask final : public Task {
   }
 
   std::string SceneXml() const override {
-    std::string xml = FloorXml() + TableXml("table", 0, 0, P::kTableTopZ, P::kTableSize, P::kTableSize, P::kTableThickness, true);
+    std::string xml = FloorXml() + TableXml("table", 0, 0, P::kTableTopZ, P::kTableSize, P::kTableSize, P::kTableThickness, true,
+                                           kTablePlaneAttrs);
     xml += PegsXml();
     for (const Kind& k : kinds_) xml += NutXml(*k.kind, k.square);
     return xml;
@@ -123,7 +203,7 @@ class NutAssemblyTask final : public Task {
       nut.body = RequireId(model, mjOBJ_BODY, kind.name, spec_.name);
       nut.joint = RequireId(model, mjOBJ_JOINT, std::string(kind.name) + "_joint", spec_.name);
       nut.handle_site = RequireId(model, mjOBJ_SITE, std::string(kind.name) + "_handle_site", spec_.name);
-      nut.geoms = GeomsOfSubtree(model, nut.body);
+      nut.geoms = ShapeGeoms(model, nut.body);
       nut.peg_xy = {kind.peg_x, kind.peg_y};
       info->objects[i].body_id = nut.body;
       info->objects[i].geom_ids = nut.geoms;

@@ -132,20 +132,21 @@ std::string BoxGeom(const std::string& name, const Eigen::Vector3d& pos, const E
                      Vec3(half.x(), half.y(), half.z()), extra);
 }
 
-std::string SupportPlaneXml(const std::string& name, double z) {
+std::string SupportPlaneXml(const std::string& name, double z, const std::string& plane_attrs) {
   return fmt::format(
-      "<geom name=\"{}\" type=\"plane\" pos=\"0 0 {:.6g}\" size=\"1.5 1.5 0.1\" friction=\"1 0.005 0.0001\" "
-      "rgba=\"0 0 0 0\" group=\"4\"/>\n",
-      name, z);
+      "<geom name=\"{}\" type=\"plane\" pos=\"0 0 {:.6g}\" size=\"1.5 1.5 0.1\" friction=\"{:.6g} {:.6g} {:.6g}\" "
+      "rgba=\"0 0 0 0\" group=\"4\" {}/>\n",
+      name, z, kSupportFriction[0], kSupportFriction[1], kSupportFriction[2], plane_attrs);
 }
 
 std::string TableXml(const std::string& name, double cx, double cy, double top_z, double size_x, double size_y,
-                     double thickness, bool support_plane) {
+                     double thickness, bool support_plane, const std::string& plane_attrs) {
   const double leg_half = (top_z - thickness) / 2;
-  std::string xml = support_plane ? SupportPlaneXml(name + "_support", top_z) : "";
+  std::string xml = support_plane ? SupportPlaneXml(name + "_support", top_z, plane_attrs) : "";
   xml += fmt::format("<body name=\"{}\" pos=\"{}\">\n", name, Vec3(cx, cy, top_z - thickness / 2));
   xml += BoxGeom(name + "_top", {0, 0, 0}, {size_x / 2, size_y / 2, thickness / 2},
-                 fmt::format("friction=\"1 0.005 0.0001\" rgba=\"0.55 0.45 0.35 1\" {}", support_plane ? kVisualOnly : ""));
+                 fmt::format("friction=\"{:.6g} {:.6g} {:.6g}\" rgba=\"0.55 0.45 0.35 1\" {}", kSupportFriction[0],
+                             kSupportFriction[1], kSupportFriction[2], support_plane ? kVisualOnly : ""));
   for (int sx : {-1, 1}) {
     for (int sy : {-1, 1}) {
       xml += fmt::format(

@@ -63,14 +63,17 @@ std::string BoxGeom(const std::string& name, const Eigen::Vector3d& pos, const E
                     const std::string& extra);
 // Attributes of a geom that is seen (and segmented) but never collides.
 inline constexpr const char* kVisualOnly = "contype=\"0\" conaffinity=\"0\"";
+// Friction (sliding, torsional, rolling) of table tops, bin floors and their support planes.
+inline constexpr double kSupportFriction[3] = {1, 0.005, 0.0001};
 // An invisible collision plane at height z that stands in for flat supports (table tops, bin floors).
 // Why: MuJoCo's box-box collider emits phantom contacts as deep as a box's width for boxes resting
 // face-to-face (google-deepmind/mujoco#3476; seen here with objects on bin floors), which launches them.
-std::string SupportPlaneXml(const std::string& name, double z);
+// `plane_attrs` adds attributes to the plane (e.g. its own contype/conaffinity).
+std::string SupportPlaneXml(const std::string& name, double z, const std::string& plane_attrs = "");
 // A tabletop (top surface at top_z, full size x,y, thickness t) with four visual legs down to the floor.
-// With support_plane, the top is visual only and an invisible plane at top_z carries the objects.
+// With support_plane, the top is visual only and an invisible plane at top_z (with `plane_attrs`) carries the objects.
 std::string TableXml(const std::string& name, double cx, double cy, double top_z, double size_x, double size_y,
-                     double thickness, bool support_plane);
+                     double thickness, bool support_plane, const std::string& plane_attrs = "");
 // Ground plane at z = 0 (lights come from the model assembly).
 std::string FloorXml();
 

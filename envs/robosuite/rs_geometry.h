@@ -123,7 +123,8 @@ struct NutGeometry {
   static constexpr double kRoundHandleX = 0.06;
   static constexpr double kHandleHalf[3] = {0.02525, 0.015875, kBarHalfZ};
   static constexpr double kDensity = 100;
-  static constexpr const char* kContactAttrs = "friction=\"0.95 0.3 0.1\" solref=\"0.02 1\"";
+  static constexpr double kFriction[3] = {0.95, 0.3, 0.1};  // sliding, torsional, rolling
+  static constexpr double kSolref[2] = {0.02, 1};            // time constant (s), damping ratio
 };
 
 // robosuite's staged-reward multipliers for PickPlace and NutAssembly.

@@ -1,12 +1,14 @@
-// `psl-harness bench env --task T [--steps N] [--frames F] [--seed S] [--json]`: env steps/s without rendering
-// (uniform random actions, Step calls only), raw mj_step/s on the same model replaying the env's own states and
-// controls (the physics limit: 25 mj_step per env step), their ratio, and render frames/s for 84x84 wrist RGB
-// and 128x128 agentview RGB-D.
+// `psl-harness bench env --task T [--steps N] [--frames F] [--seed S] [--profile] [--json]`: env steps/s without
+// rendering (uniform random actions, Step calls only), raw mj_step/s on the same model replaying the env's own
+// states and controls (the physics limit: 25 mj_step per env step), their ratio, and render frames/s for 84x84
+// wrist RGB and 128x128 agentview RGB-D. --profile replays the states once more with MuJoCo's timers on and
+// prints the cost per mj_step by pipeline stage, contacts per step by geom-type pair and solver iterations.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
 #include <chrono>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -26,6 +28,7 @@ struct EnvBenchOptions {
   int frames = 200;
   uint64_t seed = 0;
   bool json = false;
+  bool profile = false;
 };
 
 // The physics state at the start of one env step, to replay with raw mj_step.
@@ -64,17 +67,21 @@ double TimeEnvSteps(envs::Env* env, const EnvBenchOptions& o, std::vector<Snapsh
   return seconds;
 }
 
+void Restore(const mjModel* m, const Snapshot& s, mjData* d) {
+  mj_resetData(m, d);
+  std::copy(s.qpos.begin(), s.qpos.end(), d->qpos);
+  std::copy(s.qvel.begin(), s.qvel.end(), d->qvel);
+  std::copy(s.ctrl.begin(), s.ctrl.end(), d->ctrl);
+  std::copy(s.warmstart.begin(), s.warmstart.end(), d->qacc_warmstart);
+}
+
 // 25 raw mj_step per snapshot with the snapshot's controls held (the last substep's torques of the previous
 // step) and its solver warm start: the same model, states and contacts as the env run.
 double TimeRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots) {
   mjData* d = mj_makeData(m);
   double seconds = 0;
   for (const Snapshot& s : snapshots) {
-    mj_resetData(m, d);
-    std::copy(s.qpos.begin(), s.qpos.end(), d->qpos);
-    std::copy(s.qvel.begin(), s.qvel.end(), d->qvel);
-    std::copy(s.ctrl.begin(), s.ctrl.end(), d->ctrl);
-    std::copy(s.warmstart.begin(), s.warmstart.end(), d->qacc_warmstart);
+    Restore(m, s, d);
     const auto t0 = Clock::now();
     for (int k = 0; k < envs::kSubstepsPerStep; ++k) mj_step(m, d);
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -83,11 +90,77 @@ double TimeRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots) 
   return seconds;
 }
 
+std::string GeomTypeName(int type) {
+  static const char* names[] = {"plane", "hfield", "sphere", "capsule", "ellipsoid", "cylinder", "box", "mesh"};
+  return type >= 0 && type < 8 ? names[type] : std::to_string(type);
+}
+
+std::string BodyName(const mjModel* m, int body) {
+  const char* name = mj_id2name(m, mjOBJ_BODY, body);
+  return name ? name : fmt::format("body{}", body);
+}
+
+double MicrosecondsNow() { return std::chrono::duration<double, std::micro>(Clock::now().time_since_epoch()).count(); }
+
+// The same replay with mjcb_time set, so mjData.timer accumulates per stage (us); contacts are counted per
+// mj_step by the pair of geom types ("box-plane") and by the pair of body names. Means are per mj_step.
+nlohmann::json ProfileRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots) {
+  const mjfTime previous = mjcb_time;
+  mjcb_time = MicrosecondsNow;
+  mjData* d = mj_makeData(m);
+  std::vector<double> timer_us(mjNTIMER, 0.0);
+  std::map<std::string, double> by_type, by_body;
+  double contacts = 0, rows = 0, iterations = 0;
+  for (const Snapshot& s : snapshots) {
+    Restore(m, s, d);
+    for (int k = 0; k < envs::kSubstepsPerStep; ++k) {
+      mj_step(m, d);
+      contacts += d->ncon;
+      rows += d->nefc;
+      iterations += d->solver_iter;
+      for (int c = 0; c < d->ncon; ++c) {
+        const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+        by_type[GeomTypeName(m->geom_type[g1]) + "-" + GeomTypeName(m->geom_type[g2])] += 1;
+        by_body[BodyName(m, m->geom_bodyid[g1]) + "-" + BodyName(m, m->geom_bodyid[g2])] += 1;
+      }
+    }
+    for (int i = 0; i < mjNTIMER; ++i) timer_us[i] += d->timer[i].duration;
+  }
+  mj_deleteData(d);
+  mjcb_time = previous;
+  const double n = static_cast<double>(snapshots.size()) * envs::kSubstepsPerStep;
+  nlohmann::json out = {{"contacts_per_step", contacts / n}, {"constraint_rows_per_step", rows / n},
+                        {"solver_iterations_per_step", iterations / n}};
+  const std::pair<const char*, int> stages[] = {
+      {"step", mjTIMER_STEP},           {"position", mjTIMER_POSITION},         {"kinematics", mjTIMER_POS_KINEMATICS},
+      {"inertia", mjTIMER_POS_INERTIA}, {"collision", mjTIMER_POS_COLLISION},   {"make_constraints", mjTIMER_POS_MAKE},
+      {"project_constraints", mjTIMER_POS_PROJECT}, {"velocity", mjTIMER_VELOCITY}, {"actuation", mjTIMER_ACTUATION},
+      {"acceleration", mjTIMER_ACCELERATION},       {"constraint_solver", mjTIMER_CONSTRAINT}};
+  for (const auto& [name, id] : stages) out["us_per_step"][name] = timer_us[id] / n;
+  for (auto& [k, v] : by_type) out["contacts_per_step_by_geom_types"][k] = v / n;
+  for (auto& [k, v] : by_body) out["contacts_per_step_by_bodies"][k] = v / n;
+  return out;
+}
+
 double FramesPerSecond(envs::Env* env, const envs::CameraRequest& request, int frames) {
   env->Render(request);  // warm-up: GL context and shader compilation
   const auto t0 = Clock::now();
   for (int i = 0; i < frames; ++i) env->Render(request);
   return frames / std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void PrintProfile(const nlohmann::json& p) {
+  fmt::print("  profile per mj_step (MuJoCo timers, us; stages nest: position = kinematics + inertia + collision + "
+             "make + project)\n");
+  for (const auto& [stage, us] : p["us_per_step"].items()) fmt::print("    {:<22} {:8.2f}\n", stage, us.get<double>());
+  fmt::print("    contacts {:.2f}, constraint rows {:.1f}, solver iterations {:.2f} per step\n",
+             p["contacts_per_step"].get<double>(), p["constraint_rows_per_step"].get<double>(),
+             p["solver_iterations_per_step"].get<double>());
+  for (const char* key : {"contacts_per_step_by_geom_types", "contacts_per_step_by_bodies"}) {
+    if (!p.contains(key)) continue;
+    fmt::print("    {}:\n", key);
+    for (const auto& [pair, n] : p[key].items()) fmt::print("      {:<40} {:8.2f}\n", pair, n.get<double>());
+  }
 }
 
 void RunEnvBench(const EnvBenchOptions& o) {
@@ -115,6 +188,7 @@ void RunEnvBench(const EnvBenchOptions& o) {
                         {"sim_warnings", warnings},
                         {"render_fps_wrist_rgb_84", wrist_fps},
                         {"render_fps_agentview_rgbd_128", rgbd_fps}};
+  if (o.profile) out["profile"] = ProfileRawPhysics(env->model(), snapshots);
   if (o.json) {
     fmt::print("{}\n", out.dump(2));
     return;
@@ -128,6 +202,7 @@ void RunEnvBench(const EnvBenchOptions& o) {
   fmt::print("  MuJoCo warnings in the run  {:10d}\n", warnings);
   fmt::print("  render fps, 84x84 eye_in_hand RGB      {:8.1f}\n", wrist_fps);
   fmt::print("  render fps, 128x128 agentview RGB-D    {:8.1f}\n", rgbd_fps);
+  if (o.profile) PrintProfile(out["profile"]);
 }
 
 }  // namespace
@@ -139,6 +214,8 @@ void AddBenchEnvCommand(CLI::App& bench) {
   cmd->add_option("--steps", opts->steps, "env steps to time")->check(CLI::PositiveNumber);
   cmd->add_option("--frames", opts->frames, "frames per render benchmark")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opts->seed, "seed for resets and random actions");
+  cmd->add_flag("--profile", opts->profile,
+                "replay once more with MuJoCo's timers: cost per stage, contacts by geom pair, solver iterations");
   cmd->add_flag("--json", opts->json, "print JSON");
   cmd->callback([opts] { RunEnvBench(*opts); });
 }
