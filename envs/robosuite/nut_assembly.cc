@@ -3,12 +3,13 @@
 // peg, round/silver nut on the round silver peg) and released. Variants: RS-NutSquare, RS-NutRound,
 // RS-NutAssembly (robosuite_tasks.cc).
 //
-// Physics cost (envs/robosuite/README.md, "physics cost"): a nut's walls (the bars or ring boxes) do not touch the
-// table. Against a flat support only a body's convex hull matters, so each nut carries an invisible, massless
-// "sole" (one box for the square ring, two boxes turned 45 degrees apart for the round ring, whose corners are the
-// ring's outer corners) that touches the table and nothing else; the handle touches the table itself. A resting
-// nut then makes 8 (square) or 12 (round) table contacts instead of 20 and 36. Walls still meet the robot, the
-// pegs and the other nut with their own shape.
+// Physics cost (envs/robosuite/README.md, "physics cost"): a nut's walls (bars, ring boxes, handle) do not touch
+// the table. Against a flat support only a body's convex hull matters, so each nut carries invisible, massless
+// "feet" that touch the table and nothing else: a sole (one box for the square ring; two boxes turned 45 degrees
+// apart for the round ring, whose corners are the ring's outer corners) and two thin capsules along the handle's
+// outer bottom and top edges. A nut lying flat then makes 6 (square) or 10 (round) table contacts instead of 20
+// and 36, each as much firmer as it stands in for more. Walls still meet the robot, the pegs and the other nut
+// with their own shape.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -28,39 +29,40 @@ using M = StagedMultipliers;
 
 // Collision classes (contype / conaffinity bits). The robot is contype 2 / conaffinity 1 (envs/core); the pegs,
 // the floor and the nut walls keep MuJoCo's default 1 / 1, so they meet the robot and each other but not the
-// table plane (8 / 2), which meets the robot (contype 2), the handles (conaffinity 1|8) and the soles (0 / 8).
+// table plane (8 / 2), which meets the robot (contype 2) and the nut feet (0 / 8).
 constexpr const char* kTablePlaneAttrs = "contype=\"8\" conaffinity=\"2\"";
-constexpr const char* kHandleCollision = "conaffinity=\"9\"";
-constexpr const char* kSoleCollision = "contype=\"0\" conaffinity=\"8\"";
-// Soles are in a geom group the renderer hides (like the support plane) and are not part of the nut's shape.
-constexpr int kSoleGroup = 4;
-// Table contacts of a nut lying flat that one sole contact stands in for: 4 bars x 4 corners -> 4 sole corners,
-// 8 ring boxes x 4 -> 2 soles x 4.
+constexpr const char* kFootCollision = "contype=\"0\" conaffinity=\"8\"";
+// Feet are in a geom group the renderer hides (like the support plane) and are not part of the nut's shape.
+constexpr int kFootGroup = 4;
+// Table contacts of a nut lying flat that one foot contact stands in for: 4 bars x 4 corners -> 4 sole corners;
+// 8 ring boxes x 4 -> 2 soles x 4; the handle's 4 -> 2 capsule ends.
 constexpr double kWallContactsPerSoleContact = 4;
+constexpr double kWallContactsPerTipContact = 2;
+constexpr double kTipRadius = 2e-4;  // m; the handle's outer corners are rounded off by 0.15 mm against the table
 
 std::string ContactAttrs() {
   return fmt::format("friction=\"{:.6g} {:.6g} {:.6g}\" solref=\"{:.6g} {:.6g}\"", N::kFriction[0], N::kFriction[1],
                      N::kFriction[2], N::kSolref[0], N::kSolref[1]);
 }
 
-// Contact parameters of a sole, so that a nut lying flat is held as firmly by its sole contacts as it was by
-// the wall contacts they replace. A resting soft contact yields under load in proportion to (1 - d) / d, d being
-// its impedance (solimp), so d is raised until that is 4 times smaller; solref then keeps the reference
-// damping 2 / (dmax tc) and stiffness d / (dmax tc zeta)^2 (at full depth) of the wall contacts. Friction: the
-// elementwise max of nut and table, what MuJoCo gave the wall contacts; priority 1 makes the sole's parameters
-// the contact's.
-std::string SoleContactAttrs() {
+// Contact parameters of a foot that stands in for `share` wall contacts of a nut lying flat, so that the nut is
+// held as firmly as the wall contacts held it. A resting soft contact yields under load in proportion to
+// (1 - d) / d, d being its impedance (solimp), so d is raised until that is `share` times smaller; solref then
+// keeps the reference damping 2 / (dmax tc) and stiffness d / (dmax tc zeta)^2 (at full depth) of the wall
+// contacts. Friction: the elementwise max of nut and table, what MuJoCo gave the wall contacts; priority 1 makes
+// the foot's parameters the contact's.
+std::string FootContactAttrs(double share) {
   mjtNum solref[mjNREF], solimp[mjNIMP];
   mj_defaultSolRefImp(solref, solimp);  // what the walls and the table use (solref then set per nut)
-  const auto firmer = [](double d) { return 1 / (1 + (1 - d) / d / kWallContactsPerSoleContact); };
-  const double dmax = solimp[1], dmax_sole = firmer(dmax);
-  const double tc = N::kSolref[0] * dmax / dmax_sole, zeta = N::kSolref[1] * std::sqrt(dmax_sole / dmax);
+  const auto firmer = [share](double d) { return 1 / (1 + (1 - d) / d / share); };
+  const double dmax = solimp[1], dmax_foot = firmer(dmax);
+  const double tc = N::kSolref[0] * dmax / dmax_foot, zeta = N::kSolref[1] * std::sqrt(dmax_foot / dmax);
   return fmt::format(
       "friction=\"{:.6g} {:.6g} {:.6g}\" solref=\"{:.6g} {:.6g}\" solimp=\"{:.6g} {:.6g} {:.6g} {:.6g} {:.6g}\" "
-      "priority=\"1\"",
+      "priority=\"1\" density=\"0\" {} group=\"{}\" rgba=\"0 0 0 0\"",
       std::max(N::kFriction[0], kSupportFriction[0]), std::max(N::kFriction[1], kSupportFriction[1]),
-      std::max(N::kFriction[2], kSupportFriction[2]), tc, zeta, firmer(solimp[0]), dmax_sole, solimp[2], solimp[3],
-      solimp[4]);
+      std::max(N::kFriction[2], kSupportFriction[2]), tc, zeta, firmer(solimp[0]), dmax_foot, solimp[2], solimp[3],
+      solimp[4], kFootCollision, kFootGroup);
 }
 
 // One nut kind: its name, its peg, its reset range and look.
@@ -112,14 +114,22 @@ std::vector<Sole> Soles(bool square) {
   return {{-M_PI / 8, half}, {M_PI / 8, half}};
 }
 
-std::string SolesXml(bool square) {
+// The feet of a nut whose handle box is centred at x = handle_x (see the file comment).
+std::string FeetXml(bool square, double handle_x) {
   std::string xml;
+  const std::string sole_attrs = FootContactAttrs(kWallContactsPerSoleContact);
   for (const Sole& sole : Soles(square)) {
     const Eigen::Quaterniond q = YawQuat(sole.yaw);
-    xml += fmt::format(
-        "<geom type=\"box\" size=\"{}\" quat=\"{:.9g} 0 0 {:.9g}\" density=\"0\" {} {} group=\"{}\" "
-        "rgba=\"0 0 0 0\"/>\n",
-        Vec3(sole.half.x(), sole.half.y(), sole.half.z()), q.w(), q.z(), SoleContactAttrs(), kSoleCollision, kSoleGroup);
+    xml += fmt::format("<geom type=\"box\" size=\"{}\" quat=\"{:.9g} 0 0 {:.9g}\" {}/>\n",
+                       Vec3(sole.half.x(), sole.half.y(), sole.half.z()), q.w(), q.z(), sole_attrs);
+  }
+  // Capsules inside the handle's outer bottom and top edges, touching its end and bottom / top faces.
+  const double x = handle_x + N::kHandleHalf[0] - kTipRadius, y = N::kHandleHalf[1] - kTipRadius;
+  const std::string tip_attrs = FootContactAttrs(kWallContactsPerTipContact);
+  for (int side : {-1, 1}) {
+    const double z = side * (N::kHandleHalf[2] - kTipRadius);
+    xml += fmt::format("<geom type=\"capsule\" fromto=\"{} {}\" size=\"{:.6g}\" {}/>\n", Vec3(x, -y, z), Vec3(x, y, z),
+                       kTipRadius, tip_attrs);
   }
   return xml;
 }
@@ -144,17 +154,17 @@ std::string NutXml(const NutKind& kind, bool square) {
   }
   const double handle_x = square ? N::kSquareHandleX : N::kRoundHandleX;
   xml += BoxGeom(std::string(kind.name) + "_handle", {handle_x, 0, 0}, {N::kHandleHalf[0], N::kHandleHalf[1], N::kHandleHalf[2]},
-                 attrs + " " + kHandleCollision);
-  xml += SolesXml(square);
+                 attrs);
+  xml += FeetXml(square, handle_x);
   xml += fmt::format("<site name=\"{}_handle_site\" pos=\"{:.6g} 0 0\" size=\"0.005\" rgba=\"0 1 0 0\"/>\n", kind.name,
                      handle_x);
   return xml + "</body>\n";
 }
 
-// The geoms that make up a nut's shape (its soles left out): what grasp tests, segmentation and planners see.
+// The geoms that make up a nut's shape (its feet left out): what grasp tests, segmentation and planners see.
 std::vector<int> ShapeGeoms(const mjModel* model, int body) {
   std::vector<int> geoms = GeomsOfSubtree(model, body);
-  std::erase_if(geoms, [model](int g) { return model->geom_group[g] == kSoleGroup; });
+  std::erase_if(geoms, [model](int g) { return model->geom_group[g] == kFootGroup; });
   return geoms;
 }
 

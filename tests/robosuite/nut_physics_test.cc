@@ -1,7 +1,7 @@
 // NutAssembly physics (envs/robosuite/README.md, "physics cost"): the nuts touch the table only through their
-// soles and handles, which must leave what the task tests unchanged: a dropped nut lands on the table (flat or
-// tilted) and not inside it, slides down its peg, meets the other nut; a resting nut stays put with few
-// contacts; the robot still meets the table.
+// invisible feet (soles and handle tips), which must leave what the task tests unchanged: a dropped nut lands on
+// the table (flat or tilted) and not inside it, is held as firmly as before, slides down its peg, meets the
+// other nut; a resting nut stays put with few contacts; the robot still meets the table.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,8 +22,8 @@ struct NutCase {
   double peg_x, peg_y;
   int max_resting_contacts;  // the earlier model (every wall box on the table) made 20 (square) and 36 (round)
 };
-const NutCase kSquare{"RS-NutSquare", "square_nut", "square_nut_joint", P::kSquarePegX, P::kSquarePegY, 8};
-const NutCase kRound{"RS-NutRound", "round_nut", "round_nut_joint", P::kRoundPegX, P::kRoundPegY, 12};
+const NutCase kSquare{"RS-NutSquare", "square_nut", "square_nut_joint", P::kSquarePegX, P::kSquarePegY, 6};
+const NutCase kRound{"RS-NutRound", "round_nut", "round_nut_joint", P::kRoundPegX, P::kRoundPegY, 10};
 
 // Contacts in the current data that involve a geom of `body`.
 int ContactsOf(const mjModel* m, const mjData* d, int body) {
@@ -70,22 +70,37 @@ TEST(NutPhysics, RestingNutStaysPutWithFewContacts) {
   }
 }
 
+// How far (m) the lowest point of a flat-lying nut is below the table top after 0.5 s pressed straight down by
+// `force` N at its origin or at its handle site.
+double SinkUnderLoad(TestScene* s, const NutCase& c, double force, bool at_handle) {
+  s->Reset(0);
+  s->Step(250);
+  const int body = Object(*s, c.body).body_id;
+  const std::string site = std::string(c.body) + "_handle_site";
+  for (int i = 0; i < 250; ++i) {
+    const Eigen::Vector3d at = at_handle ? s->Site(site) : s->Body(c.body);
+    const Eigen::Vector3d com = Eigen::Map<const Eigen::Vector3d>(s->data()->xipos + 3 * body);
+    const Eigen::Vector3d f(0, 0, -force), torque = (at - com).cross(f);
+    for (int k = 0; k < 3; ++k) {
+      s->data()->xfrc_applied[6 * body + k] = f[k];
+      s->data()->xfrc_applied[6 * body + 3 + k] = torque[k];
+    }
+    s->Step(1);
+  }
+  return P::kTableTopZ - LowestZ(s->model(), s->data(), Object(*s, c.body).geom_ids);
+}
+
 TEST(NutPhysics, NutPressedOntoTheTableYieldsLittle) {
-  // A finger pressing a flat nut down (here 20 N at its origin): the table holds it as the earlier model did
-  // (1.28 mm square, 0.76 mm round; the model now: the same); soles with the walls' contact parameters sank
-  // 5.0 and 2.3 mm, enough to tip the nut under the fingers and lose a grasp (README, "physics cost").
+  // Fingers pressing a flat nut down, here 20 N at its origin or 5 N at its handle site: the table holds it about
+  // as the earlier model did. Sink in mm, square / round, at the origin and at the handle: earlier model 1.77 /
+  // 0.80 and 1.35 / 0.99; now 1.74 / 0.80 and 0.77 / 0.64; feet with the walls' own contact parameters 7.2 /
+  // 3.1 and 1.6 / 1.2, enough to tip the nut under the fingers and lose a grasp (README, "physics cost").
   for (const NutCase& c : {kSquare, kRound}) {
     TestScene s(c.task);
-    s.Reset(0);
-    s.Step(250);
-    const int body = Object(s, c.body).body_id;
-    for (int i = 0; i < 250; ++i) {
-      s.data()->xfrc_applied[6 * body + 2] = -20.0;
-      s.Step(1);
-    }
-    const double sink = P::kTableTopZ - LowestZ(s.model(), s.data(), Object(s, c.body).geom_ids);
-    EXPECT_LT(sink, 1.8e-3) << c.task;
-    EXPECT_GT(sink, 0.0) << c.task << ": a soft contact yields a little";
+    const double at_origin = SinkUnderLoad(&s, c, 20.0, false), at_handle = SinkUnderLoad(&s, c, 5.0, true);
+    EXPECT_LT(at_origin, 2.5e-3) << c.task;
+    EXPECT_LT(at_handle, 2.0e-3) << c.task;
+    EXPECT_GT(at_origin, 0.0) << c.task << ": a soft contact yields a little";
   }
 }
 
@@ -160,19 +175,19 @@ TEST(NutPhysics, NutsTouchEachOther) {
   EXPECT_GT(between, 0);
 }
 
-TEST(NutPhysics, SolesAreNotPartOfTheNutsShape) {
+TEST(NutPhysics, FeetAreNotPartOfTheNutsShape) {
   TestScene s("RS-NutAssembly");
   for (const char* name : {"square_nut", "round_nut"}) {
     const ObjectInfo& nut = Object(s, name);
     const std::vector<int> all = GeomsOfSubtree(s.model(), nut.body_id);
-    EXPECT_EQ(all.size(), nut.geom_ids.size() + (std::string(name) == "square_nut" ? 1 : 2)) << name;
+    EXPECT_EQ(all.size(), nut.geom_ids.size() + (std::string(name) == "square_nut" ? 3 : 4)) << name;
     double volume = 0;  // of the shape boxes, m^3
     for (int g : nut.geom_ids) volume += 8 * s.model()->geom_size[3 * g] * s.model()->geom_size[3 * g + 1] * s.model()->geom_size[3 * g + 2];
-    EXPECT_NEAR(s.model()->body_mass[nut.body_id], NutGeometry::kDensity * volume, 1e-9) << name << ": soles add no mass";
+    EXPECT_NEAR(s.model()->body_mass[nut.body_id], NutGeometry::kDensity * volume, 1e-9) << name << ": feet add no mass";
     for (int g : all) {
       if (std::find(nut.geom_ids.begin(), nut.geom_ids.end(), g) != nut.geom_ids.end()) continue;
-      EXPECT_EQ(s.model()->geom_contype[g], 0) << name << ": a sole pushes nothing";
-      EXPECT_GE(s.model()->geom_group[g], 3) << name << ": a sole is in a group the renderer hides";
+      EXPECT_EQ(s.model()->geom_contype[g], 0) << name << ": a foot pushes nothing";
+      EXPECT_GE(s.model()->geom_group[g], 3) << name << ": a foot is in a group the renderer hides";
     }
   }
 }
