@@ -8,8 +8,8 @@
 // "feet" that touch the table and nothing else: a sole (one box for the square ring; two boxes turned 45 degrees
 // apart for the round ring, whose corners are the ring's outer corners) and two thin capsules along the handle's
 // outer bottom and top edges. A nut lying flat then makes 6 (square) or 10 (round) table contacts instead of 20
-// and 36, each as much firmer as it stands in for more. Walls still meet the robot, the pegs and the other nut
-// with their own shape.
+// and 36, each made firmer by the number of wall contacts it stands in for. Walls still meet the robot, the pegs
+// and the other nut with their own shape.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -51,9 +51,10 @@ std::string ContactAttrs() {
 // keeps the reference damping 2 / (dmax tc) and stiffness d / (dmax tc zeta)^2 (at full depth) of the wall
 // contacts. Friction: the elementwise max of nut and table, what MuJoCo gave the wall contacts; priority 1 makes
 // the foot's parameters the contact's.
-std::string FootContactAttrs(double share) {
-  mjtNum solref[mjNREF], solimp[mjNIMP];
-  mj_defaultSolRefImp(solref, solimp);  // what the walls and the table use (solref then set per nut)
+// The other attributes make a foot an invisible, massless geom that meets the table only.
+std::string FootAttrs(double share) {
+  mjtNum default_solref[mjNREF], solimp[mjNIMP];
+  mj_defaultSolRefImp(default_solref, solimp);  // the walls' and the table's solimp (the walls' solref: N::kSolref)
   const auto firmer = [share](double d) { return 1 / (1 + (1 - d) / d / share); };
   const double dmax = solimp[1], dmax_foot = firmer(dmax);
   const double tc = N::kSolref[0] * dmax / dmax_foot, zeta = N::kSolref[1] * std::sqrt(dmax_foot / dmax);
@@ -117,7 +118,7 @@ std::vector<Sole> Soles(bool square) {
 // The feet of a nut whose handle box is centred at x = handle_x (see the file comment).
 std::string FeetXml(bool square, double handle_x) {
   std::string xml;
-  const std::string sole_attrs = FootContactAttrs(kWallContactsPerSoleContact);
+  const std::string sole_attrs = FootAttrs(kWallContactsPerSoleContact);
   for (const Sole& sole : Soles(square)) {
     const Eigen::Quaterniond q = YawQuat(sole.yaw);
     xml += fmt::format("<geom type=\"box\" size=\"{}\" quat=\"{:.9g} 0 0 {:.9g}\" {}/>\n",
@@ -125,7 +126,7 @@ std::string FeetXml(bool square, double handle_x) {
   }
   // Capsules inside the handle's outer bottom and top edges, touching its end and bottom / top faces.
   const double x = handle_x + N::kHandleHalf[0] - kTipRadius, y = N::kHandleHalf[1] - kTipRadius;
-  const std::string tip_attrs = FootContactAttrs(kWallContactsPerTipContact);
+  const std::string tip_attrs = FootAttrs(kWallContactsPerTipContact);
   for (int side : {-1, 1}) {
     const double z = side * (N::kHandleHalf[2] - kTipRadius);
     xml += fmt::format("<geom type=\"capsule\" fromto=\"{} {}\" size=\"{:.6g}\" {}/>\n", Vec3(x, -y, z), Vec3(x, y, z),
@@ -197,8 +198,8 @@ class NutAssemblyTask final : public Task {
   }
 
   std::string SceneXml() const override {
-    std::string xml = FloorXml() + TableXml("table", 0, 0, P::kTableTopZ, P::kTableSize, P::kTableSize, P::kTableThickness, true,
-                                           kTablePlaneAttrs);
+    std::string xml = FloorXml() + TableXml("table", 0, 0, P::kTableTopZ, P::kTableSize, P::kTableSize,
+                                           P::kTableThickness, true, kTablePlaneAttrs);
     xml += PegsXml();
     for (const Kind& k : kinds_) xml += NutXml(*k.kind, k.square);
     return xml;

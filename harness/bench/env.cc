@@ -102,44 +102,63 @@ std::string BodyName(const mjModel* m, int body) {
 
 double MicrosecondsNow() { return std::chrono::duration<double, std::micro>(Clock::now().time_since_epoch()).count(); }
 
-// The same replay with mjcb_time set, so mjData.timer accumulates per stage (us); contacts are counted per
-// mj_step by the pair of geom types ("box-plane") and by the pair of body names. Means are per mj_step.
+// Sums over profiled mj_steps: MuJoCo stage timers (us) and contact / constraint counts.
+struct PhysicsProfile {
+  std::vector<double> timer_us = std::vector<double>(mjNTIMER, 0.0);
+  std::map<std::string, double> contacts_by_types, contacts_by_bodies;  // "box-plane", "world-square_nut"
+  double contacts = 0, rows = 0, iterations = 0, steps = 0;
+
+  void CountStep(const mjModel* m, const mjData* d) {
+    contacts += d->ncon;
+    rows += d->nefc;
+    iterations += d->solver_iter;
+    steps += 1;
+    for (int c = 0; c < d->ncon; ++c) {
+      const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+      contacts_by_types[GeomTypeName(m->geom_type[g1]) + "-" + GeomTypeName(m->geom_type[g2])] += 1;
+      contacts_by_bodies[BodyName(m, m->geom_bodyid[g1]) + "-" + BodyName(m, m->geom_bodyid[g2])] += 1;
+    }
+  }
+
+  nlohmann::json PerStep() const {
+    nlohmann::json out = {{"contacts_per_step", contacts / steps}, {"constraint_rows_per_step", rows / steps},
+                          {"solver_iterations_per_step", iterations / steps}};
+    const std::pair<const char*, int> stages[] = {
+        {"step", mjTIMER_STEP},
+        {"position", mjTIMER_POSITION},
+        {"kinematics", mjTIMER_POS_KINEMATICS},
+        {"inertia", mjTIMER_POS_INERTIA},
+        {"collision", mjTIMER_POS_COLLISION},
+        {"make_constraints", mjTIMER_POS_MAKE},
+        {"project_constraints", mjTIMER_POS_PROJECT},
+        {"velocity", mjTIMER_VELOCITY},
+        {"actuation", mjTIMER_ACTUATION},
+        {"acceleration", mjTIMER_ACCELERATION},
+        {"constraint_solver", mjTIMER_CONSTRAINT}};
+    for (const auto& [name, id] : stages) out["us_per_step"][name] = timer_us[id] / steps;
+    for (const auto& [k, v] : contacts_by_types) out["contacts_per_step_by_geom_types"][k] = v / steps;
+    for (const auto& [k, v] : contacts_by_bodies) out["contacts_per_step_by_bodies"][k] = v / steps;
+    return out;
+  }
+};
+
+// The raw replay once more with mjcb_time set, so that mjData.timer accumulates per stage (us); means per mj_step.
 nlohmann::json ProfileRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots) {
   const mjfTime previous = mjcb_time;
   mjcb_time = MicrosecondsNow;
   mjData* d = mj_makeData(m);
-  std::vector<double> timer_us(mjNTIMER, 0.0);
-  std::map<std::string, double> by_type, by_body;
-  double contacts = 0, rows = 0, iterations = 0;
+  PhysicsProfile profile;
   for (const Snapshot& s : snapshots) {
-    Restore(m, s, d);
+    Restore(m, s, d);  // mj_resetData also zeroes the timers
     for (int k = 0; k < envs::kSubstepsPerStep; ++k) {
       mj_step(m, d);
-      contacts += d->ncon;
-      rows += d->nefc;
-      iterations += d->solver_iter;
-      for (int c = 0; c < d->ncon; ++c) {
-        const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
-        by_type[GeomTypeName(m->geom_type[g1]) + "-" + GeomTypeName(m->geom_type[g2])] += 1;
-        by_body[BodyName(m, m->geom_bodyid[g1]) + "-" + BodyName(m, m->geom_bodyid[g2])] += 1;
-      }
+      profile.CountStep(m, d);
     }
-    for (int i = 0; i < mjNTIMER; ++i) timer_us[i] += d->timer[i].duration;
+    for (int i = 0; i < mjNTIMER; ++i) profile.timer_us[i] += d->timer[i].duration;
   }
   mj_deleteData(d);
   mjcb_time = previous;
-  const double n = static_cast<double>(snapshots.size()) * envs::kSubstepsPerStep;
-  nlohmann::json out = {{"contacts_per_step", contacts / n}, {"constraint_rows_per_step", rows / n},
-                        {"solver_iterations_per_step", iterations / n}};
-  const std::pair<const char*, int> stages[] = {
-      {"step", mjTIMER_STEP},           {"position", mjTIMER_POSITION},         {"kinematics", mjTIMER_POS_KINEMATICS},
-      {"inertia", mjTIMER_POS_INERTIA}, {"collision", mjTIMER_POS_COLLISION},   {"make_constraints", mjTIMER_POS_MAKE},
-      {"project_constraints", mjTIMER_POS_PROJECT}, {"velocity", mjTIMER_VELOCITY}, {"actuation", mjTIMER_ACTUATION},
-      {"acceleration", mjTIMER_ACCELERATION},       {"constraint_solver", mjTIMER_CONSTRAINT}};
-  for (const auto& [name, id] : stages) out["us_per_step"][name] = timer_us[id] / n;
-  for (auto& [k, v] : by_type) out["contacts_per_step_by_geom_types"][k] = v / n;
-  for (auto& [k, v] : by_body) out["contacts_per_step_by_bodies"][k] = v / n;
-  return out;
+  return profile.PerStep();
 }
 
 double FramesPerSecond(envs::Env* env, const envs::CameraRequest& request, int frames) {

@@ -14,6 +14,7 @@ namespace envs::robosuite::testing {
 namespace {
 
 using P = PegsGeometry;
+using N = NutGeometry;
 
 struct NutCase {
   const char* task;
@@ -113,7 +114,8 @@ TEST(NutPhysics, TiltedNutLandsOnTheTableNotInIt) {
       const int qadr = s.model()->jnt_qposadr[joint];
       // Tilted 50 degrees about a horizontal axis at `yaw`, lowest corner 1 cm above the table.
       const Eigen::Vector3d axis(std::cos(yaw), std::sin(yaw), 0);
-      const Eigen::Quaterniond q(Eigen::AngleAxisd(50 * M_PI / 180, axis) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(50 * M_PI / 180, axis) *
+                                 Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
       const double pose[7] = {0.0, 0.0, 0.90, q.w(), q.x(), q.y(), q.z()};
       std::copy(pose, pose + 7, s.data()->qpos + qadr);
       s.Forward();
@@ -128,7 +130,7 @@ TEST(NutPhysics, TiltedNutLandsOnTheTableNotInIt) {
       // corner the table did not see would go through it.
       EXPECT_GT(deepest, P::kTableTopZ - 0.01) << c.task << " yaw " << yaw << ": a corner went into the table";
       EXPECT_NEAR(LowestZ(s.model(), s.data(), geoms), P::kTableTopZ, 1e-3) << c.task << " yaw " << yaw;
-      EXPECT_NEAR(s.Body(c.body).z(), P::kTableTopZ + NutGeometry::kBarHalfZ, 2e-3) << c.task << " yaw " << yaw << " lies flat";
+      EXPECT_NEAR(s.Body(c.body).z(), P::kTableTopZ + N::kBarHalfZ, 2e-3) << c.task << " yaw " << yaw << " lies flat";
     }
   }
 }
@@ -141,7 +143,7 @@ TEST(NutPhysics, NutDroppedOverItsPegSlidesDownToTheTable) {
       s.SetObject(c.joint, {c.peg_x, c.peg_y, P::kPegZ + P::kPegHalfZ + 0.015}, yaw);
       s.Step(1000);
       const Eigen::Vector3d p = s.Body(c.body);
-      EXPECT_NEAR(p.z(), P::kTableTopZ + NutGeometry::kBarHalfZ, 2e-3) << c.task << " yaw " << yaw << " on the table";
+      EXPECT_NEAR(p.z(), P::kTableTopZ + N::kBarHalfZ, 2e-3) << c.task << " yaw " << yaw << " on the table";
       EXPECT_LT(std::hypot(p.x() - c.peg_x, p.y() - c.peg_y), P::kOnPegXY) << c.task << " yaw " << yaw;
       EXPECT_TRUE(s.Success()) << c.task << " yaw " << yaw;
     }
@@ -152,7 +154,7 @@ TEST(NutPhysics, PegStopsANutThatMissesTheHole) {
   // The hole is not the sole's business: a nut dropped with its wall on the peg top stays up there.
   TestScene s("RS-NutSquare");
   s.Reset(2);
-  s.SetObject("square_nut_joint", {P::kSquarePegX - NutGeometry::kSquareSide, P::kSquarePegY, P::kPegZ + P::kPegHalfZ + 0.012});
+  s.SetObject("square_nut_joint", {P::kSquarePegX - N::kSquareSide, P::kSquarePegY, P::kPegZ + P::kPegHalfZ + 0.012});
   s.Step(100);
   EXPECT_GT(s.Body("square_nut").z(), P::kPegZ);
 }
@@ -161,9 +163,10 @@ TEST(NutPhysics, NutsTouchEachOther) {
   // Side by side with 1 mm overlap (the round nut turned so that its handle points away): the walls meet.
   TestScene s("RS-NutAssembly");
   s.Reset(4);
-  const double z = P::kTableTopZ + NutGeometry::kBarHalfZ;
+  const double z = P::kTableTopZ + N::kBarHalfZ;
   s.SetObject("square_nut_joint", {0.0, 0.15, z});
-  s.SetObject("round_nut_joint", {-(NutGeometry::kSquareBarA[1] + NutGeometry::kRingRadius + NutGeometry::kRingBox[0] - 0.001), 0.15, z}, M_PI);
+  const double apart = N::kSquareBarA[1] + N::kRingRadius + N::kRingBox[0] - 0.001;  // outer faces 1 mm into each other
+  s.SetObject("round_nut_joint", {-apart, 0.15, z}, M_PI);
   s.Forward();
   const mjModel* m = s.model();
   const int square = Object(s, "square_nut").body_id, round = Object(s, "round_nut").body_id;
@@ -182,8 +185,11 @@ TEST(NutPhysics, FeetAreNotPartOfTheNutsShape) {
     const std::vector<int> all = GeomsOfSubtree(s.model(), nut.body_id);
     EXPECT_EQ(all.size(), nut.geom_ids.size() + (std::string(name) == "square_nut" ? 3 : 4)) << name;
     double volume = 0;  // of the shape boxes, m^3
-    for (int g : nut.geom_ids) volume += 8 * s.model()->geom_size[3 * g] * s.model()->geom_size[3 * g + 1] * s.model()->geom_size[3 * g + 2];
-    EXPECT_NEAR(s.model()->body_mass[nut.body_id], NutGeometry::kDensity * volume, 1e-9) << name << ": feet add no mass";
+    for (int g : nut.geom_ids) {
+      const mjtNum* half = s.model()->geom_size + 3 * g;
+      volume += 8 * half[0] * half[1] * half[2];
+    }
+    EXPECT_NEAR(s.model()->body_mass[nut.body_id], N::kDensity * volume, 1e-9) << name << ": feet add no mass";
     for (int g : all) {
       if (std::find(nut.geom_ids.begin(), nut.geom_ids.end(), g) != nut.geom_ids.end()) continue;
       EXPECT_EQ(s.model()->geom_contype[g], 0) << name << ": a foot pushes nothing";
