@@ -186,4 +186,15 @@ JointPath PlanJointPath(const CollisionChecker& checker, const JointLimits& limi
   return result;
 }
 
+JointPath PlanJointPathFromContact(const CollisionChecker& checker, const JointLimits& limits,
+                                   const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                   const JointPlannerConfig& config, bool* start_escaped) {
+  const bool start_free = checker.IsValid(start);
+  if (start_escaped) *start_escaped = !start_free;
+  if (start_free) return PlanJointPath(checker, limits, start, goal, config);
+  const FunctionChecker escape(
+      [&](const Eigen::VectorXd& q) { return checker.IsValid(q) || (q - start).norm() < kStartEscapeRad; }, &checker);
+  return PlanJointPath(escape, limits, start, goal, config);
+}
+
 }  // namespace planning

@@ -47,6 +47,18 @@ struct JointPath {
 JointPath PlanJointPath(const CollisionChecker& checker, const JointLimits& limits, const Eigen::VectorXd& start,
                         const Eigen::VectorXd& goal, const JointPlannerConfig& config);
 
+// A start in contact (fingers still around an object after a stage, a hand next to what it released) is left
+// through a joint-space ball of this radius around it that counts as free, rad (Euclidean). The official PSL code
+// treats its start state as valid whatever it touches; seq and tamp both plan this way.
+constexpr double kStartEscapeRad = 0.2;
+
+// PlanJointPath from a start that may be in contact: when `checker` rejects the start, every state within
+// kStartEscapeRad of it counts as valid too (the checker's SweepBound still spaces the edge checks).
+// *start_escaped (optional) tells whether the start was in contact.
+JointPath PlanJointPathFromContact(const CollisionChecker& checker, const JointLimits& limits,
+                                   const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                   const JointPlannerConfig& config, bool* start_escaped = nullptr);
+
 // True when every state on the straight segment a -> b, at steps of at most resolution_rad, is valid.
 bool SegmentIsValid(const CollisionChecker& checker, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                     double resolution_rad);

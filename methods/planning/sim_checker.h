@@ -1,5 +1,5 @@
-// Collision checking with MuJoCo's own collision model on a scratch mjData (privileged; the official code's
-// validity check, psl_official_code.md §3.4): set the arm to q (a held object follows the hand), run
+// Collision checking with MuJoCo's own collision model on a scratch mjData (privileged; like the validity check
+// of the official PSL code, which asks the simulator for contacts: methods/planning/README.md): set the arm to q (a held object follows the hand), run
 // mj_kinematics + mj_collision, and count the contacts that matter: robot-robot, robot-scene, held-object-scene.
 // Robot-held-object contacts are ignored. Contacts between scene objects (a can on a bin floor) never count.
 #pragma once
@@ -12,6 +12,9 @@
 #include "methods/planning/robot_spheres.h"
 
 namespace planning {
+
+// The margin seq and tamp give the robot's and a held object's geoms when they plan arm motions, m.
+constexpr double kMotionMarginM = 0.005;
 
 struct SimCheckerConfig {
   double margin_m = 0.0;  // a contact counts when its distance is below this, m (0: penetration only); robot and

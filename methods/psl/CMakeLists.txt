@@ -1,22 +1,14 @@
-# methods/psl holds three stages, each its own library so they build and test independently:
-#   psl_plan  (plan_*.cc: prompt, parse, hallucination filter, grounding)
+# methods/psl holds two stages, each its own library so they build and test independently (the Plan stage is the
+# shared library methods/plan, psl_plan):
 #   psl_seq   (seq_*.cc: target poses, motion planning glue, stage termination, the sequencer)
 #   psl_learn (learn_*.cc + method_*.cc: the `psl` method: one DrQ-v2 policy across stages)
-file(GLOB PSL_PLAN_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plan_*.cc)
 file(GLOB PSL_SEQ_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seq_*.cc)
 file(GLOB PSL_LEARN_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learn_*.cc ${CMAKE_CURRENT_SOURCE_DIR}/method_*.cc)
 
-if(PSL_PLAN_SRC)
-  add_library(psl_plan STATIC ${PSL_PLAN_SRC})
-  target_link_libraries(psl_plan PUBLIC psl_harness_api psl_envs)
-  if(TARGET psl_llm)
-    target_link_libraries(psl_plan PUBLIC psl_llm)
-  endif()
-endif()
 if(PSL_SEQ_SRC)
   add_library(psl_seq STATIC ${PSL_SEQ_SRC})
   target_link_libraries(psl_seq PUBLIC psl_harness_api psl_envs)
-  foreach(_dep psl_plan psl_vision psl_planning)
+  foreach(_dep psl_plan psl_vision psl_planning psl_manipulation)
     if(TARGET ${_dep})
       target_link_libraries(psl_seq PUBLIC ${_dep})
     endif()

@@ -5,12 +5,12 @@
 #include <stdexcept>
 
 #include "methods/llm/llm_config.h"
-#include "methods/psl/plan_make.h"
+#include "methods/plan/make.h"
 
 namespace methods::psl {
 namespace {
 
-SeqStep ToSeqStep(const envs::TaskInfo& task, const GroundedStep& g) {
+SeqStep ToSeqStep(const envs::TaskInfo& task, const plan::GroundedStep& g) {
   SeqStep s;
   s.condition = ConditionFromString(g.step.condition);
   s.object = g.grounding.target.object_index;
@@ -30,12 +30,12 @@ LearnPlan PlanForLearning(const envs::TaskInfo& task, const harness::ParamSet& p
     return out;
   }
   const std::unique_ptr<llm::Backend> backend = llm::MakeBackend(llm::LlmConfigFromParams(params));
-  const PlanResult plan = MakePlan(task, PlanConfigFromParams(params), *backend);
+  const plan::PlanResult plan = plan::MakePlan(task, plan::PlanConfigFromParams(params), *backend);
   out.metrics = plan.Metrics();
   if (!plan)
     throw std::runtime_error(fmt::format("psl: task {}: the Plan module returned no plan ({}: {})", task.name,
                                          AsString(plan.status), plan.error));
-  for (const GroundedStep& g : plan.grounded) out.steps.push_back(ToSeqStep(task, g));
+  for (const plan::GroundedStep& g : plan.grounded) out.steps.push_back(ToSeqStep(task, g));
   return out;
 }
 

@@ -6,16 +6,18 @@
 
 #include <fmt/format.h>
 
+#include "methods/manipulation/arm_state.h"
 #include "methods/planning/pointcloud_checker.h"
 #include "methods/planning/sim_checker.h"
 
 namespace methods::psl {
 namespace {
 
+using manipulation::ArmJoints;
+
 constexpr double kTrackStepRad = 0.12;     // joint-space spacing of tracked waypoints (inf-norm), rad per env step
 constexpr int kTrackSettleSteps = 8;       // at most this many extra steps at the goal
 constexpr double kTrackSettledRad = 0.01;  // |q - goal|_inf below this ends settling
-constexpr double kStartEscapeRad = 0.2;    // joint-space radius around a start in contact that counts as free
 constexpr double kFillStepM = 0.005;       // spacing of the points filled under seen surfaces (the voxel size), m
 
 // Resamples so that consecutive waypoints differ by at most max_step in every joint.
@@ -37,41 +39,18 @@ void Accumulate(const envs::StepResult& r, MotionOutcome* out) {
 
 }  // namespace
 
-planning::JointLimits ArmLimits(const envs::Env& env) {
-  const mjModel* m = env.model();
-  const std::vector<int> adr = env.arm_qpos_adr();
-  planning::JointLimits limits{Eigen::VectorXd(adr.size()), Eigen::VectorXd(adr.size())};
-  for (size_t i = 0; i < adr.size(); ++i) {
-    int joint = -1;
-    for (int j = 0; j < m->njnt; ++j)
-      if (m->jnt_qposadr[j] == adr[i]) joint = j;
-    if (joint < 0 || !m->jnt_limited[joint])
-      throw std::logic_error(fmt::format("task {}: arm joint at qpos {} has no limits", env.task().name, adr[i]));
-    limits.lower[i] = m->jnt_range[2 * joint];
-    limits.upper[i] = m->jnt_range[2 * joint + 1];
-  }
-  return limits;
-}
-
-Eigen::VectorXd ArmJoints(const envs::Env& env) {
-  const std::vector<int> adr = env.arm_qpos_adr();
-  Eigen::VectorXd q(adr.size());
-  for (size_t i = 0; i < adr.size(); ++i) q[i] = env.data()->qpos[adr[i]];
-  return q;
-}
-
 ArmMotion::ArmMotion(envs::Env* env, SeqConfig config, uint64_t seed)
     : env_(env),
       config_(std::move(config)),
       seed_(seed),
       robot_(std::make_unique<planning::RobotSpheres>(env->model(), env->arm_qpos_adr())),
-      limits_(ArmLimits(*env)) {}
+      limits_(manipulation::ArmLimits(*env)) {}
 
 std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionContext& c) const {
   const envs::TaskInfo& task = env_->task();
   if (config_.collision == "sim") {
     planning::SimCheckerConfig sim;
-    sim.margin_m = 0.005;
+    sim.margin_m = planning::kMotionMarginM;
     if (c.held_object >= 0) sim.held_body = task.objects.at(c.held_object).body_id;
     if (c.target_object >= 0) sim.ignored_bodies.push_back(task.objects.at(c.target_object).body_id);
     return std::make_unique<planning::SimChecker>(*robot_, env_->data(), sim);
@@ -103,18 +82,13 @@ MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionConte
   const Eigen::VectorXd q_start = ArmJoints(*env_);
   if (!config_.use_planner) return Execute({q_start, q_goal}, context.held_object);
   const std::unique_ptr<planning::CollisionChecker> checker = MakeChecker(context);
-  // A start in contact (fingers still around an object after a stage) is left through a small joint-space ball
-  // that counts as free, as the official code treats its start state as always valid.
-  const bool start_free = checker->IsValid(q_start);
-  const planning::FunctionChecker escape([&](const Eigen::VectorXd& q) {
-    return checker->IsValid(q) || (q - q_start).norm() < kStartEscapeRad;
-  }, checker.get());
-  const planning::CollisionChecker& used = start_free ? *checker : static_cast<const planning::CollisionChecker&>(escape);
   planning::JointPlannerConfig pc;
   pc.planner = config_.planner;
   pc.time_s = config_.plan_time;
   pc.seed = seed_;
-  const planning::JointPath path = planning::PlanJointPath(used, limits_, q_start, q_goal, pc);
+  bool start_escaped = false;
+  const planning::JointPath path =
+      planning::PlanJointPathFromContact(*checker, limits_, q_start, q_goal, pc, &start_escaped);
   if (path.status != planning::PlanStatus::kSolved) {
     MotionOutcome failed;
     failed.status = path.status;
@@ -123,7 +97,7 @@ MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionConte
   }
   MotionOutcome out = Execute(path.waypoints, context.held_object);
   out.plan_time_s = path.plan_time_s;
-  out.start_escaped = !start_free;
+  out.start_escaped = start_escaped;
   return out;
 }
 

@@ -57,9 +57,4 @@ class ArmMotion {
   planning::JointLimits limits_;
 };
 
-// Joint limits of the arm joints (jnt_range) of an env.
-planning::JointLimits ArmLimits(const envs::Env& env);
-// The arm joints now.
-Eigen::VectorXd ArmJoints(const envs::Env& env);
-
 }  // namespace methods::psl

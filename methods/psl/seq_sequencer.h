@@ -37,7 +37,7 @@ struct SeqStep {
 };
 
 // Grounds TaskInfo::plan by exact (case-insensitive) label match against objects' and regions' labels; the
-// llm grounding (plan_ground.h) is the general path. Throws std::invalid_argument naming a label that matches
+// llm grounding (methods/plan/ground.h) is the general path. Throws std::invalid_argument naming a label that matches
 // nothing or a condition that is unknown.
 std::vector<SeqStep> GroundPlanExact(const envs::TaskInfo& task);
 

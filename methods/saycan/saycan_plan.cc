@@ -4,7 +4,7 @@
 
 #include "methods/llm/llm_config.h"
 #include "methods/llm/prompt_library.h"
-#include "methods/psl/plan_make.h"
+#include "methods/plan/make.h"
 
 namespace methods::saycan {
 
@@ -17,19 +17,19 @@ std::string AsString(PlanFailure failure) {
   return "unknown";
 }
 
-std::optional<SkillStage> StageOfSkill(const psl::SkillCall& call) {
+std::optional<SkillStage> StageOfSkill(const plan::SkillCall& call) {
   const std::string& skill = call.skill;
   if (skill.rfind("pick ", 0) == 0) return SkillStage{skill.substr(5), psl::Condition::kGrasp};
   if (skill.rfind("put ", 0) == 0 && !call.argument.empty()) return SkillStage{call.argument, psl::Condition::kPlace};
   return std::nullopt;
 }
 
-SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<psl::SkillCall>& calls,
-                            const psl::SynonymTable& synonyms) {
+SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<plan::SkillCall>& calls,
+                            const plan::SynonymTable& synonyms) {
   SayCanPlan plan;
   plan.calls = calls;
-  const psl::Grounder grounder(task, synonyms);
-  for (const psl::SkillCall& call : calls) {
+  const plan::Grounder grounder(task, synonyms);
+  for (const plan::SkillCall& call : calls) {
     const std::optional<SkillStage> stage = StageOfSkill(call);
     if (!stage) {
       plan.failure = PlanFailure::kGrounding;
@@ -38,11 +38,11 @@ SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<psl::S
       plan.steps.clear();
       return plan;
     }
-    const psl::Grounding g = grounder.Ground(stage->label);
+    const plan::Grounding g = grounder.Ground(stage->label);
     if (!g) {
       plan.failure = PlanFailure::kGrounding;
       plan.error = fmt::format("{}: '{}' (from '{}') does not ground: {}", task.name, stage->label, call.text,
-                               psl::AsString(g.status));
+                               plan::AsString(g.status));
       plan.steps.clear();
       return plan;
     }
@@ -75,9 +75,9 @@ SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<psl::S
 }
 
 SayCanPlan MakeSayCanPlan(const envs::TaskInfo& task, const harness::ParamSet& params) {
-  const psl::PlanConfig config = psl::PlanConfigFromParams(params);
+  const plan::PlanConfig config = plan::PlanConfigFromParams(params);
   const std::unique_ptr<llm::Backend> backend = llm::MakeBackend(llm::LlmConfigFromParams(params));
-  const psl::SkillPlanResult result = psl::MakeSkillPlan(task, config, *backend);
+  const plan::SkillPlanResult result = plan::MakeSkillPlan(task, config, *backend);
   SayCanPlan plan;
   if (!result) {
     plan.failure = PlanFailure::kNoPlan;

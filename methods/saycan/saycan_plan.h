@@ -1,4 +1,4 @@
-// SayCan's plan as Sequencer stages: the App. E.4 answer (psl::MakeSkillPlan: prompt with the suite's skill
+// SayCan's plan as Sequencer stages: the App. E.4 answer (plan::MakeSkillPlan: prompt with the suite's skill
 // library -> llm.* backend -> items matched to library skills) turned into grounded SeqSteps. "pick X" is a
 // grasp stage on object X, "put Y on/in X" a place stage on region/object X; labels are grounded with the
 // Plan module's Grounder (exact, normalized, synonyms, token overlap). Skills without a scripted primitive
@@ -12,15 +12,15 @@
 
 #include "envs/env.h"
 #include "harness/api/params.h"
-#include "methods/psl/plan_ground.h"
-#include "methods/psl/plan_skills.h"
+#include "methods/plan/ground.h"
+#include "methods/plan/skills.h"
 #include "methods/psl/seq_sequencer.h"
 
 namespace methods::saycan {
 
 enum class PlanFailure {
   kNone,       // every call became a grounded stage
-  kNoPlan,     // the LLM gave no usable skill list (psl::SkillPlanResult not ok)
+  kNoPlan,     // the LLM gave no usable skill list (plan::SkillPlanResult not ok)
   kGrounding,  // a call names a skill without a primitive, or a label that grounds to nothing / ambiguously
 };
 // "none", "no_plan", "grounding" (the fail.<reason> names).
@@ -33,21 +33,21 @@ struct SkillStage {
 };
 // "pick <object>" -> (object, grasp); "put <held> on/in X" -> (X, place). Other skills (grasp/turn door
 // handle, the other suites' skills) have no SayCan primitive here: nullopt.
-std::optional<SkillStage> StageOfSkill(const psl::SkillCall& call);
+std::optional<SkillStage> StageOfSkill(const plan::SkillCall& call);
 
 struct SayCanPlan {
   PlanFailure failure = PlanFailure::kNone;
   std::string error;                  // why, when failure != kNone
   std::vector<psl::SeqStep> steps;    // one per skill call (kNone only)
-  std::vector<psl::SkillCall> calls;  // the calls the steps came from
+  std::vector<plan::SkillCall> calls;  // the calls the steps came from
   // saycan.plan_ok, saycan.plan_calls, saycan.plan_dropped, saycan.llm_attempts, saycan.plan_grounded.
   std::map<std::string, double> metrics;
   explicit operator bool() const { return failure == PlanFailure::kNone; }
 };
 
 // Grounds parsed skill calls against the task's scene.
-SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<psl::SkillCall>& calls,
-                            const psl::SynonymTable& synonyms);
+SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<plan::SkillCall>& calls,
+                            const plan::SynonymTable& synonyms);
 
 // The whole planning step for a cell: llm.* backend, MakeSkillPlan, GroundSkillCalls.
 SayCanPlan MakeSayCanPlan(const envs::TaskInfo& task, const harness::ParamSet& params);

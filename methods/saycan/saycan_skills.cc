@@ -7,7 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "methods/scripted/pose_control.h"
+#include "methods/manipulation/pose_control.h"
 
 namespace methods::saycan {
 namespace {
@@ -155,11 +155,11 @@ Eigen::VectorXd Primitive::Act(const envs::Env& env, const envs::Obs& obs, const
   ++phase_steps_;
   // This step's command: xy and orientation held at the skill's start pose.
   double z = grip_z_;
-  if (phase_ == Phase::kDescend) z = ee.z() - (pick ? config_.pick_speed : config_.place_speed) * scripted::kMaxStepPos;
+  if (phase_ == Phase::kDescend) z = ee.z() - (pick ? config_.pick_speed : config_.place_speed) * manipulation::kMaxStepPos;
   if (phase_ == Phase::kLift || phase_ == Phase::kDone) z = grip_z_ + config_.lift_m;
   const bool closed = pick ? phase_ != Phase::kDescend : phase_ == Phase::kDescend;
-  return scripted::PoseAction(ee, obs.ee_quat_w.toRotationMatrix(), Eigen::Vector3d(xy_.x(), xy_.y(), z), rot_,
-                              closed ? scripted::kGripperClose : scripted::kGripperOpen);
+  return manipulation::PoseAction(ee, obs.ee_quat_w.toRotationMatrix(), Eigen::Vector3d(xy_.x(), xy_.y(), z), rot_,
+                              closed ? manipulation::kGripperClose : manipulation::kGripperOpen);
 }
 
 SayCanEpisode RunSayCanEpisode(psl::Sequencer& seq, uint64_t seed, const SkillConfig& config) {

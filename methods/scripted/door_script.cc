@@ -5,10 +5,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include "methods/scripted/pose_control.h"
+#include "methods/manipulation/arm_state.h"
+#include "methods/manipulation/pose_control.h"
 
 namespace methods::scripted {
 namespace {
+
+using manipulation::ClosingAxis;
+using manipulation::kGripperClose;
+using manipulation::kGripperOpen;
+using manipulation::PoseAction;
+using manipulation::RotationError;
+using manipulation::RotZ;
 
 constexpr int kDoor = 0;                 // TaskInfo object: the door (hinge body)
 constexpr int kHandle = 1;               // TaskInfo object: the latch with its handle

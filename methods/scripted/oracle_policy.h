@@ -23,7 +23,4 @@ class OraclePolicy {
 // Throws std::invalid_argument for a task that has no script.
 std::unique_ptr<OraclePolicy> MakeOraclePolicy(const envs::Env& env, const envs::Obs& reset_obs);
 
-// Unit vector from the right to the left finger pad, world frame (the gripper's closing axis).
-Eigen::Vector3d ClosingAxis(const envs::Env& env);
-
 }  // namespace methods::scripted

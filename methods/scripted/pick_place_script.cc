@@ -5,17 +5,25 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 
 #include "envs/core/panda.h"
-#include "methods/scripted/pose_control.h"
+#include "methods/manipulation/arm_state.h"
+#include "methods/manipulation/pose_control.h"
 
 namespace methods::scripted {
 namespace {
 
-constexpr double kHoverHeight = 0.06;        // grip site above the grasp point before descending, m
-constexpr double kTopClearance = 0.05;       // grip site above the object top while hovering, m
+using manipulation::AxisYaw;
+using manipulation::ClosingAxis;
+using manipulation::GraspSpecFor;
+using manipulation::kGripperClose;
+using manipulation::kGripperOpen;
+using manipulation::PoseAction;
+using manipulation::RotationError;
+using manipulation::RotZ;
+using manipulation::WrapAngle;
+
 constexpr double kTravelZ = 0.985;           // grip-site height for long moves (fingertips clear 0.90 walls, 0.95 pegs), m
 constexpr double kTravelXY = 0.05;           // "long move": xy distance above this, m
 constexpr double kMaxTurn = 0.45;            // largest commanded hand turn per step while carrying, rad
@@ -72,23 +80,6 @@ Eigen::Vector2d PlacePoint(const envs::Env& env, const envs::RegionInfo& region,
 }
 
 }  // namespace
-
-const GraspSpec& GraspSpecFor(const std::string& object_name) {
-  // grip_dz keeps the hand (0.043 m above the grip site) off tall objects and the fingertips off the floor.
-  static const std::map<std::string, GraspSpec> specs = {
-      // grip_dz  top   handle sym footprint carry_z release_z handle_to_robot square
-      {"cube", {0.0, 0.021, false, 2, 0.03, 0.88, 0.0, false}},
-      {"milk", {0.038, 0.072, false, 2, 0.03, 1.0, 0.907, false}},
-      {"bread", {0.0, 0.024, false, 2, 0.032, 0.955, 0.86, false}},
-      {"cereal", {0.045, 0.075, false, 1, 0.053, 1.005, 0.91, false}},
-      {"can", {0.01, 0.04, false, 0, 0.025, 0.97, 0.875, false}},
-      {"square_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, true, true}},
-      {"round_nut", {0.002, 0.01, true, 1, 0.0, 0.99, 0.86, true, false}},
-  };
-  auto it = specs.find(object_name);
-  if (it == specs.end()) throw std::invalid_argument(fmt::format("scripted: no grasp spec for object '{}'", object_name));
-  return it->second;
-}
 
 PickPlaceScript::PickPlaceScript(const envs::Env& env, const envs::Obs& reset_obs) {
   const envs::TaskInfo& info = env.task();
@@ -363,7 +354,7 @@ Eigen::VectorXd PickPlaceScript::Hover(const envs::Env& env, const Pick& pick, c
   const Eigen::Matrix3d rot = GraspRotation(env, pick);
   const double xy_error = (grasp - now.ee).head<2>().norm();
   const double sink = std::clamp(1.0 - (xy_error - kFunnelXY) / kFunnelXY, 0.0, 1.0);
-  const double hover = std::max(kHoverHeight, now.obj.z() + now.spec->top + kTopClearance - grasp.z());
+  const double hover = manipulation::PreGraspHeight(*now.spec, now.obj.z(), grasp.z());
   Eigen::Vector3d target = grasp + Eigen::Vector3d(0, 0, hover * (1.0 - sink));
   if (xy_error > kTravelXY) {  // far away: travel above walls and pegs, rising first if below that height
     if (now.ee.z() < kTravelZ - kReachedPos) target = Eigen::Vector3d(now.ee.x(), now.ee.y(), kTravelZ);

@@ -8,25 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "methods/manipulation/grasp_spec.h"
 #include "methods/scripted/oracle_policy.h"
 
 namespace methods::scripted {
 
-// How to pick one kind of object (privileged geometry of the robosuite stand-ins).
-struct GraspSpec {
-  double grip_dz = 0;          // grip-site height above the grasp reference point (object origin or handle), m
-  double top = 0;              // object top above its origin, m (the hover pose clears it)
-  bool at_handle = false;      // grasp reference = the object's "<name>_handle_site" (nuts)
-  int symmetry = 0;            // closing-axis alignment: 0 none (can), 1 along local y mod pi, 2 local x or y mod pi/2
-  double footprint = 0;        // horizontal radius, m (keeps placements off compartment walls)
-  double carry_z = 0;          // object origin height while carrying, m (clears bin walls / pegs)
-  double release_z = 0;        // object origin height at release, m
-  bool handle_to_robot = false; // nuts: turn the handle toward the robot base while carrying (keeps the arm off
-                                // full stretch over the far pegs)
-  bool square = false;          // square nut: the carried yaw must be 0 mod pi/2 to slide over the square peg
-};
-// The spec of a TaskInfo object name ("cube", "milk", "square_nut", ...). Throws std::invalid_argument.
-const GraspSpec& GraspSpecFor(const std::string& object_name);
+using manipulation::GraspSpec;
 
 class PickPlaceScript final : public OraclePolicy {
  public:

@@ -1,7 +1,8 @@
 // The symbolic half of `tamp`: a STRIPS domain of pick, place, push, turn and open operators over ground atoms
 // such as "HandEmpty", "Holding(can)", "In(can,compartment3)", "On(square_nut,gold_peg)", "DoorOpen(door)",
 // one problem per task (init from the privileged state, goal from the task's success test; TaskProblem), and
-// a forward breadth-first search for the operator skeletons (methods.md §4.3; PDDLStream's discrete layer).
+// a forward breadth-first search for the operator skeletons (PDDLStream's discrete layer;
+// methods/tamp/README.md).
 // Pure logic: no MuJoCo; TaskProblem reads only TaskInfo and State.
 #pragma once
 

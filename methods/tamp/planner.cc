@@ -14,21 +14,19 @@
 #include "methods/planning/joint_planner.h"
 #include "methods/planning/robot_spheres.h"
 #include "methods/planning/sim_checker.h"
-#include "methods/psl/seq_motion.h"
-#include "methods/scripted/oracle_policy.h"
-#include "methods/scripted/pick_place_script.h"
-#include "methods/scripted/pose_control.h"
+#include "methods/manipulation/arm_state.h"
+#include "methods/manipulation/grasp_spec.h"
+#include "methods/manipulation/pose_control.h"
 
 namespace methods::tamp {
 namespace {
 
-using scripted::AxisYaw;
-using scripted::GraspSpecFor;
-using scripted::RotZ;
-using scripted::WrapAngle;
+using manipulation::AxisYaw;
+using manipulation::GraspSpec;
+using manipulation::GraspSpecFor;
+using manipulation::RotZ;
+using manipulation::WrapAngle;
 
-constexpr double kHoverHeight = 0.06;     // pre-grasp: grip site at least this far above the grasp, m
-constexpr double kTopClearance = 0.05;    // ... and this far above the object top, m
 constexpr double kWallMargin = 0.015;     // placements keep object and fingers this far inside compartment walls, m
 constexpr double kFingerThickness = 0.025; // a finger's reach beyond the grasped width along the closing axis, m
 constexpr double kFingerHalfWidth = 0.012; // a finger's half width across the closing axis, m
@@ -38,8 +36,6 @@ constexpr double kLineStepM = 0.01;       // straight segments: one IK point per
 constexpr double kLineMaxJump = 0.2;      // largest joint change (inf-norm) between two points of a line, rad
 constexpr double kLiftSkipM = 0.02;       // lifting: the first 2 cm (object still on its support) are not checked
 constexpr double kCheckRes = 0.02;        // joint-space resolution of segment checks, rad
-constexpr double kStartEscapeRad = 0.2;   // a start in contact is left through this joint-space ball (as seq_motion)
-constexpr double kCheckerMargin = 0.005;  // sim checker margin on robot/held geoms, m (as the Sequencer's)
 constexpr double kSupportSkipM = 0.015;   // the last 1.5 cm of a bin lowering and the first of the retreat are not
                                           // checked (fingertips near the bin floor), m
 constexpr size_t kGraspYaws = 3;          // grasp yaws per height (the smallest hand turns)
@@ -96,13 +92,13 @@ struct TampPlanner::Impl {
 
   Impl(const envs::Env& e, TampConfig c, uint64_t s)
       : env(e), task(e.task()), config(std::move(c)), rng(s), seed(s), robot(e.model(), e.arm_qpos_adr()),
-        ik(e.model()), limits(psl::ArmLimits(e)), arm_adr(e.arm_qpos_adr()), world(mj_makeData(e.model())) {
+        ik(e.model()), limits(manipulation::ArmLimits(e)), arm_adr(e.arm_qpos_adr()), world(mj_makeData(e.model())) {
     const mjData* d = env.data();
     Eigen::Matrix3d site_rot;
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) site_rot(r, k) = d->site_xmat[9 * env.ee_site_id() + 3 * r + k];
     down_rot = site_rot;
-    closing_local = site_rot.transpose() * scripted::ClosingAxis(env);
+    closing_local = site_rot.transpose() * manipulation::ClosingAxis(env);
     const int base = mj_name2id(env.model(), mjOBJ_BODY, envs::panda::kBaseBody);
     base_xy = Eigen::Vector2d(env.data()->xpos[3 * base], env.data()->xpos[3 * base + 1]);
   }
@@ -161,7 +157,7 @@ struct TampPlanner::Impl {
 
   // held >= 0: the fingers are set to finger_half (m per finger, the grasped width) in the checker's copy.
   std::unique_ptr<planning::SimChecker> Checker(const std::vector<double>& qpos, int held, int ignored,
-                                               double finger_half = -1, double margin = kCheckerMargin) const {
+                                               double finger_half = -1, double margin = planning::kMotionMarginM) const {
     Load(qpos);
     if (finger_half >= 0) {
       const mjModel* m = env.model();
@@ -244,16 +240,12 @@ struct TampPlanner::Impl {
 
   bool Motion(const planning::CollisionChecker& checker, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
               std::vector<Eigen::VectorXd>* path) {
-    const bool start_free = checker.IsValid(start);
-    const planning::FunctionChecker escape(
-        [&](const Eigen::VectorXd& q) { return checker.IsValid(q) || (q - start).norm() < kStartEscapeRad; });
     planning::JointPlannerConfig pc;
     pc.planner = config.planner;
     const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
     pc.time_s = std::max(0.05, std::min(config.motion_time_s, left));
     pc.seed = seed;
-    const planning::JointPath jp = planning::PlanJointPath(
-        start_free ? checker : static_cast<const planning::CollisionChecker&>(escape), limits, start, goal, pc);
+    const planning::JointPath jp = planning::PlanJointPathFromContact(checker, limits, start, goal, pc);
     if (jp.status != planning::PlanStatus::kSolved) return false;
     *path = jp.waypoints;
     return true;
@@ -267,7 +259,7 @@ struct TampPlanner::Impl {
 
   std::vector<Grasp> SampleGrasps(const std::vector<double>& qpos, int object, int n) {
     const envs::ObjectInfo& info = task.objects.at(object);
-    const scripted::GraspSpec& spec = GraspSpecFor(info.name);
+    const GraspSpec& spec = GraspSpecFor(info.name);
     Eigen::Vector3d obj_p;
     Eigen::Quaterniond obj_q;
     ObjectPose(qpos, object, &obj_p, &obj_q);
@@ -302,7 +294,7 @@ struct TampPlanner::Impl {
       g.hand_pos = ref + Eigen::Vector3d(0, 0, spec.grip_dz + kGraspRaiseM * (i / static_cast<int>(turns.size())));
       g.obj_pos = obj_p;
       g.obj_quat = obj_q;
-      g.hover_m = std::max(kHoverHeight, obj_p.z() + spec.top + kTopClearance - g.hand_pos.z());
+      g.hover_m = manipulation::PreGraspHeight(spec, obj_p.z(), g.hand_pos.z());
       g.finger_half = HalfWidthAtGrasp(qpos, object, g);
       out.push_back(g);
     }
@@ -311,7 +303,7 @@ struct TampPlanner::Impl {
 
   std::vector<Placement> SamplePlacements(const Grasp& grasp, int object, int region, int n) {
     const envs::ObjectInfo& info = task.objects.at(object);
-    const scripted::GraspSpec& spec = GraspSpecFor(info.name);
+    const GraspSpec& spec = GraspSpecFor(info.name);
     const envs::RegionInfo& r = task.regions.at(region);
     const Eigen::Vector2d c = r.center_w.head<2>();
     const double hand_turn0 = std::atan2((grasp.hand_rot * closing_local).y(), (grasp.hand_rot * closing_local).x()) -
@@ -423,7 +415,7 @@ struct TampPlanner::Impl {
     const int ki = static_cast<int>(k);
     if (a.kind == OpKind::kPick) {
       const int o = ObjectIndex(a.object);
-      const scripted::GraspSpec& spec = GraspSpecFor(a.object);
+      const GraspSpec& spec = GraspSpecFor(a.object);
       const auto free = Checker(node.qpos, -1, -1);
       const auto touch = Checker(node.qpos, -1, o, -1, kNearMargin);
       for (const Grasp& g : SampleGrasps(node.qpos, o, config.samples)) {
@@ -579,7 +571,7 @@ struct TampPlanner::Impl {
     }
     Node root;
     root.qpos = RestingState();
-    root.q = psl::ArmJoints(env);
+    root.q = manipulation::ArmJoints(env);
     for (const std::vector<Action>& skeleton : skeletons) {
       std::vector<Segment> segments;
       if (Refine(skeleton, 0, root, &segments)) {

@@ -1,7 +1,7 @@
 // The geometric half of `tamp`: samplers (grasps, placements), IK for the key poses, straight approach / lift /
 // lower / retreat segments checked in joint space, OMPL motion plans with the `sim` collision checker (the held
 // object attached while moving it), and depth-first refinement of an operator skeleton with backtracking over
-// the samples (methods.md §4.4). Works on a scratch copy of the privileged simulator state; never steps the env.
+// the samples (methods/tamp/README.md). Works on a scratch copy of the privileged simulator state; never steps the env.
 #pragma once
 
 #include <Eigen/Core>

@@ -7,7 +7,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "methods/psl/seq_motion.h"
+#include "methods/manipulation/arm_state.h"
 #include "methods/tamp/domain.h"
 
 namespace methods {
@@ -147,7 +147,7 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
   const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(config.planner.budget_s));
   std::string first_problem;  // first outcome that differed from the plan
-  Eigen::VectorXd hold_q = psl::ArmJoints(env);  // the last joint target commanded
+  Eigen::VectorXd hold_q = manipulation::ArmJoints(env);  // the last joint target commanded
   for (int attempt = 0;; ++attempt) {
     const auto t0 = std::chrono::steady_clock::now();
     const TampPlan plan = planner.Plan(deadline);
@@ -161,7 +161,7 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
       break;
     }
     bool deviated = false;
-    hold_q = psl::ArmJoints(env);
+    hold_q = manipulation::ArmJoints(env);
     for (const Segment& s : plan.segments) {
       const int before = ep.outcome.length;
       const bool in_time = ExecuteSegment(env, s, config.track_step_rad, &stepper, &hold_q);
@@ -176,7 +176,7 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
     if (stepper.done() || !deviated) break;
     if (attempt >= config.max_replans) break;
     ++ep.replans;
-    const Eigen::VectorXd hold = psl::ArmJoints(env);
+    const Eigen::VectorXd hold = manipulation::ArmJoints(env);
     for (int i = 0; i < kReleaseOnReplanSteps && stepper.Step(hold, -1.0); ++i) {
     }
     if (stepper.done()) break;

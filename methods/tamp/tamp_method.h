@@ -1,4 +1,4 @@
-// The `tamp` method: a TAMP-style planner with privileged simulator state (paper App. E.3; methods.md §4).
+// The `tamp` method: a TAMP-style planner with privileged simulator state (paper App. E.3; methods/tamp/README.md).
 // Per episode: the task's symbolic problem (domain.h) gives operator skeletons, the planner (planner.h)
 // refines one with samplers and backtracking within a wall-clock budget, and the plan is executed with the
 // joint-target controller (Env::StepJointTarget) and the gripper. When a step's outcome differs from its effect

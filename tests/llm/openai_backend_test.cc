@@ -2,7 +2,7 @@
 // 200, 429 then 200, 500 until give-up, 4xx, malformed JSON, timeout, refused connection, record mode.
 // Eigen (through envs/env.h) comes before httplib.h: httplib pulls in <resolv.h>, whose `_res` macro breaks
 // Eigen's headers when they come after it.
-#include "methods/psl/plan_make.h"
+#include "methods/plan/make.h"
 
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -22,7 +22,7 @@
 #include "methods/llm/openai_backend.h"
 #include "methods/llm/recorded_backend.h"
 #include "methods/llm/response_store.h"
-#include "methods/psl/plan_make.h"
+#include "methods/plan/make.h"
 #include "tests/llm/rs_fixtures.h"
 
 namespace {
@@ -262,14 +262,14 @@ TEST(RecordMode, LiveAnswersLandInTheStoreAndTheRecordedBackendServesThemOffline
   task.description = "lift the cube that is red.";
   {
     auto live = llm::MakeBackend(config);
-    const auto plan = methods::psl::MakePlan(task, methods::psl::PlanConfig(), *live);
+    const auto plan = methods::plan::MakePlan(task, methods::plan::PlanConfig(), *live);
     ASSERT_TRUE(plan) << plan.error;
     EXPECT_EQ(plan.steps.size(), 1u);
   }
   config.backend = "recorded";
   config.record = false;
   auto offline = llm::MakeBackend(config);
-  const auto replay = methods::psl::MakePlan(task, methods::psl::PlanConfig(), *offline);
+  const auto replay = methods::plan::MakePlan(task, methods::plan::PlanConfig(), *offline);
   ASSERT_TRUE(replay) << replay.error;
   EXPECT_EQ(replay.steps[0].region, "red cube");
   EXPECT_EQ(server.attempts(), 1);  // the replay did not touch the server

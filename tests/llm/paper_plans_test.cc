@@ -5,19 +5,19 @@
 #include "methods/llm/prompt_library.h"
 #include "methods/llm/recorded_backend.h"
 #include "methods/llm/response_store.h"
-#include "methods/psl/plan_make.h"
-#include "methods/psl/plan_parse.h"
+#include "methods/plan/make.h"
+#include "methods/plan/parse.h"
 #include "tests/llm/rs_fixtures.h"
 
 namespace {
 
-using methods::psl::ParsePlan;
+using methods::plan::ParsePlan;
 
 llm::CompletionRequest PaperRequest(const llm::PromptLibrary& library, const llm::PaperTask& task) {
   llm::CompletionRequest request;
   request.model = "gpt-4";
   request.temperature = 0;
-  request.system = methods::psl::PlanConfig().system;
+  request.system = methods::plan::PlanConfig().system;
   request.prompt = library.PslPrompt(task.description);
   return request;
 }
@@ -71,14 +71,14 @@ TEST(PaperPlans, EveryRobosuitePlanGroundsFullyInItsFixtureScene) {
     SCOPED_TRACE(paper.name);
     envs::TaskInfo task = test_llm::RsScene(paper.name);
     task.description = paper.description;
-    const auto result = methods::psl::MakePlan(task, methods::psl::PlanConfig(), backend);
+    const auto result = methods::plan::MakePlan(task, methods::plan::PlanConfig(), backend);
     ASSERT_TRUE(result) << result.error;
     EXPECT_TRUE(result.dropped.empty());
     ASSERT_EQ(result.steps.size(), paper.plan.size());
     for (size_t i = 0; i < paper.plan.size(); ++i) {
       EXPECT_EQ(result.steps[i].region, paper.plan[i].first);
       EXPECT_EQ(result.steps[i].condition, paper.plan[i].second);
-      EXPECT_EQ(result.grounded[i].grounding.status, methods::psl::GroundStatus::kGrounded);
+      EXPECT_EQ(result.grounded[i].grounding.status, methods::plan::GroundStatus::kGrounded);
     }
   }
 }

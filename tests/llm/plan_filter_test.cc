@@ -2,28 +2,28 @@
 #include <gtest/gtest.h>
 
 #include "methods/llm/prompt_library.h"
-#include "methods/psl/plan_filter.h"
+#include "methods/plan/filter.h"
 #include "methods/llm/recorded_backend.h"
 #include "methods/llm/response_store.h"
-#include "methods/psl/plan_make.h"
+#include "methods/plan/make.h"
 #include "tests/llm/rs_fixtures.h"
 
 namespace {
 
-using methods::psl::DropReason;
-using methods::psl::PlanFromAnswer;
-using methods::psl::PlanStatus;
+using methods::plan::DropReason;
+using methods::plan::PlanFromAnswer;
+using methods::plan::PlanStatus;
 
-const methods::psl::SynonymTable& Synonyms() {
+const methods::plan::SynonymTable& Synonyms() {
   static const llm::PromptLibrary library;
   return library.synonyms();
 }
 
-methods::psl::PlanResult Plan(const envs::TaskInfo& task, const std::string& answer) {
+methods::plan::PlanResult Plan(const envs::TaskInfo& task, const std::string& answer) {
   return PlanFromAnswer(task, answer, Synonyms());
 }
 
-std::vector<DropReason> Reasons(const methods::psl::PlanResult& r) {
+std::vector<DropReason> Reasons(const methods::plan::PlanResult& r) {
   std::vector<DropReason> out;
   for (const auto& d : r.dropped) out.push_back(d.reason);
   return out;
@@ -107,7 +107,7 @@ TEST(MakePlan, UsesTheAppendixGDescriptionWhenTheTaskHasNone) {
     c.text = R"([("milk", "grasp"), ("bin 2", "place")])";
     return c;
   });
-  const auto r = methods::psl::MakePlan(task, methods::psl::PlanConfig(), backend);
+  const auto r = methods::plan::MakePlan(task, methods::plan::PlanConfig(), backend);
   ASSERT_TRUE(r) << r.error;
   EXPECT_NE(seen.prompt.find("Task description: milk goes into bin 2. Give me"), std::string::npos) << seen.prompt;
   EXPECT_EQ(seen.model, "gpt-4");
@@ -119,7 +119,7 @@ TEST(MakePlan, BackendFailureIsAnLlmFailedStatusCarryingTheBackendsError) {
   task.description = "lift the red cube, gently.";  // not what App. G recorded
   llm::ResponseStore store(llm::DefaultStoreDir());
   llm::RecordedBackend backend(&store);
-  const auto r = methods::psl::MakePlan(task, methods::psl::PlanConfig(), backend);
+  const auto r = methods::plan::MakePlan(task, methods::plan::PlanConfig(), backend);
   EXPECT_EQ(r.status, PlanStatus::kLlmFailed);
   EXPECT_EQ(r.completion.status, llm::CompletionStatus::kNotRecorded);
   EXPECT_NE(r.error.find(llm::ResponseStore::Key({"gpt-4", 0, "You are a helpful assistant.", r.prompt, 0})),
@@ -134,7 +134,7 @@ TEST(MakePlan, TaskWithoutAnyDescriptionIsReported) {
     ADD_FAILURE() << "the backend must not be called";
     return {};
   });
-  EXPECT_EQ(methods::psl::MakePlan(task, methods::psl::PlanConfig(), never).status, PlanStatus::kNoDescription);
+  EXPECT_EQ(methods::plan::MakePlan(task, methods::plan::PlanConfig(), never).status, PlanStatus::kNoDescription);
 }
 
 }  // namespace

@@ -2,22 +2,22 @@
 #include <gtest/gtest.h>
 
 #include "methods/llm/prompt_library.h"
-#include "methods/psl/plan_ground.h"
+#include "methods/plan/ground.h"
 #include "tests/llm/rs_fixtures.h"
 
 namespace {
 
-using methods::psl::GroundStatus;
-using methods::psl::Grounder;
-using methods::psl::MatchKind;
+using methods::plan::GroundStatus;
+using methods::plan::Grounder;
+using methods::plan::MatchKind;
 
-const methods::psl::SynonymTable& Synonyms() {
+const methods::plan::SynonymTable& Synonyms() {
   static const llm::PromptLibrary library;
   return library.synonyms();
 }
 
 TEST(NormalizedTokens, LowerCasePunctuationArticlesPluralsAndDigits) {
-  using methods::psl::NormalizedTokens;
+  using methods::plan::NormalizedTokens;
   EXPECT_EQ(NormalizedTokens("The Bin1"), (std::vector<std::string>{"bin", "1"}));
   EXPECT_EQ(NormalizedTokens("square_nut"), (std::vector<std::string>{"square", "nut"}));
   EXPECT_EQ(NormalizedTokens("boxes of cereal!"), (std::vector<std::string>{"box", "of", "cereal"}));

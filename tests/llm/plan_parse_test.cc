@@ -5,12 +5,12 @@
 #include <utility>
 #include <vector>
 
-#include "methods/psl/plan_parse.h"
+#include "methods/plan/parse.h"
 
 namespace {
 
-using methods::psl::ParsePlan;
-using methods::psl::ParseStatus;
+using methods::plan::ParsePlan;
+using methods::plan::ParseStatus;
 using Pairs = std::vector<std::pair<std::string, std::string>>;
 
 struct Case {
@@ -80,7 +80,7 @@ class ParsePlanCase : public ::testing::TestWithParam<Case> {};
 TEST_P(ParsePlanCase, ParsesAsSpecified) {
   const Case& c = GetParam();
   const auto plan = ParsePlan(c.answer);
-  EXPECT_EQ(plan.status, c.status) << methods::psl::AsString(plan.status);
+  EXPECT_EQ(plan.status, c.status) << methods::plan::AsString(plan.status);
   Pairs got;
   for (const auto& s : plan.steps) got.emplace_back(s.region, s.condition);
   EXPECT_EQ(got, c.steps);
@@ -101,11 +101,11 @@ TEST(ParsePlan, ProseGroupsOutsideTheListAreNotSteps) {
   const auto plan = ParsePlan("Using (grasp, place):\n[(\"can\", \"grasp\")]\n(bin 1, place) is not needed.");
   ASSERT_EQ(plan.steps.size(), 1u);
   EXPECT_EQ(plan.steps[0].region, "can");
-  EXPECT_EQ(plan.format, methods::psl::PlanFormat::kBracketed);
+  EXPECT_EQ(plan.format, methods::plan::PlanFormat::kBracketed);
 }
 
 TEST(CanonicalCondition, AcceptsTheSixConditionsAndTheirInflectionsOnly) {
-  using methods::psl::CanonicalCondition;
+  using methods::plan::CanonicalCondition;
   EXPECT_EQ(CanonicalCondition("Grasp"), "grasp");
   EXPECT_EQ(CanonicalCondition("placed"), "place");
   EXPECT_EQ(CanonicalCondition("pushing"), "push");
@@ -133,13 +133,13 @@ TEST(ParsePlan, NeverThrowsOnRandomBracketSoup) {
   for (int i = 0; i < 3000; ++i) {
     std::string answer;
     for (size_t n = length(rng); n > 0; --n) answer += pieces[pick(rng)];
-    methods::psl::ParsedPlan plan;
+    methods::plan::ParsedPlan plan;
     ASSERT_NO_THROW(plan = ParsePlan(answer)) << answer;
     for (const auto& s : plan.steps) {
       EXPECT_FALSE(s.region.empty()) << answer;
       EXPECT_FALSE(s.condition.empty()) << answer;
     }
-    ASSERT_NO_THROW(methods::psl::ParseItemList(answer)) << answer;
+    ASSERT_NO_THROW(methods::plan::ParseItemList(answer)) << answer;
   }
 }
 

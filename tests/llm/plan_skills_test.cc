@@ -2,20 +2,20 @@
 #include <gtest/gtest.h>
 
 #include "methods/llm/prompt_library.h"
-#include "methods/psl/plan_parse.h"
-#include "methods/psl/plan_skills.h"
+#include "methods/plan/parse.h"
+#include "methods/plan/skills.h"
 
 namespace {
 
-using methods::psl::ParseSkillPlan;
-using methods::psl::SkillDropReason;
+using methods::plan::ParseSkillPlan;
+using methods::plan::SkillDropReason;
 
 const std::vector<std::string>& Robosuite() {
   static const llm::PromptLibrary library;
   return library.SkillLibrary("robosuite");
 }
 
-std::vector<std::pair<std::string, std::string>> Calls(const methods::psl::SkillPlan& plan) {
+std::vector<std::pair<std::string, std::string>> Calls(const methods::plan::SkillPlan& plan) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& c : plan.calls) out.emplace_back(c.skill, c.argument);
   return out;
@@ -24,7 +24,7 @@ std::vector<std::pair<std::string, std::string>> Calls(const methods::psl::Skill
 const std::vector<std::pair<std::string, std::string>> kCanIntoBin1 = {{"pick can", ""}, {"put can on/in X", "bin 1"}};
 
 TEST(ParseItemList, ListsLinesAndCommaSeparatedItems) {
-  using methods::psl::ParseItemList;
+  using methods::plan::ParseItemList;
   EXPECT_EQ(ParseItemList(R"(["pick can", "put can in bin 1"])"),
             (std::vector<std::string>{"pick can", "put can in bin 1"}));
   EXPECT_EQ(ParseItemList("Plan:\n1. pick can\n2. put can in bin 1."),
@@ -35,7 +35,7 @@ TEST(ParseItemList, ListsLinesAndCommaSeparatedItems) {
 
 TEST(ParseSkillPlan, JsonListOfLibrarySkillsBindsX) {
   const auto plan = ParseSkillPlan(R"(["pick can", "put can on/in bin 1"])", Robosuite());
-  EXPECT_EQ(plan.status, methods::psl::ParseStatus::kOk);
+  EXPECT_EQ(plan.status, methods::plan::ParseStatus::kOk);
   EXPECT_EQ(Calls(plan), kCanIntoBin1);
   EXPECT_TRUE(plan.dropped.empty());
 }
@@ -59,8 +59,8 @@ TEST(ParseSkillPlan, SkillsOutsideTheLibraryAreDroppedWithAReason) {
 }
 
 TEST(ParseSkillPlan, NothingFromTheLibraryIsNoSteps) {
-  EXPECT_EQ(ParseSkillPlan("I cannot do that.", Robosuite()).status, methods::psl::ParseStatus::kNoSteps);
-  EXPECT_EQ(ParseSkillPlan("", Robosuite()).status, methods::psl::ParseStatus::kEmptyAnswer);
+  EXPECT_EQ(ParseSkillPlan("I cannot do that.", Robosuite()).status, methods::plan::ParseStatus::kNoSteps);
+  EXPECT_EQ(ParseSkillPlan("", Robosuite()).status, methods::plan::ParseStatus::kEmptyAnswer);
 }
 
 TEST(ParseSkillPlan, DoorSkillsWithoutArguments) {
@@ -85,7 +85,7 @@ TEST(MakeSkillPlan, SendsTheSuitesSayCanPromptAndParsesTheAnswer) {
     c.text = "1. pick can\n2. put can in bin 1\n3. celebrate";
     return c;
   });
-  const auto result = methods::psl::MakeSkillPlan(task, methods::psl::PlanConfig(), backend);
+  const auto result = methods::plan::MakeSkillPlan(task, methods::plan::PlanConfig(), backend);
   ASSERT_TRUE(result) << result.error;
   EXPECT_EQ(seen.prompt.rfind("Given the following library of robot skills: pick can, pick milk,", 0), 0u) << seen.prompt;
   EXPECT_NE(seen.prompt.find("Task description: can goes into bin 1. Give me"), std::string::npos);
@@ -102,10 +102,10 @@ TEST(MakeSkillPlan, AnswerWithNoLibrarySkillIsAnEmptyPlan) {
     c.text = "[\"lift red cube\"]";
     return c;
   });
-  EXPECT_EQ(methods::psl::MakeSkillPlan(task, methods::psl::PlanConfig(), backend).status,
-            methods::psl::PlanStatus::kEmptyPlan);
+  EXPECT_EQ(methods::plan::MakeSkillPlan(task, methods::plan::PlanConfig(), backend).status,
+            methods::plan::PlanStatus::kEmptyPlan);
   task.suite = "unknown-suite";
-  EXPECT_THROW(methods::psl::MakeSkillPlan(task, methods::psl::PlanConfig(), backend), std::logic_error);
+  EXPECT_THROW(methods::plan::MakeSkillPlan(task, methods::plan::PlanConfig(), backend), std::logic_error);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include "methods/llm/prompt_library.h"
 #include "methods/llm/recorded_backend.h"
 #include "methods/llm/response_store.h"
-#include "methods/psl/plan_make.h"
+#include "methods/plan/make.h"
 
 namespace {
 
@@ -21,14 +21,14 @@ void ExpectRecordedPlanGroundsFully(const envs::TaskInfo& info) {
   ASSERT_NE(paper, nullptr) << "App. G (prompts/tasks.yaml) does not list " << info.name;
   EXPECT_EQ(info.description, paper->description) << "the env's description differs from App. G, so the "
                                                      "recorded answer would not be found";
-  const auto plan = methods::psl::MakePlan(info, methods::psl::PlanConfig(), backend);
+  const auto plan = methods::plan::MakePlan(info, methods::plan::PlanConfig(), backend);
   ASSERT_TRUE(plan) << plan.error;
   for (const auto& d : plan.dropped) ADD_FAILURE() << "dropped: " << d.detail;
   ASSERT_EQ(plan.steps.size(), paper->plan.size());
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     EXPECT_EQ(plan.steps[i].region, paper->plan[i].first);
     EXPECT_EQ(plan.steps[i].condition, paper->plan[i].second);
-    ASSERT_EQ(plan.grounded[i].grounding.status, methods::psl::GroundStatus::kGrounded);
+    ASSERT_EQ(plan.grounded[i].grounding.status, methods::plan::GroundStatus::kGrounded);
   }
   // The env's own plan field is App. G's too.
   ASSERT_EQ(info.plan.size(), plan.steps.size());
@@ -48,7 +48,7 @@ TEST(RobosuiteTasks, GroundedTargetsAreTheRightObjectsAndCompartments) {
   const auto info = envs::robosuite::MakeRobosuiteTask("RS-CanBread")->Info();
   static const llm::ResponseStore store(llm::DefaultStoreDir());
   llm::RecordedBackend backend(&store);
-  const auto plan = methods::psl::MakePlan(info, methods::psl::PlanConfig(), backend);
+  const auto plan = methods::plan::MakePlan(info, methods::plan::PlanConfig(), backend);
   ASSERT_TRUE(plan) << plan.error;
   ASSERT_EQ(plan.grounded.size(), 4u);
   const auto& g = plan.grounded;

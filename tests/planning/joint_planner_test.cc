@@ -47,6 +47,26 @@ TEST_P(PlannerTest, FindsAPathAroundTheWallThatMuJoCoFindsCollisionFree) {
 
 INSTANTIATE_TEST_SUITE_P(Planners, PlannerTest, testing::Values("aitstar", "rrtconnect"));
 
+// A start inside an obstacle (a slab |q0| < 0.1 rad) is left through the escape ball; the rest of the path stays
+// outside the slab, and a start that is free is planned as by PlanJointPath.
+TEST(JointPlanner, StartInContactIsLeftThroughTheEscapeBallOnly) {
+  const planning::FunctionChecker slab([](const Eigen::VectorXd& q) { return std::abs(q[0]) >= 0.1; });
+  const Eigen::Vector3d start(0.05, 0, 0), goal(1.0, 0.5, 0);
+  planning::JointPlannerConfig config;
+  config.planner = "rrtconnect";
+  EXPECT_EQ(planning::PlanJointPath(slab, ToyLimits(), start, goal, config).status, planning::PlanStatus::kStartInvalid);
+  bool escaped = false;
+  const planning::JointPath path = planning::PlanJointPathFromContact(slab, ToyLimits(), start, goal, config, &escaped);
+  ASSERT_EQ(path.status, planning::PlanStatus::kSolved);
+  EXPECT_TRUE(escaped);
+  for (const Eigen::VectorXd& q : path.waypoints)
+    EXPECT_TRUE(slab.IsValid(q) || (q - start).norm() < planning::kStartEscapeRad) << q.transpose();
+  EXPECT_EQ(planning::PlanJointPathFromContact(slab, ToyLimits(), Eigen::Vector3d(0.5, 0, 0), goal, config, &escaped)
+                .status,
+            planning::PlanStatus::kSolved);
+  EXPECT_FALSE(escaped);
+}
+
 TEST(JointPlanner, InvalidEndpointsAreStatusesNotExceptions) {
   ToyArm arm;
   planning::RobotSpheres robot(arm.model, arm.arm_qpos_adr);

@@ -120,7 +120,7 @@ TEST(OracleScripts, UnknownObjectHasNoGraspSpec) {
   auto env = envs::MakeEnv("RS-Lift");
   envs::Obs obs = env->Reset(0);
   EXPECT_NO_THROW(MakeOraclePolicy(*env, obs));
-  EXPECT_THROW(GraspSpecFor("teapot"), std::invalid_argument);
+  EXPECT_THROW(manipulation::GraspSpecFor("teapot"), std::invalid_argument);
 }
 
 }  // namespace

@@ -7,9 +7,9 @@
 #include "envs/registry.h"
 #include "methods/llm/llm_config.h"
 #include "methods/llm/prompt_library.h"
-#include "methods/psl/plan_make.h"
+#include "methods/plan/make.h"
 #include "methods/method.h"
-#include "methods/psl/plan_skills.h"
+#include "methods/plan/skills.h"
 #include "methods/saycan/saycan_plan.h"
 
 namespace methods::saycan {
@@ -37,7 +37,7 @@ TEST(SayCanPlan, EveryRobosuiteTaskHasARecordedSkillPlan) {
     if (env->task().suite != "robosuite") continue;
     ++robosuite;
     const auto backend = llm::MakeBackend(llm::LlmConfigFromParams(params));
-    const psl::SkillPlanResult result = psl::MakeSkillPlan(env->task(), psl::PlanConfigFromParams(params), *backend);
+    const plan::SkillPlanResult result = plan::MakeSkillPlan(env->task(), plan::PlanConfigFromParams(params), *backend);
     ASSERT_TRUE(result) << name << ": " << result.error;
     EXPECT_TRUE(result.plan.dropped.empty()) << name;
     EXPECT_FALSE(result.plan.calls.empty()) << name;
@@ -77,17 +77,17 @@ TEST(SayCanPlan, LabelsThatMatchNothingFailAsGrounding) {
   const llm::PromptLibrary library(llm::DefaultPromptsDir());
   const std::vector<std::string>& skills = library.SkillLibrary("robosuite");
   // A gold nut is not in RS-Can's scene.
-  const psl::SkillPlan nut = psl::ParseSkillPlan("1. pick gold nut\n2. put gold nut on/in bin 1", skills);
+  const plan::SkillPlan nut = plan::ParseSkillPlan("1. pick gold nut\n2. put gold nut on/in bin 1", skills);
   ASSERT_EQ(nut.calls.size(), 2u);
   const SayCanPlan a = GroundSkillCalls(env->task(), nut.calls, library.synonyms());
   EXPECT_EQ(a.failure, PlanFailure::kGrounding);
   EXPECT_TRUE(a.steps.empty());
   // A put onto something that is not a region.
-  const psl::SkillPlan onto_can = psl::ParseSkillPlan("1. pick can\n2. put can on/in can", skills);
+  const plan::SkillPlan onto_can = plan::ParseSkillPlan("1. pick can\n2. put can on/in can", skills);
   const SayCanPlan b = GroundSkillCalls(env->task(), onto_can.calls, library.synonyms());
   EXPECT_EQ(b.failure, PlanFailure::kGrounding);
   // The recorded answer grounds: pick can (object), put on bin 1 (region).
-  const psl::SkillPlan good = psl::ParseSkillPlan("1. pick can\n2. put can on/in bin 1", skills);
+  const plan::SkillPlan good = plan::ParseSkillPlan("1. pick can\n2. put can on/in bin 1", skills);
   const SayCanPlan c = GroundSkillCalls(env->task(), good.calls, library.synonyms());
   ASSERT_TRUE(c) << c.error;
   EXPECT_EQ(env->task().objects[c.steps[0].object].name, "can");

@@ -6,7 +6,7 @@
 
 #include "envs/registry.h"
 #include "harness/api/recorder.h"
-#include "methods/scripted/pose_control.h"
+#include "methods/manipulation/pose_control.h"
 #include "methods/tamp/domain.h"
 #include "methods/tamp/planner.h"
 #include "methods/tamp/tamp_method.h"
@@ -157,8 +157,8 @@ TEST(TampSamplers, PlacementsLieInsideTheirRegion) {
       // The hand keeps its grasp: object-to-hand offset turned with the object.
       EXPECT_NEAR((p.hand_pos - p.obj_pos).norm(), (grasps.front().hand_pos - grasps.front().obj_pos).norm(), 1e-9);
       if (task == "RS-NutSquare") {  // squared with the peg
-        const double yaw = methods::scripted::AxisYaw(p.obj_quat, 0);
-        EXPECT_NEAR(methods::scripted::WrapAngle(yaw, M_PI / 2), 0.0, 1e-6);
+        const double yaw = methods::manipulation::AxisYaw(p.obj_quat, 0);
+        EXPECT_NEAR(methods::manipulation::WrapAngle(yaw, M_PI / 2), 0.0, 1e-6);
       }
     }
   }

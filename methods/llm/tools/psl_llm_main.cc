@@ -13,8 +13,8 @@
 #include "methods/llm/prompt_library.h"
 #include "methods/llm/recorded_backend.h"
 #include "methods/llm/response_store.h"
-#include "methods/psl/plan_make.h"
-#include "methods/psl/plan_parse.h"
+#include "methods/plan/make.h"
+#include "methods/plan/parse.h"
 
 namespace {
 
@@ -30,7 +30,7 @@ llm::CompletionRequest BuildRequest(const llm::PromptLibrary& library, const Opt
   llm::CompletionRequest r;
   r.model = o.llm.model;
   r.temperature = o.llm.temperature;
-  r.system = methods::psl::PlanConfig().system;
+  r.system = methods::plan::PlanConfig().system;
   r.prompt = o.saycan ? library.SayCanPrompt(task->suite, task->description) : library.PslPrompt(task->description);
   return r;
 }
@@ -59,8 +59,8 @@ int Ask(const llm::PromptLibrary& library, const Options& o) {
   }
   std::printf("answer: %s\n", c.text.c_str());
   if (!o.saycan) {
-    const auto parsed = methods::psl::ParsePlan(c.text);
-    std::printf("parsed (%s):\n", methods::psl::AsString(parsed.status).c_str());
+    const auto parsed = methods::plan::ParsePlan(c.text);
+    std::printf("parsed (%s):\n", methods::plan::AsString(parsed.status).c_str());
     for (const auto& s : parsed.steps) std::printf("  (%s, %s)\n", s.region.c_str(), s.condition.c_str());
   }
   return 0;

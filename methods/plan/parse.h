@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace methods::psl {
+namespace methods::plan {
 
 // One step as the answer wrote it, quotes and surrounding punctuation removed.
 struct ParsedStep {
@@ -51,4 +51,4 @@ std::string NormalizeAnswerText(const std::string& answer);
 // inflections ("Grasped", "placing", "turns"); nullopt for anything else.
 std::optional<std::string> CanonicalCondition(const std::string& word);
 
-}  // namespace methods::psl
+}  // namespace methods::plan

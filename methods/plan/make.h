@@ -11,10 +11,10 @@
 #include "harness/api/params.h"
 #include "methods/llm/backend.h"
 #include "methods/llm/prompt_library.h"
-#include "methods/psl/plan_filter.h"
-#include "methods/psl/plan_parse.h"
+#include "methods/plan/filter.h"
+#include "methods/plan/parse.h"
 
-namespace methods::psl {
+namespace methods::plan {
 
 struct PlanConfig {
   std::string model = "gpt-4";                   // llm.model
@@ -60,4 +60,4 @@ PlanResult MakePlan(const envs::TaskInfo& task, const PlanConfig& config, llm::B
 // The same after the LLM call: parse, filter and ground one answer.
 PlanResult PlanFromAnswer(const envs::TaskInfo& task, const std::string& answer, const SynonymTable& synonyms);
 
-}  // namespace methods::psl
+}  // namespace methods::plan

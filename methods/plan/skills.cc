@@ -1,4 +1,4 @@
-#include "methods/psl/plan_skills.h"
+#include "methods/plan/skills.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <regex>
 #include <sstream>
 
-namespace methods::psl {
+namespace methods::plan {
 namespace {
 
 // Lower-case words without articles or punctuation (a '/' stays, for "on/in").
@@ -127,4 +127,4 @@ SkillPlanResult MakeSkillPlan(const envs::TaskInfo& task, const PlanConfig& conf
   return result;
 }
 
-}  // namespace methods::psl
+}  // namespace methods::plan

@@ -1,9 +1,9 @@
-#include "methods/scripted/pose_control.h"
+#include "methods/manipulation/pose_control.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace methods::scripted {
+namespace methods::manipulation {
 
 Eigen::Vector3d RotationError(const Eigen::Matrix3d& target, const Eigen::Matrix3d& current) {
   const Eigen::AngleAxisd aa(target * current.transpose());
@@ -35,4 +35,4 @@ double AxisYaw(const Eigen::Quaterniond& body_quat, int axis) {
   return std::atan2(a.y(), a.x());
 }
 
-}  // namespace methods::scripted
+}  // namespace methods::manipulation

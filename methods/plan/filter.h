@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "envs/env.h"
-#include "methods/psl/plan_ground.h"
-#include "methods/psl/plan_parse.h"
+#include "methods/plan/ground.h"
+#include "methods/plan/parse.h"
 
-namespace methods::psl {
+namespace methods::plan {
 
 enum class DropReason {
   kUnknownCondition,  // the condition is not one of the six (e.g. "pick", "lift")
@@ -42,4 +42,4 @@ struct FilteredPlan {
 // Filters parsed steps against the task's scene.
 FilteredPlan FilterPlan(const envs::TaskInfo& task, const std::vector<ParsedStep>& steps, const SynonymTable& synonyms);
 
-}  // namespace methods::psl
+}  // namespace methods::plan

@@ -10,10 +10,10 @@
 
 #include "envs/env.h"
 #include "methods/llm/backend.h"
-#include "methods/psl/plan_make.h"
-#include "methods/psl/plan_parse.h"
+#include "methods/plan/make.h"
+#include "methods/plan/parse.h"
 
-namespace methods::psl {
+namespace methods::plan {
 
 // One skill call of the plan.
 struct SkillCall {
@@ -59,4 +59,4 @@ struct SkillPlanResult {
 // a suite without one), asks the backend and parses the answer against the library.
 SkillPlanResult MakeSkillPlan(const envs::TaskInfo& task, const PlanConfig& config, llm::Backend& backend);
 
-}  // namespace methods::psl
+}  // namespace methods::plan

@@ -1,11 +1,11 @@
-#include "methods/psl/plan_ground.h"
+#include "methods/plan/ground.h"
 
 #include <algorithm>
 #include <cctype>
 #include <functional>
 #include <set>
 
-namespace methods::psl {
+namespace methods::plan {
 namespace {
 
 bool IsStopWord(const std::string& w) {
@@ -213,4 +213,4 @@ Grounding Grounder::Ground(const std::string& label) const {
   return overlap.status != GroundStatus::kNoMatch ? overlap : head;
 }
 
-}  // namespace methods::psl
+}  // namespace methods::plan

@@ -1,4 +1,4 @@
-#include "methods/psl/plan_parse.h"
+#include "methods/plan/parse.h"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <utility>
 
-namespace methods::psl {
+namespace methods::plan {
 namespace {
 
 // ---------------------------------------------------------------------------------------------------------
@@ -424,4 +424,4 @@ ParsedPlan ParsePlan(const std::string& answer) {
   return plan;
 }
 
-}  // namespace methods::psl
+}  // namespace methods::plan

@@ -1,9 +1,9 @@
-#include "methods/psl/plan_make.h"
+#include "methods/plan/make.h"
 
 #include <fmt/format.h>
 
 
-namespace methods::psl {
+namespace methods::plan {
 
 std::string AsString(PlanStatus status) {
   switch (status) {
@@ -105,4 +105,4 @@ PlanResult MakePlan(const envs::TaskInfo& task, const PlanConfig& config, llm::B
   return result;
 }
 
-}  // namespace methods::psl
+}  // namespace methods::plan

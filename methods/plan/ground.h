@@ -12,7 +12,7 @@
 
 #include "envs/env.h"
 
-namespace methods::psl {
+namespace methods::plan {
 
 enum class GroundStatus {
   kGrounded,    // exactly one target
@@ -76,4 +76,4 @@ class Grounder {
   const SynonymTable& synonyms_;
 };
 
-}  // namespace methods::psl
+}  // namespace methods::plan

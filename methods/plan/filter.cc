@@ -1,8 +1,8 @@
-#include "methods/psl/plan_filter.h"
+#include "methods/plan/filter.h"
 
 #include <fmt/format.h>
 
-namespace methods::psl {
+namespace methods::plan {
 namespace {
 
 std::string CandidateNames(const std::vector<GroundTarget>& candidates) {
@@ -56,4 +56,4 @@ FilteredPlan FilterPlan(const envs::TaskInfo& task, const std::vector<ParsedStep
   return out;
 }
 
-}  // namespace methods::psl
+}  // namespace methods::plan

@@ -1,16 +1,17 @@
-// Turning a desired grip-site pose into an OSC_POSE delta action (tasks.md §2.1: a = 1 moves the goal 0.05 m or
-// 0.5 rad), plus the small rotation helpers the scripts share. Pure math: no MuJoCo, no Env.
+// Turning a desired grip-site pose into an OSC_POSE delta action (an action of 1 moves the controller's goal by
+// 0.05 m or 0.5 rad: envs/core/controllers.h, OscConfig), plus the small rotation helpers that scripted motions
+// share (the scripted oracle, saycan's primitives, tamp's samplers). Pure math: no MuJoCo, no Env.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace methods::scripted {
+namespace methods::manipulation {
 
-constexpr double kMaxStepPos = 0.05;  // OSC output_max, m per action unit
-constexpr double kMaxStepRot = 0.5;   // OSC output_max, rad per action unit
-constexpr double kGripperClose = 1.0;
-constexpr double kGripperOpen = -1.0;
+constexpr double kMaxStepPos = 0.05;  // OscConfig::max_delta_pos, m per action unit
+constexpr double kMaxStepRot = 0.5;   // OscConfig::max_delta_rot, rad per action unit
+constexpr double kGripperClose = 1.0;  // gripper action that closes the fingers
+constexpr double kGripperOpen = -1.0;  // gripper action that opens them
 
 // World-frame axis-angle vector of the rotation that takes `current` to `target` (target = R(v) current).
 Eigen::Vector3d RotationError(const Eigen::Matrix3d& target, const Eigen::Matrix3d& current);
@@ -29,4 +30,4 @@ Eigen::Matrix3d RotZ(double yaw);
 // Yaw of a body's local axis `axis` (0 = x, 1 = y) projected on the world xy plane.
 double AxisYaw(const Eigen::Quaterniond& body_quat, int axis);
 
-}  // namespace methods::scripted
+}  // namespace methods::manipulation
