@@ -9,11 +9,10 @@
 #include <stdexcept>
 
 #include "envs/robosuite/rs_geometry.h"
+#include "methods/tamp/scene.h"
 
 namespace methods::tamp {
 namespace {
-
-bool IsCompartment(const std::string& region) { return region.rfind("compartment", 0) == 0; }
 
 bool Contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();

@@ -1,7 +1,8 @@
-// The geometric half of `tamp`: samplers (grasps, placements), IK for the key poses, straight approach / lift /
-// lower / retreat segments checked in joint space, OMPL motion plans with the `sim` collision checker (the held
-// object attached while moving it), and depth-first refinement of an operator skeleton with backtracking over
-// the samples (methods/tamp/README.md). Works on a scratch copy of the privileged simulator state; never steps the env.
+// The geometric half of `tamp`, its API: TampPlanner::Plan searches the symbolic layer's skeletons (domain.h) and
+// refines each in turn (refine.h: samplers.h for grasps and placements, segments.h for IK, straight approach /
+// lift / lower / retreat segments and OMPL motion plans with the `sim` collision checker, the held object
+// attached while moving it). methods/tamp/README.md. Works on a scratch copy of the privileged simulator state
+// (scene.h); never steps the env.
 #pragma once
 
 #include <Eigen/Core>

@@ -137,15 +137,46 @@ TampEpisodeConfig EpisodeConfigFrom(const harness::ParamSet& p) {
   return c;
 }
 
+namespace {
+
+// Executes the plan's segments in order, appending "label:steps" to the episode trace; true when a segment's
+// outcome differed from its effect (*first_problem gets that failure if it is still empty), false when the plan
+// ran to its end or the episode ran out of steps.
+bool ExecutePlan(envs::Env& env, const TampPlan& plan, double track_step, Stepper* stepper, TampEpisode* ep,
+                 Eigen::VectorXd* hold_q, std::string* first_problem) {
+  for (const Segment& s : plan.segments) {
+    const int before = ep->outcome.length;
+    const bool in_time = ExecuteSegment(env, s, track_step, stepper, hold_q);
+    ep->trace += fmt::format("{}{}:{}", ep->trace.empty() ? "" : " ", s.label, ep->outcome.length - before);
+    if (!in_time) return false;
+    if (!CheckHolds(env, s)) {
+      if (first_problem->empty()) *first_problem = CheckFailure(s);
+      return true;
+    }
+  }
+  return false;
+}
+
+// The failure name of an episode that did not succeed.
+std::string EpisodeFailure(const Stepper& stepper, const std::string& first_problem) {
+  if (stepper.terminated()) return first_problem.empty() ? "sim_error" : first_problem;
+  if (!first_problem.empty()) return first_problem;
+  if (stepper.done()) return "timeout";
+  return "placement_missed";
+}
+
+}  // namespace
+
+// Plan, execute, and re-plan (after opening the gripper) while an outcome differs from the plan, within one
+// planning budget and the episode's step limit; then hold still until success shows.
 TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfig& config) {
   env.Reset(seed);
   TampEpisode ep;
   const int limit = static_cast<int>(std::ceil(env.task().horizon * config.horizon_scale));
   Stepper stepper(env, limit, &ep);
   TampPlanner planner(env, config.planner, seed);
-  const auto start = std::chrono::steady_clock::now();
-  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                    std::chrono::duration<double>(config.planner.budget_s));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                               std::chrono::duration<double>(config.planner.budget_s));
   std::string first_problem;  // first outcome that differed from the plan
   Eigen::VectorXd hold_q = manipulation::ArmJoints(env);  // the last joint target commanded
   for (int attempt = 0;; ++attempt) {
@@ -160,21 +191,9 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
         first_problem = plan.failure == PlanFailure::kBudget ? "timeout" : AsString(plan.failure);
       break;
     }
-    bool deviated = false;
     hold_q = manipulation::ArmJoints(env);
-    for (const Segment& s : plan.segments) {
-      const int before = ep.outcome.length;
-      const bool in_time = ExecuteSegment(env, s, config.track_step_rad, &stepper, &hold_q);
-      ep.trace += fmt::format("{}{}:{}", ep.trace.empty() ? "" : " ", s.label, ep.outcome.length - before);
-      if (!in_time) break;
-      if (!CheckHolds(env, s)) {
-        if (first_problem.empty()) first_problem = CheckFailure(s);
-        deviated = true;
-        break;
-      }
-    }
-    if (stepper.done() || !deviated) break;
-    if (attempt >= config.max_replans) break;
+    const bool deviated = ExecutePlan(env, plan, config.track_step_rad, &stepper, &ep, &hold_q, &first_problem);
+    if (stepper.done() || !deviated || attempt >= config.max_replans) break;
     ++ep.replans;
     const Eigen::VectorXd hold = manipulation::ArmJoints(env);
     for (int i = 0; i < kReleaseOnReplanSteps && stepper.Step(hold, -1.0); ++i) {
@@ -187,12 +206,7 @@ TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfi
     for (int i = 0; i < kSettleSteps && !ep.outcome.success && stepper.Step(hold_q, gripper); ++i) {
     }
   }
-  if (!ep.outcome.success) {
-    if (stepper.terminated()) ep.failure = first_problem.empty() ? "sim_error" : first_problem;
-    else if (!first_problem.empty()) ep.failure = first_problem;
-    else if (stepper.done()) ep.failure = "timeout";
-    else ep.failure = "placement_missed";
-  }
+  if (!ep.outcome.success) ep.failure = EpisodeFailure(stepper, first_problem);
   ep.outcome.stages_completed = 0;
   return ep;
 }
