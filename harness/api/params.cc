@@ -50,39 +50,41 @@ std::string ParamValueToString(const ParamValue& value) {
 }
 
 namespace {
-const ParamValue& Lookup(const std::map<std::string, ParamValue>& values, const std::string& key) {
-  auto it = values.find(key);
-  if (it == values.end()) throw std::logic_error(fmt::format("parameter '{}' is not declared for this cell", key));
-  return it->second;
-}
 [[noreturn]] void WrongType(const std::string& key, const char* wanted, const ParamValue& v) {
   throw std::logic_error(fmt::format("parameter '{}' is not a {} (value: {})", key, wanted, ParamValueToString(v)));
 }
 }  // namespace
 
-bool ParamSet::GetBool(const std::string& key) const {
-  const ParamValue& v = Lookup(values_, key);
+bool AsBool(const std::string& key, const ParamValue& v) {
   if (auto* b = std::get_if<bool>(&v)) return *b;
   WrongType(key, "bool", v);
 }
 
-int64_t ParamSet::GetInt(const std::string& key) const {
-  const ParamValue& v = Lookup(values_, key);
+int64_t AsInt(const std::string& key, const ParamValue& v) {
   if (auto* i = std::get_if<int64_t>(&v)) return *i;
   WrongType(key, "int", v);
 }
 
-double ParamSet::GetFloat(const std::string& key) const {
-  const ParamValue& v = Lookup(values_, key);
+double AsFloat(const std::string& key, const ParamValue& v) {
   if (auto* d = std::get_if<double>(&v)) return *d;
   if (auto* i = std::get_if<int64_t>(&v)) return static_cast<double>(*i);
   WrongType(key, "float", v);
 }
 
-const std::string& ParamSet::GetString(const std::string& key) const {
-  const ParamValue& v = Lookup(values_, key);
+const std::string& AsString(const std::string& key, const ParamValue& v) {
   if (auto* s = std::get_if<std::string>(&v)) return *s;
   WrongType(key, "string", v);
 }
+
+const ParamValue& ParamSet::Get(const std::string& key) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) throw std::logic_error(fmt::format("parameter '{}' is not declared for this cell", key));
+  return it->second;
+}
+
+bool ParamSet::GetBool(const std::string& key) const { return AsBool(key, Get(key)); }
+int64_t ParamSet::GetInt(const std::string& key) const { return AsInt(key, Get(key)); }
+double ParamSet::GetFloat(const std::string& key) const { return AsFloat(key, Get(key)); }
+const std::string& ParamSet::GetString(const std::string& key) const { return AsString(key, Get(key)); }
 
 }  // namespace harness

@@ -1,6 +1,7 @@
 // Declared parameters: every module states the keys it reads (name, type, default, range, doc), and the
-// grid loader checks a grid's dotted keys against these declarations. Part of harness/api/, the only harness
-// headers that envs/ and methods/ may include.
+// grid loader checks a grid's dotted keys against these declarations. A module declares its keys through a
+// ParamTable (param_table.h), which builds these ParamSpecs from its config struct. Part of harness/api/, the
+// only harness headers that envs/ and methods/ may include.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +41,13 @@ ParamSpec StringParam(std::string name, std::string def, std::string doc);
 std::string ParamTypeName(ParamType type);
 std::string ParamValueToString(const ParamValue& value);
 
+// The value of `key` as a declared type; throw std::logic_error naming the key when it holds another type.
+// AsFloat accepts an int value too.
+bool AsBool(const std::string& key, const ParamValue& value);
+int64_t AsInt(const std::string& key, const ParamValue& value);
+double AsFloat(const std::string& key, const ParamValue& value);
+const std::string& AsString(const std::string& key, const ParamValue& value);
+
 // The resolved parameters of one cell: every declared key with its value (defaults filled in).
 // Getters throw std::logic_error naming the key when it is missing or of another type.
 class ParamSet {
@@ -48,6 +56,7 @@ class ParamSet {
   explicit ParamSet(std::map<std::string, ParamValue> values) : values_(std::move(values)) {}
 
   bool Has(const std::string& key) const { return values_.count(key) > 0; }
+  const ParamValue& Get(const std::string& key) const;  // of any type
   bool GetBool(const std::string& key) const;
   int64_t GetInt(const std::string& key) const;
   double GetFloat(const std::string& key) const;  // accepts int values too

@@ -12,14 +12,28 @@
 
 namespace harness {
 
+const ParamTable<methods::Budget>& BudgetTable() {
+  using B = methods::Budget;
+  static const auto table =
+      ParamTable<B>("")
+          .Int(PSL_FIELD(B, train_episodes), 0, std::nullopt, "training episodes per cell (0 for pure planners)")
+          .Int(PSL_FIELD(B, eval_every), 1, std::nullopt, "evaluate every this many training episodes")
+          .Int(PSL_FIELD(B, eval_episodes), 1, std::nullopt, "episodes per evaluation point")
+          .Int(PSL_FIELD(B, seeds), 1, 1000,
+               "seeds per (method, task, ...) when a grid says `seed: budget` or has no seed")
+          .Float(PSL_FIELD(B, cell_timeout_s), 0, std::nullopt, "wall-clock limit per cell attempt in seconds, 0 = none");
+  return table;
+}
+
+methods::Budget ShownBudgetDefaults() {
+  methods::Budget b;
+  b.eval_every = 1;     // methods::Budget{} has 0 (no evaluation points), which is outside the key's range
+  b.eval_episodes = 1;  // likewise
+  return b;
+}
+
 const std::vector<ParamSpec>& BudgetKeys() {
-  static const std::vector<ParamSpec> keys = {
-      IntParam("train_episodes", 0, 0, std::nullopt, "training episodes per cell (0 for pure planners)"),
-      IntParam("eval_every", 1, 1, std::nullopt, "evaluate every this many training episodes"),
-      IntParam("eval_episodes", 1, 1, std::nullopt, "episodes per evaluation point"),
-      IntParam("seeds", 1, 1, 1000, "seeds per (method, task, ...) when a grid says `seed: budget` or has no seed"),
-      FloatParam("cell_timeout_s", 0, 0, std::nullopt, "wall-clock limit per cell attempt in seconds, 0 = none"),
-  };
+  static const std::vector<ParamSpec> keys = BudgetTable().Specs(ShownBudgetDefaults());
   return keys;
 }
 
@@ -29,47 +43,16 @@ const ParamSpec* FindBudgetKey(const std::string& name) {
   return nullptr;
 }
 
-std::vector<std::string> BudgetKeyNames() {
-  std::vector<std::string> names;
-  for (const ParamSpec& key : BudgetKeys()) names.push_back(key.name);
-  return names;
-}
-
-namespace {
-
-// The methods::Budget field behind each key; the one place that knows the struct's layout.
-struct BudgetField {
-  int64_t* as_int = nullptr;
-  double* as_float = nullptr;
-};
-
-BudgetField FieldOf(const std::string& key, methods::Budget* b) {
-  if (key == "train_episodes") return {&b->train_episodes, nullptr};
-  if (key == "eval_every") return {&b->eval_every, nullptr};
-  if (key == "eval_episodes") return {&b->eval_episodes, nullptr};
-  if (key == "seeds") return {&b->seeds, nullptr};
-  if (key == "cell_timeout_s") return {nullptr, &b->cell_timeout_s};
-  throw std::logic_error(fmt::format("'{}' is not a budget key", key));
-}
-
-}  // namespace
+std::vector<std::string> BudgetKeyNames() { return BudgetTable().Keys(); }
 
 void SetBudgetValue(const std::string& key, const ParamValue& value, methods::Budget* budget) {
-  BudgetField field = FieldOf(key, budget);
-  if (field.as_int) {
-    if (!std::holds_alternative<int64_t>(value)) throw std::logic_error(fmt::format("budget key '{}' takes an int", key));
-    *field.as_int = std::get<int64_t>(value);
-  } else {
-    if (!std::holds_alternative<double>(value)) throw std::logic_error(fmt::format("budget key '{}' takes a float", key));
-    *field.as_float = std::get<double>(value);
-  }
+  if (!BudgetTable().Has(key)) throw std::logic_error(fmt::format("'{}' is not a budget key", key));
+  BudgetTable().Set(key, value, budget);
 }
 
 ParamValue GetBudgetValue(const methods::Budget& budget, const std::string& key) {
-  methods::Budget copy = budget;
-  BudgetField field = FieldOf(key, &copy);
-  if (field.as_int) return *field.as_int;
-  return *field.as_float;
+  if (!BudgetTable().Has(key)) throw std::logic_error(fmt::format("'{}' is not a budget key", key));
+  return BudgetTable().Get(budget, key);
 }
 
 nlohmann::json BudgetToJson(const methods::Budget& budget) {

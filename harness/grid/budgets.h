@@ -10,12 +10,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "harness/api/param_table.h"
 #include "harness/api/params.h"
 #include "methods/method.h"
 
 namespace harness {
 
-// Every budget key, declared like a parameter (int or float, inclusive minimum, doc), in a fixed order.
+// The one declaration of every budget key: a ParamTable over methods::Budget (every field but `name`), keys
+// without a prefix, in a fixed order.
+const ParamTable<methods::Budget>& BudgetTable();
+// The defaults `psl-harness params budget` shows. Every preset sets every key, so no cell ever gets them; they
+// are methods::Budget{} except eval_every and eval_episodes (1, not 0, so that each lies in its key's range).
+methods::Budget ShownBudgetDefaults();
+// Every budget key as a ParamSpec (int or float, inclusive minimum, doc), in the table's order.
 const std::vector<ParamSpec>& BudgetKeys();
 // nullptr when `name` is not a budget key.
 const ParamSpec* FindBudgetKey(const std::string& name);

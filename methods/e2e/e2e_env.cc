@@ -13,15 +13,16 @@ E2EAgentEnv::E2EAgentEnv(std::unique_ptr<envs::Env> env, const E2EEnvOptions& op
   const envs::TaskInfo& task = env_->task();
   horizon_ = options.horizon > 0 ? options.horizon : task.horizon;
   if (horizon_ <= 0) throw std::invalid_argument(fmt::format("e2e: task {} has no horizon; set e2e.horizon", task.name));
-  if (options.obs == "state_global") {
-    env_->SetObservationCameras({});
-    spec_.state_dim = rl::GlobalStateDim(task, env_->GetState());
-  } else if (options.obs == "fixed") {
-    cameras_ = rl::CamerasForObs(options.obs, task);
-    rl::RequestCameras(env_.get(), cameras_, options.image_size);
-    spec_ = rl::PixelSpec(static_cast<int>(cameras_.size()), options.image_size, options.frame_stack);
-  } else {
-    throw std::invalid_argument(fmt::format("e2e.obs '{}': valid views are state_global, fixed", options.obs));
+  switch (options.obs) {
+    case E2EObs::kStateGlobal:
+      env_->SetObservationCameras({});
+      spec_.state_dim = rl::GlobalStateDim(task, env_->GetState());
+      break;
+    case E2EObs::kFixed:
+      cameras_ = rl::CamerasForObs(std::string(harness::NameOf(kE2EObsNames, options.obs)), task);
+      rl::RequestCameras(env_.get(), cameras_, options.image_size);
+      spec_ = rl::PixelSpec(static_cast<int>(cameras_.size()), options.image_size, options.frame_stack);
+      break;
   }
 }
 

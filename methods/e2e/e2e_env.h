@@ -1,4 +1,4 @@
-// The E2E view of a task (paper Sec. 4.2-4.3; methods.md §1.8): the global observation (state_global: every
+// The E2E view of a task (paper Sec. 4.2-4.3; methods/e2e/README.md): the global observation (state_global: every
 // object's world pose + proprioception; or the fixed `agentview` camera), `action_repeat` env steps per
 // agent action with rewards summed, and the episode truncated after `horizon` env steps (bootstrapped).
 #pragma once
@@ -7,12 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "methods/e2e/e2e_config.h"
 #include "methods/rl/agent_env.h"
 
 namespace methods::e2e {
 
 struct E2EEnvOptions {
-  std::string obs = "state_global";  // state_global | fixed
+  E2EObs obs = E2EObs::kStateGlobal;
   int action_repeat = 2;
   int horizon = 0;                   // env steps per episode; 0: the task's own horizon
   int image_size = 84;

@@ -6,13 +6,19 @@
 #include <string>
 #include <vector>
 
+#include "harness/api/param_table.h"
 #include "harness/api/params.h"
 #include "methods/llm/backend.h"
 
 namespace llm {
 
+// Where answers come from: the recorded store (offline), or an OpenAI-compatible endpoint.
+enum class BackendKind { kRecorded, kOpenAi };
+inline constexpr harness::EnumName<BackendKind> kBackendNames[] = {{BackendKind::kRecorded, "recorded"},
+                                                                   {BackendKind::kOpenAi, "openai"}};
+
 struct LlmConfig {
-  std::string backend = "recorded";                    // recorded | openai
+  BackendKind backend = BackendKind::kRecorded;
   std::string model = "gpt-4";                         // model name (part of the recorded key)
   double temperature = 0;                              // sampling temperature (part of the recorded key)
   std::string base_url = "https://api.openai.com/v1";  // OpenAI-compatible endpoint root (openai only)
@@ -22,12 +28,15 @@ struct LlmConfig {
   double backoff_s = 1.0;                              // first retry wait, s, doubling (openai only)
   std::string ca_cert;                                 // PEM CA file for https; "" = system store (openai only)
   bool record = false;                                 // write live answers into the store (openai only)
-  std::string store_dir;                               // recorded answers folder; "" = <source>/prompts/recorded
+  std::string store;                                   // recorded answers folder; "" = <source>/prompts/recorded
+
+  bool operator==(const LlmConfig&) const = default;
 };
 
+// The one declaration of every llm.* key: specs and reading both come from it.
+const harness::ParamTable<LlmConfig>& LlmParamTable();
 // Declarations of every llm.* key with its default.
 std::vector<harness::ParamSpec> LlmParams();
-
 // Reads the llm.* keys of a cell's resolved parameters.
 LlmConfig LlmConfigFromParams(const harness::ParamSet& params);
 
@@ -35,8 +44,7 @@ LlmConfig LlmConfigFromParams(const harness::ParamSet& params);
 //   recorded            -> RecordedBackend over the store
 //   openai              -> OpenAiBackend
 //   openai + record     -> RecordingBackend(OpenAiBackend, store)
-// Throws std::logic_error for llm.record with llm.backend=recorded, an unknown backend, a bad base_url or a
-// missing API key variable.
+// Throws std::logic_error for llm.record with llm.backend=recorded, a bad base_url or a missing API key variable.
 std::unique_ptr<Backend> MakeBackend(const LlmConfig& config);
 
 }  // namespace llm

@@ -70,14 +70,19 @@ EpisodeOutcome RunRandomEpisode(envs::Env& env, uint64_t seed) {
 }
 
 // On-purpose failures for crash-isolation tests; each one is a way real cells die.
-[[noreturn]] void FailOnPurpose(const std::string& how, int64_t episode) {
-  fmt::print(stderr, "random: failing on purpose ({}) before training episode {}\n", how, episode);
+[[noreturn]] void FailOnPurpose(DebugFail how, int64_t episode) {
+  fmt::print(stderr, "random: failing on purpose ({}) before training episode {}\n", harness::NameOf(kDebugFailNames, how),
+             episode);
   std::fflush(stderr);
-  if (how == "abort") std::abort();
-  if (how == "segfault") std::raise(SIGSEGV);
-  if (how == "exit") std::_Exit(7);
-  if (how == "hang")
-    for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));  // ignores stop requests on purpose
+  switch (how) {
+    case DebugFail::kAbort: std::abort();
+    case DebugFail::kSegfault: std::raise(SIGSEGV); break;
+    case DebugFail::kExit: std::_Exit(7);
+    case DebugFail::kHang:
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));  // ignores stop requests on purpose
+    case DebugFail::kNone:
+    case DebugFail::kThrow: break;
+  }
   throw std::runtime_error(fmt::format("random.debug_fail=throw before training episode {}", episode));
 }
 
@@ -87,9 +92,7 @@ class RandomMethodImpl final : public Method {
 };
 
 void RandomMethodImpl::Run(const CellContext& ctx, harness::Recorder& recorder) {
-  const std::string fail = ctx.params.GetString("random.debug_fail");
-  const int64_t fail_at = ctx.params.GetInt("random.debug_fail_at");
-  const double sleep_s = ctx.params.GetFloat("random.debug_sleep_s");
+  const RandomConfig config = RandomParamTable().Read(ctx.params);
   const auto start = std::chrono::steady_clock::now();
   Progress p = LoadProgress(recorder);
   const double earlier_wall_s = p.wall_s;
@@ -100,7 +103,8 @@ void RandomMethodImpl::Run(const CellContext& ctx, harness::Recorder& recorder) 
   std::unique_ptr<envs::Env> eval_env = ctx.make_env();
   if (p.episodes_done > 0) recorder.Metric("random.resumed_at_episode", p.episodes_done, 1);
   for (;;) {
-    if (fail != "none" && p.episodes_done == fail_at) FailOnPurpose(fail, p.episodes_done);
+    if (config.debug_fail != DebugFail::kNone && p.episodes_done == config.debug_fail_at)
+      FailOnPurpose(config.debug_fail, p.episodes_done);
     if (IsEvalPoint(ctx.budget, p.episodes_done) && p.evaluated_at != p.episodes_done) {
       Evaluate(ctx, *eval_env, RunRandomEpisode, p.episodes_done, p.env_steps, wall(), recorder);
       p.evaluated_at = p.episodes_done;
@@ -113,7 +117,7 @@ void RandomMethodImpl::Run(const CellContext& ctx, harness::Recorder& recorder) 
     recorder.Heartbeat();
     p.episodes_done += 1;
     p.env_steps += out.length;
-    if (sleep_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(sleep_s));
+    if (config.debug_sleep_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(config.debug_sleep_s));
     if (recorder.StopRequested()) {
       p.wall_s = wall();
       SaveProgress(p, recorder);
@@ -125,18 +129,24 @@ void RandomMethodImpl::Run(const CellContext& ctx, harness::Recorder& recorder) 
 
 }  // namespace
 
+const harness::ParamTable<RandomConfig>& RandomParamTable() {
+  using C = RandomConfig;
+  static const auto table =
+      harness::ParamTable<C>("random.")
+          .Enum(PSL_FIELD(C, debug_fail), kDebugFailNames,
+                "testing only: make the cell die this way on purpose (exit = _Exit(7); hang ignores SIGTERM)")
+          .Int(PSL_FIELD(C, debug_fail_at), 0, std::nullopt,
+               "testing only: training-episode count at which random.debug_fail strikes")
+          .Float(PSL_FIELD(C, debug_sleep_s), 0.0, 60.0,
+                 "testing only: sleep after each training episode, s (slows a cell so tests can interrupt it)");
+  return table;
+}
+
 MethodInfo RandomMethod() {
   MethodInfo info;
   info.name = "random";
   info.doc = "uniform random actions in [-1, 1]; the floor every learner should beat";
-  info.params = {
-      harness::ChoiceParam("random.debug_fail", "none", {"none", "abort", "segfault", "throw", "exit", "hang"},
-                           "testing only: make the cell die this way on purpose (exit = _Exit(7); hang ignores SIGTERM)"),
-      harness::IntParam("random.debug_fail_at", 0, 0, std::nullopt,
-                        "testing only: training-episode count at which random.debug_fail strikes"),
-      harness::FloatParam("random.debug_sleep_s", 0.0, 0.0, 60.0,
-                          "testing only: sleep after each training episode, s (slows a cell so tests can interrupt it)"),
-  };
+  info.params = RandomParamTable().Specs();
   info.make = [] { return std::make_unique<RandomMethodImpl>(); };
   return info;
 }

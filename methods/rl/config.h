@@ -1,15 +1,22 @@
-// Every DrQ-v2 hyperparameter in one struct (STYLE rule 11/13), declared as overridable `rl.*` parameters.
-// Defaults are the paper's (methods.md §1.7-1.8; PSL App. D.3.2) except hidden_dim: 256 is the CPU default
-// for state observations (about 100 updates/s on one core, against about 6/s at the paper's 1024).
+// Every DrQ-v2 hyperparameter in one struct, declared once as the overridable `rl.*` parameters (config.cc).
+// Defaults are DrQ-v2's and the paper's (PSL App. D.3.2; methods/rl/README.md, "Implementation details") except
+// hidden_dim: 256 is the CPU default for state observations (about 100 updates/s on one core, against about 6/s
+// at the paper's 1024).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "harness/api/param_table.h"
 #include "harness/api/params.h"
 
 namespace methods::rl {
+
+// Where the networks run. kAuto: CUDA when the linked libtorch has it, else the CPU.
+enum class Device { kAuto, kCpu, kCuda };
+inline constexpr harness::EnumName<Device> kDeviceNames[] = {
+    {Device::kAuto, "auto"}, {Device::kCpu, "cpu"}, {Device::kCuda, "cuda"}};
 
 struct DrQV2Config {
   int feature_dim = 50;           // trunk output: Linear -> LayerNorm -> tanh
@@ -30,9 +37,13 @@ struct DrQV2Config {
   int frame_stack = 3;            // pixel frames per network input
   int image_size = 84;            // camera frames are rendered at image_size x image_size
   int threads = 1;                // torch intra-op threads for this worker (1 is fastest for MLPs here)
-  std::string device = "auto";    // auto | cpu | cuda (auto: cuda when the linked libtorch has it)
+  Device device = Device::kAuto;
+
+  bool operator==(const DrQV2Config&) const = default;
 };
 
+// The one declaration of every `rl.*` key: specs and reading both come from it.
+const harness::ParamTable<DrQV2Config>& RlParamTable();
 // The `rl.*` parameter declarations (defaults above).
 std::vector<harness::ParamSpec> RlParamSpecs();
 // Reads every `rl.*` key; throws std::logic_error naming a missing key.

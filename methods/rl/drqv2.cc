@@ -161,10 +161,10 @@ DrQV2::DrQV2(const DrQV2Config& cfg, const ObsSpec& spec, int action_dim, uint64
   m.rng.seed(seed);
   at::set_num_threads(cfg.threads);
   const bool cuda = torch::cuda::is_available();
-  if (cfg.device == "cuda" && !cuda)
+  if (cfg.device == Device::kCuda && !cuda)
     throw std::runtime_error("rl.device=cuda, but the linked libtorch has no usable CUDA device");
-  m.device = (cfg.device == "cuda" || (cfg.device == "auto" && cuda)) ? torch::Device(torch::kCUDA)
-                                                                     : torch::Device(torch::kCPU);
+  m.device = (cfg.device == Device::kCuda || (cfg.device == Device::kAuto && cuda)) ? torch::Device(torch::kCUDA)
+                                                                                    : torch::Device(torch::kCPU);
   m.device_name = m.device.is_cuda() ? "cuda" : "cpu";
   int64_t repr_dim = spec.state_dim;
   if (spec.pixels()) {

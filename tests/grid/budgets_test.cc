@@ -36,6 +36,21 @@ TEST(Budgets, JsonHasEveryKey) {
   EXPECT_TRUE(j.at("train_episodes").is_number_integer());
 }
 
+TEST(Budgets, EveryFieldButTheNameIsOneDeclaredKey) {
+  EXPECT_EQ(harness::BudgetTable().size() + 1, harness::AggregateFieldCount<methods::Budget>());  // + name
+  EXPECT_EQ(harness::BudgetKeyNames(), harness::BudgetTable().Keys());
+  ASSERT_EQ(harness::BudgetKeys().size(), harness::BudgetTable().size());
+  const methods::Budget quick = Budgets().presets.at("quick");
+  const methods::Budget back = harness::BudgetTable().Read(harness::BudgetTable().Values(quick));
+  EXPECT_EQ(back.train_episodes, quick.train_episodes);
+  EXPECT_EQ(back.eval_every, quick.eval_every);
+  EXPECT_EQ(back.eval_episodes, quick.eval_episodes);
+  EXPECT_EQ(back.seeds, quick.seeds);
+  EXPECT_EQ(back.cell_timeout_s, quick.cell_timeout_s);
+  EXPECT_EQ(harness::GetBudgetValue(quick, "seeds"), harness::ParamValue(quick.seeds));
+  EXPECT_THROW(harness::GetBudgetValue(quick, "name"), std::logic_error);
+}
+
 void ExpectBudgetsError(const std::string& text, const std::string& pattern) {
   try {
     harness::ParseBudgets(text, "b.yaml");

@@ -253,11 +253,11 @@ TEST(RecordMode, LiveAnswersLandInTheStoreAndTheRecordedBackendServesThemOffline
   const auto dir = std::filesystem::temp_directory_path() /
                    ("psl_llm_record_" + std::to_string(getpid()) + "_" + std::to_string(std::random_device{}()));
   llm::LlmConfig config;
-  config.backend = "openai";
+  config.backend = llm::BackendKind::kOpenAi;
   config.base_url = server.base_url();
   config.api_key_env = "";
   config.record = true;
-  config.store_dir = dir.string();
+  config.store = dir.string();
   envs::TaskInfo task = test_llm::LiftScene();
   task.description = "lift the cube that is red.";
   {
@@ -266,7 +266,7 @@ TEST(RecordMode, LiveAnswersLandInTheStoreAndTheRecordedBackendServesThemOffline
     ASSERT_TRUE(plan) << plan.error;
     EXPECT_EQ(plan.steps.size(), 1u);
   }
-  config.backend = "recorded";
+  config.backend = llm::BackendKind::kRecorded;
   config.record = false;
   auto offline = llm::MakeBackend(config);
   const auto replay = methods::plan::MakePlan(task, methods::plan::PlanConfig(), *offline);

@@ -9,6 +9,7 @@
 #include "methods/llm/llm_config.h"
 #include "methods/llm/recorded_backend.h"
 #include "methods/llm/response_store.h"
+#include "tests/harness/param_table_checks.h"
 
 namespace {
 
@@ -143,14 +144,15 @@ TEST(ResponseStore, TwoDifferentAnswersToOneRequestAreAnError) {
 }
 
 TEST(LlmConfig, DeclaresEveryKeyAndBuildsTheDefaultRecordedBackend) {
-  std::map<std::string, harness::ParamValue> values;
-  for (const auto& spec : llm::LlmParams()) values[spec.name] = spec.default_value;
+  test_params::ExpectDeclaredOnce(llm::LlmParamTable(), llm::LlmParams());
+  const harness::ParamSet values = test_params::Defaults(llm::LlmParams());
   for (const char* key : {"llm.backend", "llm.model", "llm.temperature", "llm.base_url", "llm.api_key_env",
-                          "llm.timeout_s", "llm.retries", "llm.record"}) {
-    EXPECT_EQ(values.count(key), 1u) << key;
+                          "llm.timeout_s", "llm.retries", "llm.record", "llm.store"}) {
+    EXPECT_TRUE(values.Has(key)) << key;
   }
-  const llm::LlmConfig config = llm::LlmConfigFromParams(harness::ParamSet(values));
-  EXPECT_EQ(config.backend, "recorded");
+  const llm::LlmConfig config = llm::LlmConfigFromParams(values);
+  EXPECT_EQ(config.backend, llm::BackendKind::kRecorded);
+  EXPECT_EQ(values.GetString("llm.backend"), "recorded");
   EXPECT_EQ(config.model, "gpt-4");
   EXPECT_EQ(config.temperature, 0.0);
   EXPECT_FALSE(config.record);
@@ -161,9 +163,19 @@ TEST(LlmConfig, RecordWithoutALiveBackendIsAnError) {
   llm::LlmConfig config;
   config.record = true;
   EXPECT_THROW(llm::MakeBackend(config), std::logic_error);
-  config.backend = "claude-direct";
-  config.record = false;
-  EXPECT_THROW(llm::MakeBackend(config), std::logic_error);
+}
+
+TEST(LlmConfig, AnUnknownBackendIsRejectedWhenTheConfigIsRead) {
+  harness::ParamSet values = test_params::Defaults(llm::LlmParams());
+  values.Set("llm.backend", std::string("claude-direct"));
+  try {
+    llm::LlmConfigFromParams(values);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "llm.backend 'claude-direct' is unknown; valid: recorded, openai");
+  }
+  values.Set("llm.backend", std::string("openai"));
+  EXPECT_EQ(llm::LlmConfigFromParams(values).backend, llm::BackendKind::kOpenAi);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ DrQV2Config SmallConfig() {
   c.hidden_dim = 32;
   c.batch_size = 16;
   c.num_expl_steps = 0;
-  c.device = "cpu";
+  c.device = Device::kCpu;
   return c;
 }
 
@@ -131,7 +131,7 @@ TEST(DrQV2, CheckpointRoundTripGivesIdenticalActionsAndContinuesIdentically) {
 TEST(DrQV2, CudaRequestWithoutCudaFailsClearly) {
   if (DrQV2::CudaAvailable()) GTEST_SKIP() << "this libtorch has CUDA";
   DrQV2Config cfg = SmallConfig();
-  cfg.device = "cuda";
+  cfg.device = Device::kCuda;
   EXPECT_THROW(DrQV2(cfg, ObsSpec{3, 0, 0, 0, 1}, 2, 1), std::runtime_error);
 }
 

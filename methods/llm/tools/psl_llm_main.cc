@@ -22,6 +22,7 @@ struct Options {
   std::string task;
   bool saycan = false;
   llm::LlmConfig llm;
+  std::string backend{harness::NameOf(llm::kBackendNames, llm::LlmConfig{}.backend)};  // --backend, parsed in main
 };
 
 llm::CompletionRequest BuildRequest(const llm::PromptLibrary& library, const Options& o) {
@@ -36,7 +37,7 @@ llm::CompletionRequest BuildRequest(const llm::PromptLibrary& library, const Opt
 }
 
 int List(const llm::PromptLibrary& library, const Options& o) {
-  const llm::ResponseStore store(o.llm.store_dir.empty() ? llm::DefaultStoreDir() : std::filesystem::path(o.llm.store_dir));
+  const llm::ResponseStore store(o.llm.store.empty() ? llm::DefaultStoreDir() : std::filesystem::path(o.llm.store));
   for (const auto& task : library.tasks()) {
     Options one = o;
     one.task = task.name;
@@ -79,10 +80,10 @@ int main(int argc, char** argv) {
     sub->add_flag("--saycan", o.saycan, "the SayCan prompt (App. E.4) instead of PSL's");
     sub->add_option("--model", o.llm.model, "llm.model")->capture_default_str();
     sub->add_option("--temperature", o.llm.temperature, "llm.temperature")->capture_default_str();
-    sub->add_option("--store", o.llm.store_dir, "llm.store (default prompts/recorded)");
+    sub->add_option("--store", o.llm.store, "llm.store (default prompts/recorded)");
   }
   for (auto* sub : {prompt, ask}) sub->add_option("--task", o.task, "task name, e.g. RS-Can")->required();
-  ask->add_option("--backend", o.llm.backend, "llm.backend: recorded | openai")->capture_default_str();
+  ask->add_option("--backend", o.backend, "llm.backend: recorded | openai")->capture_default_str();
   ask->add_option("--base-url", o.llm.base_url, "llm.base_url")->capture_default_str();
   ask->add_option("--api-key-env", o.llm.api_key_env, "llm.api_key_env")->capture_default_str();
   ask->add_option("--timeout", o.llm.timeout_s, "llm.timeout_s")->capture_default_str();
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
   ask->add_flag("--record", o.llm.record, "llm.record: store the live answer");
   CLI11_PARSE(app, argc, argv);
   try {
+    o.llm.backend = harness::ParseByName(llm::kBackendNames, o.backend, "--backend");
     const llm::PromptLibrary library;
     if (list->parsed()) return List(library, o);
     if (prompt->parsed()) {
