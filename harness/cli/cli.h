@@ -22,6 +22,7 @@ namespace cli {
 void AddRunCommand(CLI::App& app);       // run GRID            (run.cc)
 void AddWorkerCommand(CLI::App& app);    // worker (internal)   (run.cc)
 void AddStatusCommand(CLI::App& app);    // status [GRID]       (status.cc)
+void AddCollectCommand(CLI::App& app);   // collect GRID        (collect.cc)
 void AddListCommand(CLI::App& app);      // list tasks|methods  (list.cc)
 void AddParamsCommand(CLI::App& app);    // params METHOD       (list.cc)
 void AddExportCommand(CLI::App& app);    // export              (export.cc)

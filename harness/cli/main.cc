@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   harness::cli::AddRunCommand(app);
   harness::cli::AddWorkerCommand(app);
   harness::cli::AddStatusCommand(app);
+  harness::cli::AddCollectCommand(app);
   harness::cli::AddListCommand(app);
   harness::cli::AddParamsCommand(app);
   harness::cli::AddExportCommand(app);

@@ -12,8 +12,10 @@
 #include "harness/cli/cli.h"
 #include "harness/grid/grid.h"
 #include "harness/run/scheduler.h"
+#include "harness/run/slurm.h"
 #include "harness/run/worker.h"
 #include "harness/store/cells.h"
+#include "harness/store/merge.h"
 
 namespace harness::cli {
 namespace {
@@ -32,6 +34,13 @@ struct RunArgs {
   bool expect_none = false;
   double stale_after_s = kDefaultStaleAfterS;
   double grace_s = 10;
+  // --backend slurm
+  std::string backend = "local";
+  std::string results_dir;
+  std::string partition, account, mem = "4G";
+  int max_parallel = 0;
+  int gpus_per_cell = 0;
+  std::vector<std::string> slurm_args;
 };
 
 std::string ResumeCommand(const RunArgs& a) {
@@ -73,6 +82,104 @@ Selection SelectReadOnly(const std::string& db, const std::vector<const Cell*>& 
   return SelectCells(&store, cells, o);
 }
 
+std::string SelfExe() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find the psl-harness binary (/proc/self/exe)");
+  return p.string();
+}
+
+SlurmOptions SlurmOptionsOf(const RunArgs& a) {
+  if (a.results_dir.empty())
+    throw UsageError("--backend slurm needs --results-dir DIR: a directory every node sees (shards, checkpoints, "
+                     "logs); the database itself stays on this machine");
+  SlurmOptions so;
+  so.results_dir = std::filesystem::absolute(a.results_dir).lexically_normal().string();
+  so.worker_binary = SelfExe();
+  so.partition = a.partition;
+  so.account = a.account;
+  so.max_parallel = a.max_parallel;
+  so.gpus_per_cell = a.gpus_per_cell;
+  so.mem = a.mem;
+  so.extra_args = a.slurm_args;
+  so.timeout_s = a.timeout_s;
+  so.stale_after_s = a.stale_after_s;
+  return so;
+}
+
+std::vector<std::string> IdsOf(const std::vector<const Cell*>& cells) {
+  std::vector<std::string> ids;
+  for (const Cell* c : cells) ids.push_back(c->id);
+  return ids;
+}
+
+void PrintSlurmPlan(const SlurmPlan& plan) {
+  if (plan.queued > 0)
+    fmt::print(stderr, "  skipped: {} cell(s) whose task of an earlier submission is still queued or running\n",
+               plan.queued);
+  for (size_t i = 0; i < plan.cells.size(); ++i)
+    fmt::print(stderr, "  task {:>4}: [{}] {:<11} {} {} seed={} ({})\n", i, plan.cells[i]->index, plan.reasons[i],
+               plan.cells[i]->method, plan.cells[i]->task, plan.cells[i]->seed, plan.cells[i]->id.substr(0, 10));
+}
+
+// --dry-run: the script that would be submitted, from what the store holds now (shards not merged yet count
+// as not run: `collect` first for the exact selection); writes nothing.
+void DryRunSlurm(const RunArgs& a, const Grid& grid, const std::vector<const Cell*>& cells, const SchedulerOptions& o,
+                 const SlurmOptions& so) {
+  const Selection s = SelectReadOnly(a.db, cells, o);
+  SubmittedTasks submitted;
+  if (std::filesystem::exists(a.db)) {
+    Store store = Store::OpenReadOnly(a.db);
+    if (store.SchemaVersion() == CurrentSchemaVersion()) submitted = LoadSubmittedTasks(store, grid.name, true);
+  }
+  const SlurmPlan plan = PlanSlurm(s, submitted);
+  PrintPlan(grid, cells.size(), s);
+  PrintSlurmPlan(plan);
+  if (!submitted.queue_error.empty()) fmt::print(stderr, "  note: {}\n", submitted.queue_error);
+  if (plan.cells.empty()) {
+    fmt::print(stderr, "nothing to submit\n");
+    return;
+  }
+  fmt::print(stderr, "--dry-run: the batch script (not submitted):\n");
+  fmt::print("{}", BatchScript(grid, plan.cells, so));
+}
+
+void PrintCollected(const MergeReport& r) {
+  if (r.cells_with_shards == 0) return;
+  fmt::print(stderr, "collected shards of {} cell(s): {} attempt(s) read, {} row(s) and {} cell(s) changed\n",
+             r.cells_with_shards, r.attempts_read, r.rows_changed, r.cells_changed);
+  for (const ShardProblem& p : r.problems)
+    fmt::print(stderr, "  shard not merged: {} ({}){}\n", p.path, p.what, p.latest ? "; the cell reruns" : "");
+}
+
+void RunSlurm(const RunArgs& a, const Grid& grid, const std::vector<const Cell*>& cells, const SchedulerOptions& o) {
+  const SlurmOptions so = SlurmOptionsOf(a);
+  if (a.dry_run) return DryRunSlurm(a, grid, cells, o, so);
+  Store store = Store::Open(a.db);
+  store.Migrate();
+  RegisterGrid(store, grid);
+  const SubmittedTasks submitted = LoadSubmittedTasks(store, grid.name, true);
+  if (!submitted.queue_known && !submitted.array_jobs.empty())
+    throw std::runtime_error(fmt::format("cannot tell which tasks of the grid's earlier jobs are still queued, so "
+                                         "nothing is submitted: {}", submitted.queue_error));
+  PrintCollected(CollectShards(store, ResultsDirsOf(store, grid.name, so.results_dir), IdsOf(cells), submitted,
+                               o.stale_after_s));
+  const Selection s = SelectCells(&store, cells, o);
+  const SlurmPlan plan = PlanSlurm(s, submitted);
+  PrintPlan(grid, cells.size(), s);
+  PrintSlurmPlan(plan);
+  if (plan.cells.empty()) {
+    fmt::print(stderr, "nothing to submit\n");
+    return;
+  }
+  std::string script;
+  const std::string job = SubmitSlurm(store, grid, plan, so, &script);
+  fmt::print(stderr, "submitted Slurm job {}: {} task(s); script {}\nfollow it:  psl-harness status {} --db {}\n"
+                     "merge it:   psl-harness collect {} --db {}\n",
+             job, plan.cells.size(), script, a.grid, a.db, a.grid, a.db);
+  fmt::print("{}\n", job);
+}
+
 void Run(const RunArgs& a) {
   // Everything that can be wrong with the input is checked before the database is touched.
   const Grid grid = LoadGrid(a.grid, a.budget.empty() ? std::nullopt : std::optional<std::string>(a.budget));
@@ -93,6 +200,7 @@ void Run(const RunArgs& a) {
   o.timeout_s = a.timeout_s;
   o.stale_after_s = a.stale_after_s;
   o.grace_s = a.grace_s;
+  if (a.backend == "slurm") return RunSlurm(a, grid, cells, o);
 
   if (a.dry_run || a.expect_none) {
     const Selection s = SelectReadOnly(a.db, cells, o);
@@ -133,6 +241,14 @@ void Run(const RunArgs& a) {
 }
 
 void Worker(WorkerOptions o) {
+  if (!o.shard_dir.empty()) {
+    if (o.cell_id.empty() || !o.experiment.empty())
+      throw UsageError("worker --shard-dir DIR needs --cell ID (and no --experiment)");
+    const int code = RunWorker(o);
+    if (code != kWorkerDone) throw CommandExit{code};
+    return;
+  }
+  if (o.db_path.empty()) throw UsageError("worker: give --db PATH (or --shard-dir DIR)");
   const bool by_cell = !o.cell_id.empty();
   const bool by_index = !o.experiment.empty();
   if (by_index && o.index < 0) {
@@ -170,19 +286,40 @@ void AddRunCommand(CLI::App& app) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--grace", a->grace_s, "after SIGTERM, seconds a cell may take to checkpoint before SIGKILL")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
-  cmd->callback([a] { Run(*a); });
+  cmd->add_option("--backend", a->backend, "local: a process pool here; slurm: one sbatch array (harness/README.md)")
+      ->capture_default_str()->check(CLI::IsMember({"local", "slurm"}));
+  cmd->add_option("--results-dir", a->results_dir, "slurm: shards, checkpoints and logs, on a filesystem every node sees");
+  cmd->add_option("--partition", a->partition, "slurm: partition (default: the cluster's)");
+  cmd->add_option("--account", a->account, "slurm: account to charge");
+  cmd->add_option("--max-parallel", a->max_parallel, "slurm: array tasks running at once (default: no limit)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--gpus-per-cell", a->gpus_per_cell, "slurm: GPUs per task (--gres=gpu:G)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--mem", a->mem, "slurm: memory per task, e.g. 4G")->capture_default_str();
+  cmd->add_option("--slurm-arg", a->slurm_args, "slurm: one more sbatch option for the script, e.g. --slurm-arg=--qos=low "
+                                                "(repeatable)");
+  cmd->callback([a] {
+    if (a->backend == "local" && (!a->results_dir.empty() || !a->partition.empty() || !a->account.empty() ||
+                                  a->max_parallel > 0 || a->gpus_per_cell > 0 || !a->slurm_args.empty()))
+      throw UsageError("--results-dir, --partition, --account, --max-parallel, --gpus-per-cell and --slurm-arg need "
+                       "--backend slurm");
+    Run(*a);
+  });
 }
 
 void AddWorkerCommand(CLI::App& app) {
   auto o = std::make_shared<WorkerOptions>();
   CLI::App* cmd = app.add_subcommand("worker", "run one cell in this process (started by `run`, or one task of a "
                                                "Slurm array)");
-  cmd->add_option("--db", o->db_path, "SQLite database (its schema must be current)")->required();
+  cmd->add_option("--db", o->db_path, "SQLite database (its schema must be current)");
   cmd->add_option("--cell", o->cell_id, "cell id");
   cmd->add_option("--experiment", o->experiment, "experiment name (with --index)");
   cmd->add_option("--index", o->index, "cell index in the experiment (default: $SLURM_ARRAY_TASK_ID)");
   cmd->add_option("--stale-after", o->stale_after_s, "take over a running cell whose heartbeat is this old, s")
       ->capture_default_str();
+  cmd->add_option("--shard-dir", o->shard_dir, "cluster results directory: read the cell from DIR/cells/ID.json and "
+                                               "write a shard of this attempt (a task of `run --backend slurm`)");
+  cmd->add_option("--timeout", o->timeout_s, "with --shard-dir: per-attempt limit, s (default: budget "
+                                             "cell_timeout_s; 0: none)");
   cmd->callback([o] { Worker(*o); });
 }
 

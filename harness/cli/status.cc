@@ -6,11 +6,14 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "harness/cli/cli.h"
 #include "harness/grid/grid.h"
+#include "harness/run/slurm.h"
 #include "harness/store/cells.h"
+#include "harness/store/shard.h"
 
 namespace harness::cli {
 namespace {
@@ -115,6 +118,69 @@ void PrintReport(Store& store, const std::string& title, const std::vector<CellR
   PrintFailMetrics(store, rows);
 }
 
+std::string CountsLine(const std::map<std::string, int>& counts) {
+  std::string line;
+  for (const auto& [what, n] : counts) line += fmt::format("{}{} {}", line.empty() ? "" : ", ", n, what);
+  return line;
+}
+
+// Cells whose latest shard attempt (in any results directory of the grid) says something the store does not
+// know yet: a newer attempt, or another status.
+int UncollectedCells(Store& store, const std::string& experiment, const std::vector<CellRow>& rows) {
+  const std::vector<std::string> dirs = ResultsDirsOf(store, experiment, "");
+  int n = 0;
+  for (const CellRow& r : rows) {
+    for (const std::string& dir : dirs) {
+      const std::vector<int64_t> attempts = ShardAttempts(dir, r.id);
+      if (attempts.empty()) continue;
+      const std::optional<LiveState> live = ReadLive(ShardLivePath(dir, r.id, attempts.back()));
+      if (attempts.back() > r.attempts || (live && live->status != r.status && r.status != "done")) {
+        n += 1;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+// The grid's Slurm tasks: queue states from squeue, final states from sacct where the cluster keeps them, and
+// shards not merged yet.
+void PrintSlurm(Store& store, const Grid& grid, const std::vector<CellRow>& rows, const StatusArgs& a) {
+  const SubmittedTasks sub = LoadSubmittedTasks(store, grid.name, true);
+  if (sub.array_jobs.empty()) return;
+  std::map<std::string, const CellRow*> by_id;
+  for (const CellRow& r : rows) by_id[r.id] = &r;
+  std::map<std::string, int> queue;
+  std::vector<std::string> running;
+  int tasks = 0;
+  for (const SubmittedTask& t : sub.tasks) {
+    if (!by_id.count(t.cell_id)) continue;
+    tasks += 1;
+    const std::string state = t.queue ? t.queue->state : "not queued";
+    queue[t.queue && t.queue->state == "PENDING" ? fmt::format("PENDING ({})", t.queue->reason) : state] += 1;
+    if (!t.queue || t.queue->state != "RUNNING") continue;
+    const CellRow& r = *by_id[t.cell_id];
+    running.push_back(fmt::format("  slurm    {}_{} (job {}) RUNNING  {} {} seed={} ({})", t.array_job, t.task_id,
+                                  t.queue->job_id, r.method, r.task, r.seed, r.id.substr(0, 10)));
+  }
+  std::string jobs;
+  for (const std::string& j : sub.array_jobs) jobs += (jobs.empty() ? "" : ", ") + j;
+  fmt::print("slurm: job(s) {}; {} task(s) of this grid's cells", jobs, tasks);
+  if (sub.queue_known) fmt::print(": {}\n", CountsLine(queue));
+  else fmt::print("; squeue: {}\n", sub.queue_error);
+  for (const std::string& line : running) fmt::print("{}\n", line);
+  std::string error;
+  if (const auto acct = AccountingStates(sub.array_jobs, &error)) {
+    std::map<std::string, int> finals;
+    for (const auto& [task, state] : *acct) finals[state] += 1;
+    fmt::print("  sacct: {}\n", finals.empty() ? "no finished tasks yet" : CountsLine(finals));
+  } else {
+    fmt::print("  sacct: not available here ({}); finished tasks show in the shards\n", error.substr(0, 120));
+  }
+  if (const int n = UncollectedCells(store, grid.name, rows); n > 0)
+    fmt::print("  {} cell(s) have shard results not merged yet: psl-harness collect {} --db {}\n", n, a.grid, a.db);
+}
+
 void StatusOfGrid(Store& store, const StatusArgs& a) {
   const Grid grid = LoadGrid(a.grid, a.budget.empty() ? std::nullopt : std::optional<std::string>(a.budget));
   std::vector<CellRow> rows;
@@ -125,6 +191,7 @@ void StatusOfGrid(Store& store, const StatusArgs& a) {
     else missing += 1;
   }
   PrintReport(store, fmt::format("{} (budget {})", grid.name, grid.budget_name), rows, missing, a);
+  PrintSlurm(store, grid, rows, a);
 }
 
 void StatusOfAll(Store& store, const StatusArgs& a) {

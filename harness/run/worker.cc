@@ -17,6 +17,7 @@
 
 #include "envs/registry.h"
 #include "harness/grid/grid.h"
+#include "harness/run/attempt.h"
 #include "harness/store/cells.h"
 #include "harness/store/sqlite_recorder.h"
 #include "methods/method.h"
@@ -28,14 +29,6 @@ std::atomic<bool> g_stop{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
 void OnStopSignal(int) { g_stop.store(true); }
-
-void InstallStopHandlers() {
-  struct sigaction sa = {};
-  sa.sa_handler = OnStopSignal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGTERM, &sa, nullptr);
-  sigaction(SIGINT, &sa, nullptr);
-}
 
 // Keeps cells.heartbeat fresh from its own connection while the method runs, so "alive" means "the process
 // exists", whatever the method is doing.
@@ -95,33 +88,58 @@ void RunCell(const CellRow& row, Recorder& recorder) {
 }
 
 int RunClaimed(Store& store, const WorkerOptions& o, const CellRow& row, int64_t attempt) {
-  const auto start = std::chrono::steady_clock::now();
   HeartbeatThread heartbeat(o.db_path, row.id, o.heartbeat_every_s);
   SqliteRecorder recorder(&store, row.id, CheckpointDirFor(o.db_path, row.id), &g_stop);
-  std::string error;
-  try {
-    RunCell(row, recorder);
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  recorder.Metric("worker.attempt_wall_s", attempt, wall);
-  if (!error.empty()) {
-    fmt::print(stderr, "worker: cell {} failed: {}\n", row.id, error);
-    FinishCell(store, row.id, getpid(), "failed", error);
-    return kWorkerFailed;
-  }
-  if (g_stop.load()) {
-    fmt::print(stderr, "worker: cell {} interrupted after {:.1f} s; it resumes from its checkpoint\n", row.id, wall);
-    FinishCell(store, row.id, getpid(), "interrupted", "stopped by a signal");
-    return kWorkerInterrupted;
-  }
-  FinishCell(store, row.id, getpid(), "done", "");
-  fmt::print(stderr, "worker: cell {} done in {:.1f} s\n", row.id, wall);
-  return kWorkerDone;
+  const AttemptOutcome out = RunAttempt(row, recorder, attempt);
+  FinishCell(store, row.id, getpid(), out.status, out.error);
+  return out.code;
 }
 
 }  // namespace
+
+std::atomic<bool>& StopFlag() { return g_stop; }
+
+void InstallStopHandlers() {
+  struct sigaction sa = {};
+  sa.sa_handler = OnStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, nullptr);
+}
+
+AttemptOutcome RunAttempt(const CellRow& row, Recorder& recorder, int64_t attempt, const std::atomic<bool>* timed_out,
+                          double timeout_s) {
+  const auto start = std::chrono::steady_clock::now();
+  AttemptOutcome out;
+  try {
+    RunCell(row, recorder);
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  recorder.Metric("worker.attempt_wall_s", attempt, out.wall_s);
+  if (!out.error.empty()) {
+    fmt::print(stderr, "worker: cell {} failed: {}\n", row.id, out.error);
+    out.status = "failed";
+    out.code = kWorkerFailed;
+  } else if (timed_out && timed_out->load()) {
+    out.error = fmt::format("timed out after {} s (cell_timeout_s / --timeout), stopped at a checkpoint", timeout_s);
+    fmt::print(stderr, "worker: cell {} {}\n", row.id, out.error);
+    out.status = "failed";
+    out.code = kWorkerFailed;
+  } else if (g_stop.load()) {
+    fmt::print(stderr, "worker: cell {} interrupted after {:.1f} s; it resumes from its checkpoint\n", row.id,
+               out.wall_s);
+    out.status = "interrupted";
+    out.error = "stopped by a signal";
+    out.code = kWorkerInterrupted;
+  } else {
+    fmt::print(stderr, "worker: cell {} done in {:.1f} s\n", row.id, out.wall_s);
+    out.status = "done";
+    out.code = kWorkerDone;
+  }
+  return out;
+}
 
 extern const char* const kBuildCodeVersion;  // generated at build time (harness/CMakeLists.txt)
 
@@ -129,6 +147,7 @@ std::string CodeVersion() { return kBuildCodeVersion; }
 
 int RunWorker(const WorkerOptions& o) {
   InstallStopHandlers();
+  if (!o.shard_dir.empty()) return RunShardWorker(o);
   Store store = Store::Open(o.db_path, false);
   store.RequireCurrentSchema();
   std::string id;

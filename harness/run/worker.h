@@ -1,6 +1,8 @@
 // The worker: runs exactly one cell in this process (`psl-harness worker --db PATH --cell ID`, or
 // `--experiment NAME --index I` so a cell can be one task of a Slurm array). Everything it needs comes from the
-// database, nothing from the launcher's memory. SIGTERM/SIGINT set Recorder::StopRequested; a method that
+// database, nothing from the launcher's memory. With `--shard-dir DIR --cell ID` (a task of
+// `run --backend slurm`) it reads the cell from DIR/cells/ID.json and writes its own shard instead
+// (store/shard.h), so no database is shared between nodes. SIGTERM/SIGINT set Recorder::StopRequested; a method that
 // returns after that leaves the cell `interrupted`, to be resumed from its checkpoint by the next run.
 #pragma once
 
@@ -23,10 +25,15 @@ struct WorkerOptions {
   int64_t index = -1;
   double stale_after_s = 120;       // = kDefaultStaleAfterS (store/cells.h)   // a running row whose heartbeat is older than this is taken over
   double heartbeat_every_s = 5;
+  std::string shard_dir;        // cluster results directory (store/shard.h); "" = use db_path
+  double timeout_s = -1;        // shard mode: per-attempt limit, s; < 0: the cell's budget.cell_timeout_s; 0: none
 };
 
 // Runs the cell and returns one of the exit codes above.
 int RunWorker(const WorkerOptions& options);
+
+// The shard mode of RunWorker (shard_worker.cc): options.shard_dir and options.cell_id are set.
+int RunShardWorker(const WorkerOptions& options);
 
 // `git describe --always --dirty` of the source tree this binary was built from, or "unknown".
 std::string CodeVersion();

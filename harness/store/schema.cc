@@ -6,6 +6,9 @@
 //   v2: a cell may belong to several grids (experiment_cells keeps every cell ever registered under an
 //       experiment name, e.g. at several budgets; registered_at tells the latest registration apart),
 //       heartbeat + code_version on cells, curve.stages_mean, episodes.at_episode; column order as in the README.
+//   v3: Slurm submissions (slurm_jobs: one row per sbatch array, with the results directory its shards go to;
+//       slurm_tasks: which cell each array task runs), for `collect`, `status` and the resume rule of
+//       `run --backend slurm`.
 #include <fmt/format.h>
 
 #include <stdexcept>
@@ -71,8 +74,16 @@ DROP TABLE episodes;
 ALTER TABLE episodes_v2 RENAME TO episodes;
 )sql";
 
+const char* kToV3 = R"sql(
+CREATE TABLE slurm_jobs(job_id TEXT PRIMARY KEY, experiment TEXT NOT NULL, results_dir TEXT NOT NULL,
+                        n_tasks INTEGER NOT NULL, script_path TEXT, submitted_at REAL);
+CREATE TABLE slurm_tasks(job_id TEXT NOT NULL, task_id INTEGER NOT NULL, cell_id TEXT NOT NULL,
+                         PRIMARY KEY(job_id, task_id));
+CREATE INDEX slurm_tasks_by_cell ON slurm_tasks(cell_id);
+)sql";
+
 const std::vector<const char*>& Migrations() {
-  static const std::vector<const char*> migrations = {kToV1, kToV2};
+  static const std::vector<const char*> migrations = {kToV1, kToV2, kToV3};
   return migrations;
 }
 

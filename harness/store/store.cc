@@ -88,13 +88,14 @@ void Stmt::Reset() {
   sqlite3_clear_bindings(stmt_);
 }
 
-Store Store::Open(const std::string& path, bool create) {
+Store Store::Open(const std::string& path, bool create, Journal journal) {
   const std::filesystem::path p(path);
   if (create && p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
   int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
   if (!create && !std::filesystem::exists(p)) throw UsageError(fmt::format("database {} does not exist", path));
   Store store(OpenHandle(path, flags), path);
-  store.Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  if (journal == Journal::kWal) store.Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  else store.Exec("PRAGMA locking_mode=EXCLUSIVE; PRAGMA journal_mode=DELETE; PRAGMA synchronous=FULL;");
   return store;
 }
 

@@ -47,11 +47,15 @@ class Stmt {
   std::string sql_;
 };
 
+// How a database file keeps its transactions: WAL for the main store (many processes of one host), a rollback
+// journal with exclusive locking for a shard (one writing process, on any filesystem; store/shard.h).
+enum class Journal { kWal, kRollback };
+
 class Store {
  public:
   // Opens (creating when `create` and missing, with its directory) and sets WAL, busy_timeout and
   // synchronous=NORMAL (durable against process crashes, which is what cells face). Throws naming the path.
-  static Store Open(const std::string& path, bool create = true);
+  static Store Open(const std::string& path, bool create = true, Journal journal = Journal::kWal);
   // Opens an existing database for reading only; throws UsageError when it does not exist.
   static Store OpenReadOnly(const std::string& path);
   Store(Store&& other) noexcept;
