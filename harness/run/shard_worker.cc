@@ -71,25 +71,45 @@ class LiveThread {
   std::thread thread_;
 };
 
-// Why the cell must not run now: "" to run, else the reason; `code` receives the exit code then. The latest
-// attempt decides: done means done; a live holder means busy, unless it is this very Slurm task before a
-// requeue (Slurm never runs one job twice at once, so that process is gone).
-std::string PriorAttemptBlocks(const WorkerOptions& o, int* code) {
+// What the earlier attempts of the cell left, as this worker starts.
+struct Prior {
+  std::string block;            // "" to run, else why not (then `code` is the exit code)
+  int code = kWorkerDone;
+  std::string lost;             // "" or an earlier attempt whose shard cannot be read: the cell starts over
+  bool first = true;            // no earlier attempt in this results directory
+};
+
+// The latest attempt decides whether to run: done (with a readable shard) means done; a live holder means busy,
+// unless it is this very Slurm task before a requeue (Slurm never runs one job twice at once, so that process
+// is gone). An earlier shard that cannot be read lost its rows, which the checkpoint counts as recorded: then
+// the cell starts over from nothing.
+Prior InspectPriorAttempts(const WorkerOptions& o) {
+  Prior p;
   const std::vector<int64_t> attempts = ShardAttempts(o.shard_dir, o.cell_id);
-  if (attempts.empty()) return "";
+  if (attempts.empty()) return p;
+  p.first = false;
   const std::optional<LiveState> live = ReadLive(ShardLivePath(o.shard_dir, o.cell_id, attempts.back()));
-  if (!live) return "";
-  if (live->status == "done") {
-    *code = kWorkerDone;
-    return fmt::format("cell {} is already done (attempt {})", o.cell_id, attempts.back());
+  const bool same_task = live && !live->slurm_job.empty() && live->slurm_job == SlurmJobId();
+  if (live && live->status == "running" && !same_task && LiveHolderAlive(*live, NowSeconds(), o.stale_after_s)) {
+    p.code = kWorkerBusy;
+    p.block = fmt::format("cell {} is held by a live process (attempt {}, {} pid {}); not running it twice",
+                          o.cell_id, attempts.back(), live->host, live->pid);
+    return p;
   }
-  const bool same_task = !live->slurm_job.empty() && live->slurm_job == SlurmJobId();
-  if (!same_task && LiveHolderAlive(*live, NowSeconds(), o.stale_after_s)) {
-    *code = kWorkerBusy;
-    return fmt::format("cell {} is held by a live process (attempt {}, {} pid {}); not running it twice", o.cell_id,
-                       attempts.back(), live->host, live->pid);
+  for (int64_t n : attempts) {
+    const std::string path = ShardDbPath(o.shard_dir, o.cell_id, n);
+    const std::optional<LiveState> l = ReadLive(ShardLivePath(o.shard_dir, o.cell_id, n));
+    if (l && l->fresh_start) p.lost.clear();  // that attempt did not build on the ones before it
+    const bool wrote_nothing = !std::filesystem::exists(path) && l && l->status == "running";
+    std::string problem;
+    const bool readable = wrote_nothing || ReadShardRow(path, o.cell_id, &problem).has_value();
+    if (!readable) p.lost = fmt::format("attempt {}: {}: {}", n, path, problem);
+    if (readable && n == attempts.back() && l && l->status == "done" && p.lost.empty()) {
+      p.block = fmt::format("cell {} is already done (attempt {})", o.cell_id, n);
+      return p;
+    }
   }
-  return "";
+  return p;
 }
 
 // The shard's one cells row, as the main store would hold it after ClaimCell.
@@ -105,12 +125,19 @@ void InsertShardRow(Store& shard, const Cell& cell, const std::string& experimen
   txn.Commit();
 }
 
-int RunShardAttempt(const WorkerOptions& o, const Cell& cell, const CellFile& file, LiveState live) {
+int RunShardAttempt(const WorkerOptions& o, const Cell& cell, const CellFile& file, const Prior& prior,
+                    LiveState live) {
   const int64_t attempt = ClaimShardAttempt(o.shard_dir, cell.id, file.attempts_before, live);
   const std::string live_path = ShardLivePath(o.shard_dir, cell.id, attempt);
   fmt::print(stderr, "worker: cell {} attempt {} pid {} slurm job {} shard {} code {}\n", cell.id, attempt, live.pid,
              live.slurm_job.empty() ? "-" : live.slurm_job, ShardDbPath(o.shard_dir, cell.id, attempt), CodeVersion());
-  if (attempt == 1) std::filesystem::remove_all(ShardCheckpointDir(o.shard_dir, cell.id));
+  if (!prior.lost.empty())
+    fmt::print(stderr, "worker: rows of an earlier attempt are lost ({}): the cell starts over\n", prior.lost);
+  // A first attempt starts from nothing: a checkpoint left from an older results directory at the same path
+  // belongs to shards that no longer exist.
+  live.fresh_start = prior.first || !prior.lost.empty();
+  if (live.fresh_start) std::filesystem::remove_all(ShardCheckpointDir(o.shard_dir, cell.id));
+  WriteLive(live_path, live);
   AttemptOutcome out;
   {
     Store shard = OpenShard(ShardDbPath(o.shard_dir, cell.id, attempt), true);
@@ -146,10 +173,10 @@ int RunShardWorker(const WorkerOptions& o) {
     fmt::print(stderr, "worker: {}\n", e.what());
     return kWorkerUsage;
   }
-  int code = kWorkerDone;
-  if (const std::string why = PriorAttemptBlocks(o, &code); !why.empty()) {
-    fmt::print(stderr, "worker: {}\n", why);
-    return code;
+  const Prior prior = InspectPriorAttempts(o);
+  if (!prior.block.empty()) {
+    fmt::print(stderr, "worker: {}\n", prior.block);
+    return prior.code;
   }
   LiveState live;
   live.status = "running";
@@ -157,7 +184,7 @@ int RunShardWorker(const WorkerOptions& o) {
   live.pid = getpid();
   live.slurm_job = SlurmJobId();
   live.started_at = live.heartbeat = NowSeconds();
-  return RunShardAttempt(o, cell, file, live);
+  return RunShardAttempt(o, cell, file, prior, live);
 }
 
 }  // namespace harness

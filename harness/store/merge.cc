@@ -57,20 +57,6 @@ struct Attempt {
   std::string problem;          // why the shard could not be read ("" when read or alive)
 };
 
-// Opens the shard on its own first (this rolls back the journal of a write its killed worker left half done)
-// and checks it; throws with the reason when it is not a complete shard of `id`.
-CellRow CheckShard(const std::string& path, const std::string& id) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error("no shard file (its worker died before creating it?)");
-  Store shard = OpenShard(path, false);
-  Stmt check(shard.db(), "PRAGMA quick_check");
-  if (!check.Step() || check.Text(0) != "ok")
-    throw std::runtime_error(fmt::format("SQLite quick_check: {}", check.Text(0)));
-  shard.RequireCurrentSchema();
-  std::optional<CellRow> row = LoadCell(shard, id);
-  if (!row) throw std::runtime_error(fmt::format("it has no cells row for {}", id));
-  return *row;
-}
-
 int64_t MergeRows(Store& store, const std::string& path, const std::string& id) {
   Stmt attach(store.db(), "ATTACH DATABASE ? AS shard");
   attach.Bind(1, path).Run();
@@ -105,10 +91,9 @@ Attempt ReadAttempt(Store& store, const std::string& dir, const std::string& id,
             LiveHolderAlive(*a.live, NowSeconds(), o.stale_after_s) && SlurmSaysRunning(*a.live, o);
   if (a.alive) return a;
   const std::string path = ShardDbPath(dir, id, number);
-  try {
-    a.row = CheckShard(path, id);
-  } catch (const std::exception& e) {
-    a.problem = e.what();
+  if (!std::filesystem::exists(path) && a.live && a.live->status == "running") return a;  // died before writing
+  a.row = ReadShardRow(path, id, &a.problem);
+  if (!a.row) {
     report->problems.push_back({id, number, path, a.problem, latest});
     return a;
   }
@@ -117,8 +102,10 @@ Attempt ReadAttempt(Store& store, const std::string& dir, const std::string& id,
   return a;
 }
 
-// The cells row the latest attempt implies, starting from the stored one.
-CellRow MergedRow(const CellRow& stored, const Attempt& a, const std::string& dir, MergeReport* report) {
+// The cells row the latest attempt implies, starting from the stored one. `lost` names an earlier attempt the
+// latest one built on whose shard cannot be read ("" when none).
+CellRow MergedRow(const CellRow& stored, const Attempt& a, const std::string& lost, const std::string& dir,
+                  MergeReport* report) {
   CellRow r = stored;
   r.attempts = std::max(stored.attempts, a.number);
   if (a.alive) {
@@ -130,6 +117,11 @@ CellRow MergedRow(const CellRow& stored, const Attempt& a, const std::string& di
     r.started_at = a.live->started_at;
     r.ended_at = 0;
     report->running += 1;
+    return r;
+  }
+  if (!a.row && a.problem.empty()) {
+    r.status = "interrupted";
+    r.error = fmt::format("attempt {} died before it created its shard; the next run reruns the cell", a.number);
     return r;
   }
   if (!a.row) {
@@ -146,7 +138,11 @@ CellRow MergedRow(const CellRow& stored, const Attempt& a, const std::string& di
   r.started_at = a.row->started_at;
   r.ended_at = a.row->ended_at;
   r.code_version = a.row->code_version;
-  if (r.status == "running") {
+  if (r.status == "done" && !lost.empty()) {
+    r.status = "interrupted";
+    r.error = fmt::format("attempt {} resumed from rows that are lost ({}); the next run starts the cell over",
+                          a.number, lost);
+  } else if (r.status == "running") {
     r.status = "interrupted";
     r.error = fmt::format("attempt {} ended without a final status (its worker was killed); its rows are merged and "
                           "the next run resumes it from its checkpoint", a.number);
@@ -186,13 +182,18 @@ void MergeCell(Store& store, const std::string& dir, const std::string& id, cons
   report->cells_with_shards += 1;
   Attempt latest;
   const size_t problems_before = report->problems.size();
-  for (int64_t n : numbers) latest = ReadAttempt(store, dir, id, n, n == numbers.back(), o, report);
+  std::string lost;  // the latest unreadable shard since the last attempt that started from nothing
+  for (int64_t n : numbers) {
+    latest = ReadAttempt(store, dir, id, n, n == numbers.back(), o, report);
+    if (latest.live && latest.live->fresh_start) lost.clear();
+    if (!latest.problem.empty()) lost = fmt::format("attempt {}: {}", n, latest.problem);
+  }
   // A done cell stays done unless a newer attempt ran (e.g. its shard was damaged after it was merged).
   if (stored->status == "done" && latest.number <= stored->attempts) {
     for (size_t i = problems_before; i < report->problems.size(); ++i) report->problems[i].latest = false;
     return;
   }
-  const CellRow merged = MergedRow(*stored, latest, dir, report);
+  const CellRow merged = MergedRow(*stored, latest, lost, dir, report);
   if (SameRow(merged, *stored)) return;
   WriteRow(store, merged);
   report->cells_changed += 1;

@@ -34,7 +34,7 @@ void WriteAtomically(const std::string& path, const std::string& text) {
 nlohmann::json LiveJson(const LiveState& l) {
   return {{"status", l.status},         {"host", l.host},           {"pid", l.pid},
           {"slurm_job", l.slurm_job},   {"started_at", l.started_at}, {"heartbeat", l.heartbeat},
-          {"ended_at", l.ended_at}};
+          {"ended_at", l.ended_at},     {"fresh_start", l.fresh_start}};
 }
 
 }  // namespace
@@ -90,6 +90,7 @@ std::optional<LiveState> ReadLive(const std::string& path) {
     l.started_at = j.at("started_at");
     l.heartbeat = j.at("heartbeat");
     l.ended_at = j.at("ended_at");
+    l.fresh_start = j.value("fresh_start", false);
     return l;
   } catch (const std::exception&) {
     return std::nullopt;
@@ -143,6 +144,23 @@ Store OpenShard(const std::string& path, bool create) {
   Store shard = Store::Open(path, create, Journal::kRollback);
   if (create) shard.Migrate();
   return shard;
+}
+
+std::optional<CellRow> ReadShardRow(const std::string& path, const std::string& id, std::string* problem) {
+  try {
+    if (!fs::exists(path)) throw std::runtime_error("no shard file (its worker died before creating it?)");
+    Store shard = OpenShard(path, false);
+    Stmt check(shard.db(), "PRAGMA quick_check");
+    if (!check.Step() || check.Text(0) != "ok")
+      throw std::runtime_error(fmt::format("SQLite quick_check: {}", check.Text(0)));
+    shard.RequireCurrentSchema();
+    std::optional<CellRow> row = LoadCell(shard, id);
+    if (!row) throw std::runtime_error(fmt::format("it has no cells row for {}", id));
+    return row;
+  } catch (const std::exception& e) {
+    *problem = e.what();
+    return std::nullopt;
+  }
 }
 
 void RemoveShards(const std::string& dir, const std::string& id) {

@@ -55,6 +55,7 @@ struct LiveState {
   double started_at = 0;       // Unix s
   double heartbeat = 0;        // Unix s of the last sign of life
   double ended_at = 0;         // Unix s; 0 while running
+  bool fresh_start = false;     // the attempt began with no checkpoint: earlier attempts' rows do not matter to it
 };
 void WriteLive(const std::string& path, const LiveState& live);   // temporary file + rename
 std::optional<LiveState> ReadLive(const std::string& path);       // nullopt when missing or unreadable
@@ -73,6 +74,11 @@ int64_t ClaimShardAttempt(const std::string& dir, const std::string& id, int64_t
 // Opens a shard (rollback journal, synchronous=FULL, exclusive locking: its one writer keeps the lock for the
 // whole attempt and never shares the file). `create` makes a fresh one with the store's schema.
 Store OpenShard(const std::string& path, bool create);
+
+// Opens a finished (or dead) attempt's shard on its own, which rolls back the journal of a write its killed worker
+// left half done, and checks it (SQLite quick_check, current schema, a cells row of `id`). Returns that row, or
+// nullopt with `problem` saying why the shard cannot be used (missing, truncated, not a shard of `id`).
+std::optional<CellRow> ReadShardRow(const std::string& path, const std::string& id, std::string* problem);
 
 // Deletes a cell's shards and checkpoint (for --force).
 void RemoveShards(const std::string& dir, const std::string& id);
