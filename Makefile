@@ -18,7 +18,7 @@ DEB_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps configure build test ctest smoke grids-check bench reproduce-table2 clean help
+.PHONY: deps configure build test ctest smoke grids-check test-slurm bench reproduce-table2 clean help
 
 help:
 	@echo "make deps | build | test | smoke | bench | reproduce-table2   (see README.md)"
@@ -58,6 +58,12 @@ grids-check: build
 	@echo "grids-check: all $(words $(GRIDS)) grids load"
 
 test: deps ctest smoke
+
+# The Slurm back end on a real one-node cluster (tests/slurm/README.md): installs slurm-wlm and munge from Debian
+# when missing, starts munged, slurmctld and slurmd, runs the smoke grid and the fault tests through
+# `run --backend slurm` and `collect`, and stops the cluster again (also on failure).
+test-slurm: build
+	BIN=$(BIN) tests/slurm/run_tests.sh
 
 bench: build
 	$(BIN) bench env --task RS-Lift

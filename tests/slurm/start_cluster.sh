@@ -46,7 +46,8 @@ SlurmdPort=$((PORT + 1))
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthInfo=socket=$DIR/munge/munge.socket
+# cred_expire: how long a requeued job waits before it may start again (default 120 s; short for tests).
+AuthInfo=socket=$DIR/munge/munge.socket,cred_expire=10
 CredType=cred/munge
 StateSaveLocation=$DIR/state
 SlurmdSpoolDir=$DIR/spool
@@ -67,6 +68,8 @@ MpiDefault=none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core_Memory
 SchedulerType=sched/backfill
+# Scheduling passes every few seconds (defaults: 60 s main, 30 s backfill), so requeued tasks start soon.
+SchedulerParameters=sched_interval=5,bf_interval=5
 ReturnToService=2
 JobRequeue=1
 KillWait=30
