@@ -25,6 +25,8 @@ struct StatusArgs {
   int max_failures = 20;
 };
 
+constexpr int kFirstSlurmSchema = 3;  // the schema that added slurm_jobs and slurm_tasks
+
 constexpr const char* kStatuses[] = {"done", "running", "pending", "interrupted", "failed"};
 
 // The first line of an error (its reason) and the last non-empty line of the stderr tail below it.
@@ -191,7 +193,7 @@ void StatusOfGrid(Store& store, const StatusArgs& a) {
     else missing += 1;
   }
   PrintReport(store, fmt::format("{} (budget {})", grid.name, grid.budget_name), rows, missing, a);
-  PrintSlurm(store, grid, rows, a);
+  if (store.SchemaVersion() >= kFirstSlurmSchema) PrintSlurm(store, grid, rows, a);
 }
 
 void StatusOfAll(Store& store, const StatusArgs& a) {
@@ -210,9 +212,14 @@ void StatusOfAll(Store& store, const StatusArgs& a) {
   if (!any) fmt::print("no experiments in {}\n", a.db);
 }
 
+// The first schema with everything status reads outside the Slurm tables (v3 only added those), so status also
+// reads a database that a launcher of an older build still runs on.
+constexpr int kOldestStatusSchema = 2;
+
 void Status(const StatusArgs& a) {
   Store store = Store::OpenReadOnly(a.db);
-  store.RequireCurrentSchema();
+  const int version = store.SchemaVersion();
+  if (version < kOldestStatusSchema || version > CurrentSchemaVersion()) store.RequireCurrentSchema();
   if (a.grid.empty()) StatusOfAll(store, a);
   else StatusOfGrid(store, a);
 }

@@ -69,6 +69,7 @@ test_smoke() {
   ok "smoke: sbatch printed a job id" test -n "$job"
   wait_for 900 job_gone "$job"
   t_end=$(date +%s.%N)
+  scontrol --oneliner show job "$job" > "$dir/tasks.txt"
   ok "smoke: collect exits 0" collect $grid "$dir"
   ok "smoke: a second collect changes nothing" collect $grid "$dir"
   ok "smoke: ... (its report)" grep -q "0 row(s) and 0 cell(s) changed" <(tail -1 "$dir/collect.log")
@@ -92,11 +93,19 @@ test_smoke() {
   ok "smoke: a second run submits nothing" eq "$(submit $grid "$dir" --budget smoke)" ""
   "$BIN" status $grid --budget smoke --db "$dir/psl.db" > "$dir/status.txt" 2>&1
   ok "smoke: status shows the Slurm job" grep -q "^slurm: job(s) $job" "$dir/status.txt"
-  python3 - "$t0" "$t_first" "$t_end" "$t_local" <<'PY' | tee "$dir/overhead.txt" >&2
-import sys
-t0, first, end, local = map(float, sys.argv[1:])
-print(f"slurm-test: overhead: run -> first task's worker running {first - t0:.1f} s; whole grid {end - t0:.1f} s "
-      f"through Slurm vs {local:.1f} s in the local pool (--jobs 2): {(end - t0 - local) / 17:+.1f} s per cell")
+  # Per task: Slurm's start and end (1 s resolution; kept MinJobAge = 300 s after the job) against the local
+  # pool's wall time per cell (spawn to exit), both with 2 cells at a time.
+  python3 - "$t0" "$t_first" "$t_end" "$t_local" "$dir/tasks.txt" "$dir/local.log" <<'PY' | tee "$dir/overhead.txt" >&2
+import datetime, re, sys
+t0, first, end, local = map(float, sys.argv[1:5])
+ts = lambda s: datetime.datetime.fromisoformat(s).timestamp()
+tasks = [ts(m[1]) - ts(m[0]) for m in re.findall(r"StartTime=(\S+) EndTime=(\S+)", open(sys.argv[5]).read())]
+cells = [float(x) for x in re.findall(r"^done .* in ([0-9.]+) s$", open(sys.argv[6]).read(), re.M)]
+slurm_mean, local_mean = sum(tasks) / len(tasks), sum(cells) / len(cells)
+print(f"slurm-test: overhead: `run` to the first task's worker running {first - t0:.1f} s; per cell "
+      f"{slurm_mean:.1f} s as a Slurm task ({len(tasks)} tasks) vs {local_mean:.1f} s in the local pool "
+      f"({len(cells)} cells): {slurm_mean - local_mean:+.1f} s; whole grid {end - t0:.0f} s through Slurm vs "
+      f"{local:.0f} s in the local pool (--jobs 2)")
 PY
 }
 
