@@ -175,6 +175,7 @@ test_usr1() {
 }
 
 node_state() { sinfo --noheader --nodes=pslnode --format=%t; }
+no_running() { [ -z "$(running_task "$1")" ]; }
 test_drain() {
   local dir=$WORK/drain grid=$WORK/drain/grid.yaml job
   write_grid "$grid" faults_drain "  method: [random]\n  task: [RS-Lift]\n  seed: [0, 1, 2, 3]" \
@@ -183,7 +184,8 @@ test_drain() {
   wait_for 120 has_running "$job"
   scontrol update NodeName=pslnode State=DRAIN Reason=slurm-test
   local pending; pending=$(squeue --me --noheader --array --states=PENDING -j "$job" | wc -l)
-  sleep 30   # the running tasks finish (each ~10 s); the pending ones must wait
+  wait_for 300 no_running "$job"   # the running tasks finish ...
+  sleep 12                           # ... and two scheduling passes later the pending ones still wait
   ok "drain: the node is drained (sinfo: drain)" eq "$(node_state)" drain
   ok "drain: tasks that ran before the drain finished, the $pending others wait" eq \
     "$(squeue --me --noheader --array --states=RUNNING -j "$job" | wc -l) $(queued_tasks "$job")" "0 $pending"
