@@ -86,7 +86,7 @@ nlohmann::json RunQueries(const PlanBenchArgs& args) {
     context.cloud = &snap.cloud;
     const std::unique_ptr<planning::CollisionChecker> checker = motion.MakeChecker(context);
     planning::JointPlannerConfig pc;
-    pc.planner = args.planner;
+    pc.planner = harness::ParseByName(planning::kPlannerNames, args.planner, "--planner");
     pc.time_s = args.time_s;
     const planning::JointPath path = planning::PlanJointPath(*checker, motion.limits(), start, goal, pc);
     ++status[planning::AsString(path.status)];

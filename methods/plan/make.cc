@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "methods/llm/llm_config.h"
 
 namespace methods::plan {
 
@@ -17,9 +18,10 @@ std::string AsString(PlanStatus status) {
 }
 
 PlanConfig PlanConfigFromParams(const harness::ParamSet& params) {
+  const llm::LlmConfig llm = llm::LlmConfigFromParams(params);
   PlanConfig c;
-  c.model = params.GetString("llm.model");
-  c.temperature = params.GetFloat("llm.temperature");
+  c.model = llm.model;
+  c.temperature = llm.temperature;
   return c;
 }
 

@@ -23,7 +23,7 @@ struct PlanConfig {
   std::string prompts_dir;                       // prompts folder; "" = prompts/ of the source tree
 };
 
-// PlanConfig from a cell's llm.* parameters (llm::LlmParams()).
+// PlanConfig from a cell's llm.* parameters (llm::LlmParamTable()).
 PlanConfig PlanConfigFromParams(const harness::ParamSet& params);
 
 enum class PlanStatus {

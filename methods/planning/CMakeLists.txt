@@ -4,5 +4,5 @@ file(GLOB PSL_PLANNING_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(psl_planning STATIC ${PSL_PLANNING_SRC})
 target_include_directories(psl_planning PRIVATE ${OMPL_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 target_compile_definitions(psl_planning PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(psl_planning PUBLIC mujoco::mujoco Eigen3::Eigen fmt::fmt
+target_link_libraries(psl_planning PUBLIC psl_harness_api mujoco::mujoco Eigen3::Eigen fmt::fmt
   PRIVATE ${OMPL_LIBRARIES} ${PCL_LIBRARIES})

@@ -35,9 +35,6 @@ void CheckInputs(const JointLimits& limits, const Eigen::VectorXd& start, const 
   if (n == 0 || limits.upper.size() != n || start.size() != n || goal.size() != n)
     throw std::invalid_argument(fmt::format("planning::PlanJointPath: sizes differ (lower {}, upper {}, start {}, goal {})",
                                             n, limits.upper.size(), start.size(), goal.size()));
-  if (config.planner != "aitstar" && config.planner != "rrtconnect")
-    throw std::invalid_argument(fmt::format("planning::PlanJointPath: unknown planner '{}' (valid: aitstar, rrtconnect)",
-                                            config.planner));
   if (!(config.time_s > 0) || !(config.resolution_rad > 0) || !(config.max_step_rad > 0) || !(config.sweep_m > 0))
     throw std::invalid_argument("planning::PlanJointPath: time_s, resolution_rad, sweep_m and max_step_rad must be > 0");
 }
@@ -83,9 +80,12 @@ ob::SpaceInformationPtr MakeSpace(const CollisionChecker& checker, const JointLi
   return si;
 }
 
-ob::PlannerPtr MakePlanner(const ob::SpaceInformationPtr& si, const std::string& name) {
-  if (name == "rrtconnect") return std::make_shared<og::RRTConnect>(si);
-  return std::make_shared<og::AITstar>(si);
+ob::PlannerPtr MakePlanner(const ob::SpaceInformationPtr& si, Planner planner) {
+  switch (planner) {
+    case Planner::kRrtConnect: return std::make_shared<og::RRTConnect>(si);
+    case Planner::kAitStar: return std::make_shared<og::AITstar>(si);
+  }
+  throw std::logic_error("planning::PlanJointPath: planning::Planner value without a case");
 }
 
 double PathLength(const std::vector<Eigen::VectorXd>& path) {

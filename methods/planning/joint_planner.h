@@ -10,9 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "harness/api/param_table.h"
 #include "methods/planning/collision_checker.h"
 
 namespace planning {
+
+// The OMPL planner a search runs. Its words, in the order seq.planner lists them (tamp.planner lists them the
+// other way round: methods/tamp/tamp_config.h).
+enum class Planner { kAitStar, kRrtConnect };
+inline constexpr harness::EnumName<Planner> kPlannerNames[] = {{Planner::kAitStar, "aitstar"},
+                                                               {Planner::kRrtConnect, "rrtconnect"}};
 
 // Why a plan exists or not. kNoIk is produced by callers (no joint goal), the rest by PlanJointPath.
 enum class PlanStatus { kSolved, kNoIk, kStartInvalid, kGoalInvalid, kTimeout };
@@ -24,7 +31,7 @@ struct JointLimits {
 };
 
 struct JointPlannerConfig {
-  std::string planner = "aitstar";  // aitstar | rrtconnect
+  Planner planner = Planner::kAitStar;
   double time_s = 1.0;              // wall-clock budget of the search, s
   double resolution_rad = 0.01;     // largest joint-space step (Euclidean, rad) between checked states on an edge
   double sweep_m = 0.008;           // with a checker that bounds its travel (CollisionChecker::SweepBound): largest
@@ -42,8 +49,8 @@ struct JointPath {
   double length_rad = 0;                   // Euclidean joint-space length of the returned path, rad
 };
 
-// Plans from start to goal (both inside limits). Throws std::invalid_argument for size mismatches, an unknown
-// planner name or a non-positive budget.
+// Plans from start to goal (both inside limits). Throws std::invalid_argument for size mismatches or a
+// non-positive budget.
 JointPath PlanJointPath(const CollisionChecker& checker, const JointLimits& limits, const Eigen::VectorXd& start,
                         const Eigen::VectorXd& goal, const JointPlannerConfig& config);
 

@@ -83,7 +83,7 @@ MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionConte
   if (!config_.use_planner) return Execute({q_start, q_goal}, context.held_object);
   const std::unique_ptr<planning::CollisionChecker> checker = MakeChecker(context);
   planning::JointPlannerConfig pc;
-  pc.planner = config_.planner;
+  pc.planner = harness::ParseByName(planning::kPlannerNames, config_.planner, "seq.planner");
   pc.time_s = config_.plan_time;
   pc.seed = seed_;
   bool start_escaped = false;

@@ -23,7 +23,7 @@ class SayCanMethodImpl final : public Method {
     psl::SeqConfig seq = psl::SeqConfigFromParams(ctx.params);
     // The primitives end their own stages (done, or failed): no stage timeout cuts a skill short.
     seq.stage_timeout = std::numeric_limits<int>::max();
-    const saycan::SkillConfig skills = saycan::SkillConfigFromParams(ctx.params);
+    const saycan::SkillConfig skills = saycan::SkillParamTable().Read(ctx.params);
     std::unique_ptr<envs::Env> env = ctx.make_env();
     // Plan once per cell (temperature 0: the plan depends on the task description only).
     const saycan::SayCanPlan plan = saycan::MakeSayCanPlan(env->task(), ctx.params);
@@ -67,7 +67,7 @@ MethodInfo SayCanMethod() {
   auto append = [&params](std::vector<harness::ParamSpec> more) {
     for (auto& p : more) params.push_back(std::move(p));
   };
-  append(saycan::SkillParams());
+  append(saycan::SkillParamTable().Specs());
   append(psl::SeqParams());
   append(llm::LlmParams());
   MethodInfo info{"saycan",

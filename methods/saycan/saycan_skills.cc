@@ -32,46 +32,29 @@ bool Contains(const std::vector<int>& geoms, int g) {
 
 }  // namespace
 
-std::vector<harness::ParamSpec> SkillParams() {
-  using namespace harness;
-  const SkillConfig d;
-  return {
-      FloatParam("saycan.pick_speed", d.pick_speed, 0.02, 1.0,
+const harness::ParamTable<SkillConfig>& SkillParamTable() {
+  using C = SkillConfig;
+  static const auto table =
+      harness::ParamTable<C>("saycan.")
+          .Float(PSL_FIELD(C, pick_speed), 0.02, 1.0,
                  "pick descent command per step, OSC action units (1 = 5 cm goal offset); slow, so the hand "
-                 "does not knock the object over when it lands on it"),
-      FloatParam("saycan.place_speed", d.place_speed, 0.02, 1.0,
-                 "place descent command per step, OSC action units (1 = 5 cm goal offset)"),
-      FloatParam("saycan.descent_cap_m", d.descent_cap_m, 0.01, 0.5, "a descent stops after this far, m"),
-      FloatParam("saycan.backoff_m", d.backoff_m, 0.0, 0.05,
-                 "pick: after the hand touches the object, rise this far before closing the fingers, m"),
-      FloatParam("saycan.stall_m", d.stall_m, 0.0, 0.02,
-                 "a descent step lower than this counts as stalled, m (App. E.4 contact heuristic)"),
-      IntParam("saycan.stall_steps", d.stall_steps, 1, 50, "stalled descent steps in a row that end a descent"),
-      IntParam("saycan.close_steps", d.close_steps, 1, 50,
-               "most gripper-closing steps (ends early once both pads hold the object 3 steps)"),
-      IntParam("saycan.open_steps", d.open_steps, 1, 50, "gripper-opening steps at release"),
-      FloatParam("saycan.lift_m", d.lift_m, 0.0, 0.5, "rise after grasping and after releasing, m"),
-      IntParam("saycan.settle_steps", d.settle_steps, 0, 200,
-               "steps held after the last skill before a failed episode is judged"),
-      FloatParam("saycan.horizon_scale", d.horizon_scale, 0.1, 40.0,
-                 "skill steps per episode = task horizon x this (1: PSL's horizon; Sequencer moves not counted)"),
-  };
-}
-
-SkillConfig SkillConfigFromParams(const harness::ParamSet& params) {
-  SkillConfig c;
-  c.pick_speed = params.GetFloat("saycan.pick_speed");
-  c.place_speed = params.GetFloat("saycan.place_speed");
-  c.descent_cap_m = params.GetFloat("saycan.descent_cap_m");
-  c.backoff_m = params.GetFloat("saycan.backoff_m");
-  c.stall_m = params.GetFloat("saycan.stall_m");
-  c.stall_steps = static_cast<int>(params.GetInt("saycan.stall_steps"));
-  c.close_steps = static_cast<int>(params.GetInt("saycan.close_steps"));
-  c.open_steps = static_cast<int>(params.GetInt("saycan.open_steps"));
-  c.lift_m = params.GetFloat("saycan.lift_m");
-  c.settle_steps = static_cast<int>(params.GetInt("saycan.settle_steps"));
-  c.horizon_scale = params.GetFloat("saycan.horizon_scale");
-  return c;
+                 "does not knock the object over when it lands on it")
+          .Float(PSL_FIELD(C, place_speed), 0.02, 1.0,
+                 "place descent command per step, OSC action units (1 = 5 cm goal offset)")
+          .Float(PSL_FIELD(C, descent_cap_m), 0.01, 0.5, "a descent stops after this far, m")
+          .Float(PSL_FIELD(C, backoff_m), 0.0, 0.05,
+                 "pick: after the hand touches the object, rise this far before closing the fingers, m")
+          .Float(PSL_FIELD(C, stall_m), 0.0, 0.02,
+                 "a descent step lower than this counts as stalled, m (App. E.4 contact heuristic)")
+          .Int(PSL_FIELD(C, stall_steps), 1, 50, "stalled descent steps in a row that end a descent")
+          .Int(PSL_FIELD(C, close_steps), 1, 50,
+               "most gripper-closing steps (ends early once both pads hold the object 3 steps)")
+          .Int(PSL_FIELD(C, open_steps), 1, 50, "gripper-opening steps at release")
+          .Float(PSL_FIELD(C, lift_m), 0.0, 0.5, "rise after grasping and after releasing, m")
+          .Int(PSL_FIELD(C, settle_steps), 0, 200, "steps held after the last skill before a failed episode is judged")
+          .Float(PSL_FIELD(C, horizon_scale), 0.1, 40.0,
+                 "skill steps per episode = task horizon x this (1: PSL's horizon; Sequencer moves not counted)");
+  return table;
 }
 
 ContactProbe::ContactProbe(const envs::Env& env) {

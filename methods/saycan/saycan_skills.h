@@ -14,28 +14,29 @@
 #include <vector>
 
 #include "envs/env.h"
-#include "harness/api/params.h"
+#include "harness/api/param_table.h"
 #include "methods/evaluation.h"
 #include "methods/psl/seq_sequencer.h"
 
 namespace methods::saycan {
 
-// saycan.* parameters (SkillParams() declares them).
+// The saycan.* parameters (key = "saycan." + field), described once by SkillParamTable().
 struct SkillConfig {
-  double pick_speed = 0.35;     // saycan.pick_speed: pick descent command per step, OSC action units (x 0.05 m)
-  double place_speed = 0.75;    // saycan.place_speed: place descent command per step, OSC action units
-  double descent_cap_m = 0.15;  // saycan.descent_cap_m: the descent stops after this far, m
-  double backoff_m = 0.01;      // saycan.backoff_m: pick: rise this far off a hand contact before closing, m
-  double stall_m = 0.001;       // saycan.stall_m: a step that descends less than this counts as stalled, m
-  int stall_steps = 3;          // saycan.stall_steps: this many stalled steps in a row end the descent
-  int close_steps = 10;         // saycan.close_steps: most steps closing (ends early once both pads hold 3 steps)
-  int open_steps = 4;           // saycan.open_steps: steps opening at release
-  double lift_m = 0.10;         // saycan.lift_m: rise after grasping / releasing, m
-  int settle_steps = 5;         // saycan.settle_steps: steps held after the last skill before the episode is judged
-  double horizon_scale = 2.0;   // saycan.horizon_scale: skill steps per episode = task horizon x this
+  double pick_speed = 0.35;     // pick descent command per step, OSC action units (x 0.05 m)
+  double place_speed = 0.75;    // place descent command per step, OSC action units
+  double descent_cap_m = 0.15;  // the descent stops after this far, m
+  double backoff_m = 0.01;      // pick: rise this far off a hand contact before closing, m
+  double stall_m = 0.001;       // a step that descends less than this counts as stalled, m
+  int stall_steps = 3;          // this many stalled steps in a row end the descent
+  int close_steps = 10;         // most steps closing (ends early once both pads hold 3 steps)
+  int open_steps = 4;           // steps opening at release
+  double lift_m = 0.10;         // rise after grasping / releasing, m
+  int settle_steps = 5;         // steps held after the last skill before the episode is judged
+  double horizon_scale = 2.0;   // skill steps per episode = task horizon x this
+
+  bool operator==(const SkillConfig&) const = default;
 };
-std::vector<harness::ParamSpec> SkillParams();
-SkillConfig SkillConfigFromParams(const harness::ParamSet& params);
+const harness::ParamTable<SkillConfig>& SkillParamTable();
 
 // Contact tests on the env's MuJoCo state.
 class ContactProbe {

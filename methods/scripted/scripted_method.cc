@@ -10,6 +10,15 @@
 namespace methods {
 namespace scripted {
 
+const harness::ParamTable<ScriptedConfig>& ScriptedParamTable() {
+  using C = ScriptedConfig;
+  static const auto table = harness::ParamTable<C>("scripted.").Float(
+      PSL_FIELD(C, horizon_scale), 1.0, 40.0,
+      "episode length = task horizon x this; 1 = PSL's horizon, robosuite's native limit is 1000 steps (the "
+      "task-horizon success is logged either way)");
+  return table;
+}
+
 ScriptedOutcome RunScriptedEpisode(envs::Env& env, uint64_t seed, double horizon_scale) {
   const envs::Obs reset_obs = env.Reset(seed);
   std::unique_ptr<OraclePolicy> policy = MakeOraclePolicy(env, reset_obs);
@@ -35,7 +44,7 @@ namespace {
 class ScriptedMethodImpl final : public Method {
  public:
   void Run(const CellContext& ctx, harness::Recorder& recorder) override {
-    const double scale = ctx.params.GetFloat("scripted.horizon_scale");
+    const double scale = ScriptedParamTable().Read(ctx.params).horizon_scale;
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<envs::Env> env = ctx.make_env();
     int64_t index = 0;
@@ -64,11 +73,7 @@ MethodInfo ScriptedMethod() {
   info.name = "scripted";
   info.learns = false;
   info.doc = "privileged-state oracle scripts (grasp, carry, place, release; door: grasp, turn, pull) via the OSC";
-  info.params = {
-      harness::FloatParam("scripted.horizon_scale", 1.0, 1.0, 40.0,
-                          "episode length = task horizon x this; 1 = PSL's horizon, robosuite's native limit is "
-                          "1000 steps (the task-horizon success is logged either way)"),
-  };
+  info.params = scripted::ScriptedParamTable().Specs();
   info.make = [] { return std::make_unique<scripted::ScriptedMethodImpl>(); };
   return info;
 }

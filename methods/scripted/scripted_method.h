@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "harness/api/param_table.h"
 #include "methods/evaluation.h"
 #include "methods/method.h"
 
@@ -13,6 +14,13 @@ namespace methods {
 MethodInfo ScriptedMethod();
 
 namespace scripted {
+// The declared scripted.* parameters, described once by ScriptedParamTable().
+struct ScriptedConfig {
+  double horizon_scale = 1.0;  // episode length = ceil(task horizon x this) env steps
+  bool operator==(const ScriptedConfig&) const = default;
+};
+const harness::ParamTable<ScriptedConfig>& ScriptedParamTable();
+
 // What one scripted episode did, beyond the protocol's EpisodeOutcome.
 struct ScriptedOutcome {
   EpisodeOutcome outcome;             // over horizon * horizon_scale steps (the episode as run)

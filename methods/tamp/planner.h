@@ -17,17 +17,9 @@
 #include "envs/core/task.h"
 #include "envs/env.h"
 #include "methods/tamp/domain.h"
+#include "methods/tamp/tamp_config.h"
 
 namespace methods::tamp {
-
-struct TampConfig {
-  int samples = 8;                   // samples drawn per sampler call (grasps of a pick, placements of a place)
-  double budget_s = 20;              // planning wall clock per episode, all (re)plans together, s
-  double motion_time_s = 1.0;        // OMPL budget per motion plan, s
-  std::string planner = "rrtconnect";  // rrtconnect | aitstar
-  double retreat_m = 0.10;           // straight rise after releasing, m
-  int max_skeletons = 4;             // operator skeletons (of the shortest length) tried in turn
-};
 
 // Why a refinement failed (the deepest skeleton step's last failure).
 enum class PlanFailure { kNone, kNoPlan, kIk, kMotionPlan, kBudget };

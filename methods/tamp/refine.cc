@@ -15,6 +15,7 @@ namespace {
 constexpr double kLiftSkipM = 0.02;      // lifting: the first 2 cm (object still on its support) are not checked
 constexpr double kSupportSkipM = 0.015;  // the last 1.5 cm of a bin lowering and the first of the retreat are not
                                          // checked (fingertips near the bin floor), m
+constexpr double kRetreatM = 0.10;       // straight rise after releasing, m
 constexpr double kPegEngageM = 0.015;    // onto a peg: the ring's origin at least this far below the peg top, m
 constexpr int kApproachSettle = 8;       // settling steps at most at the grasp (precision matters) ...
 constexpr int kLowerSettle = 3;          // ... and at the release (the object is already over its target)
@@ -156,7 +157,7 @@ bool Refiner::PlaceSegments(int k, const Node& node, int o, int r, const Placeme
   const Eigen::VectorXd q_release = lower.back();
   const Qpos placed = scene_.WithArm(scene_.WithObject(node.qpos, o, p.rest_pos, p.obj_quat), q_release);
   const auto away = scene_.Checker(placed, -1, o, -1, kNearMargin);
-  const Line up{release, release + Eigen::Vector3d(0, 0, config_.retreat_m), p.hand_rot, kSupportSkipM};
+  const Line up{release, release + Eigen::Vector3d(0, 0, kRetreatM), p.hand_rot, kSupportSkipM};
   if (!segments_->StraightPath(q_release, up, *away, placed, &retreat))
     return Fail(k, PlanFailure::kIk, "place.retreat"), false;
   if (!segments_->Motion(*checkers.move, node.q, q_pre, deadline_, &carry))

@@ -122,23 +122,6 @@ std::string SkeletonString(const std::vector<Action>& skeleton) {
   return fmt::format("{}", fmt::join(names, " "));
 }
 
-}  // namespace
-
-TampEpisodeConfig EpisodeConfigFrom(const harness::ParamSet& p) {
-  TampEpisodeConfig c;
-  c.planner.samples = static_cast<int>(p.GetInt("tamp.samples"));
-  c.planner.budget_s = p.GetFloat("tamp.plan_budget_s");
-  c.planner.motion_time_s = p.GetFloat("tamp.motion_time_s");
-  c.planner.planner = p.GetString("tamp.planner");
-  c.planner.max_skeletons = static_cast<int>(p.GetInt("tamp.skeletons"));
-  c.horizon_scale = p.GetFloat("tamp.horizon_scale");
-  c.track_step_rad = p.GetFloat("tamp.track_step_rad");
-  c.max_replans = static_cast<int>(p.GetInt("tamp.max_replans"));
-  return c;
-}
-
-namespace {
-
 // Executes the plan's segments in order, appending "label:steps" to the episode trace; true when a segment's
 // outcome differed from its effect (*first_problem gets that failure if it is still empty), false when the plan
 // ran to its end or the episode ran out of steps.
@@ -169,14 +152,14 @@ std::string EpisodeFailure(const Stepper& stepper, const std::string& first_prob
 
 // Plan, execute, and re-plan (after opening the gripper) while an outcome differs from the plan, within one
 // planning budget and the episode's step limit; then hold still until success shows.
-TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfig& config) {
+TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampConfig& config) {
   env.Reset(seed);
   TampEpisode ep;
   const int limit = static_cast<int>(std::ceil(env.task().horizon * config.horizon_scale));
   Stepper stepper(env, limit, &ep);
-  TampPlanner planner(env, config.planner, seed);
+  TampPlanner planner(env, config, seed);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                               std::chrono::duration<double>(config.planner.budget_s));
+                                                               std::chrono::duration<double>(config.plan_budget_s));
   std::string first_problem;  // first outcome that differed from the plan
   Eigen::VectorXd hold_q = manipulation::ArmJoints(env);  // the last joint target commanded
   for (int attempt = 0;; ++attempt) {
@@ -216,7 +199,7 @@ namespace {
 class TampMethodImpl final : public Method {
  public:
   void Run(const CellContext& ctx, harness::Recorder& recorder) override {
-    const TampEpisodeConfig config = EpisodeConfigFrom(ctx.params);
+    const TampConfig config = TampParamTable().Read(ctx.params);
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<envs::Env> env = ctx.make_env();
     TaskProblem(env->task(), env->GetState());  // fails the cell early, naming the task, when it has no problem
@@ -248,19 +231,7 @@ MethodInfo TampMethod() {
   info.learns = false;
   info.doc = "TAMP-style planner with privileged state: symbolic search, grasp/placement samplers with backtracking, "
              "IK, sim-checked motion plans, joint-target execution";
-  info.params = {
-      harness::IntParam("tamp.samples", 8, 1, 100, "samples per sampler call (grasps of a pick, placements of a place)"),
-      harness::FloatParam("tamp.plan_budget_s", 20.0, 0.01, 600.0,
-                          "planning wall clock per episode, all (re)plans together, s"),
-      harness::FloatParam("tamp.motion_time_s", 1.0, 0.01, 60.0, "OMPL budget per motion plan, s"),
-      harness::ChoiceParam("tamp.planner", "rrtconnect", {"rrtconnect", "aitstar"}, "OMPL motion planner"),
-      harness::IntParam("tamp.skeletons", 4, 1, 64, "operator skeletons of the shortest length tried in turn"),
-      harness::FloatParam("tamp.horizon_scale", 1.0, 1.0, 40.0,
-                          "episode length = task horizon x this (1 = PSL's horizon)"),
-      harness::FloatParam("tamp.track_step_rad", 0.12, 0.02, 0.5,
-                          "largest joint change between tracked waypoints (inf-norm), rad per env step"),
-      harness::IntParam("tamp.max_replans", 3, 0, 20, "re-plans after an outcome differs from the plan's effect"),
-  };
+  info.params = tamp::TampParamTable().Specs();
   info.make = [] { return std::make_unique<tamp::TampMethodImpl>(); };
   return info;
 }

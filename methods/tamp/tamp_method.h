@@ -13,19 +13,13 @@
 #include "methods/evaluation.h"
 #include "methods/method.h"
 #include "methods/tamp/planner.h"
+#include "methods/tamp/tamp_config.h"
 
 namespace methods {
 
 MethodInfo TampMethod();
 
 namespace tamp {
-
-struct TampEpisodeConfig {
-  TampConfig planner;
-  double horizon_scale = 1.0;   // episode length = ceil(task horizon x this) env steps
-  double track_step_rad = 0.12; // largest joint change (inf-norm) between tracked waypoints, rad per env step
-  int max_replans = 3;          // re-plans after an outcome differs from the plan
-};
 
 // What one episode did.
 struct TampEpisode {
@@ -40,10 +34,9 @@ struct TampEpisode {
   std::string trace;            // env steps per executed segment, e.g. "transit:14 approach:6 close:4 ..."
 };
 
-TampEpisodeConfig EpisodeConfigFrom(const harness::ParamSet& params);
 // Runs one episode: Reset(seed), plan, execute (re-planning on a differing outcome), for at most
 // ceil(horizon x horizon_scale) env steps; ends early once the task succeeded after the plan's last step.
-TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampEpisodeConfig& config);
+TampEpisode RunTampEpisode(envs::Env& env, uint64_t seed, const TampConfig& config);
 
 }  // namespace tamp
 }  // namespace methods

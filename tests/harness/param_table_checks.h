@@ -22,6 +22,15 @@ inline harness::ParamSet Defaults(const std::vector<harness::ParamSpec>& specs) 
   return harness::ParamSet(values);
 }
 
+// The specs of `specs` whose key starts with `prefix` (one module's share of a method's parameters).
+inline std::vector<harness::ParamSpec> WithPrefix(const std::vector<harness::ParamSpec>& specs,
+                                                  const std::string& prefix) {
+  std::vector<harness::ParamSpec> out;
+  for (const harness::ParamSpec& s : specs)
+    if (s.name.rfind(prefix, 0) == 0) out.push_back(s);
+  return out;
+}
+
 // `registered`: the specs the module hands to the method registry (e.g. methods::rl::RlParamSpecs()).
 // `undeclared_fields`: fields of Config that are on purpose no parameter (methods::Budget::name).
 template <class Config>

@@ -26,7 +26,7 @@ void ExpectDenselyValid(const planning::JointPath& path, const planning::Collisi
   }
 }
 
-class PlannerTest : public testing::TestWithParam<std::string> {};
+class PlannerTest : public testing::TestWithParam<planning::Planner> {};
 
 TEST_P(PlannerTest, FindsAPathAroundTheWallThatMuJoCoFindsCollisionFree) {
   ToyArm arm;
@@ -45,7 +45,8 @@ TEST_P(PlannerTest, FindsAPathAroundTheWallThatMuJoCoFindsCollisionFree) {
   ExpectDenselyValid(planning::PlanJointPath(cloud, ToyLimits(), kStart, kGoal, config), truth);
 }
 
-INSTANTIATE_TEST_SUITE_P(Planners, PlannerTest, testing::Values("aitstar", "rrtconnect"));
+INSTANTIATE_TEST_SUITE_P(Planners, PlannerTest,
+                         testing::Values(planning::Planner::kAitStar, planning::Planner::kRrtConnect));
 
 // A start inside an obstacle (a slab |q0| < 0.1 rad) is left through the escape ball; the rest of the path stays
 // outside the slab, and a start that is free is planned as by PlanJointPath.
@@ -53,7 +54,7 @@ TEST(JointPlanner, StartInContactIsLeftThroughTheEscapeBallOnly) {
   const planning::FunctionChecker slab([](const Eigen::VectorXd& q) { return std::abs(q[0]) >= 0.1; });
   const Eigen::Vector3d start(0.05, 0, 0), goal(1.0, 0.5, 0);
   planning::JointPlannerConfig config;
-  config.planner = "rrtconnect";
+  config.planner = planning::Planner::kRrtConnect;
   EXPECT_EQ(planning::PlanJointPath(slab, ToyLimits(), start, goal, config).status, planning::PlanStatus::kStartInvalid);
   bool escaped = false;
   const planning::JointPath path = planning::PlanJointPathFromContact(slab, ToyLimits(), start, goal, config, &escaped);
@@ -82,7 +83,7 @@ TEST(JointPlanner, UnreachableGoalTimesOut) {
   // A checker that walls off every state with q0 in (-0.1, 0.1) across the whole space: no path exists.
   const planning::FunctionChecker wall([](const Eigen::VectorXd& q) { return std::abs(q[0]) > 0.1; });
   planning::JointPlannerConfig config;
-  config.planner = "rrtconnect";
+  config.planner = planning::Planner::kRrtConnect;
   config.time_s = 0.2;
   const planning::JointPath path = planning::PlanJointPath(wall, ToyLimits(), kStart, kGoal, config);
   EXPECT_EQ(path.status, planning::PlanStatus::kTimeout);
@@ -92,8 +93,9 @@ TEST(JointPlanner, UnreachableGoalTimesOut) {
 TEST(JointPlanner, BadConfigurationIsAnError) {
   const planning::AllValidChecker all;
   planning::JointPlannerConfig config;
-  config.planner = "prm";
+  config.time_s = 0;
   EXPECT_THROW(planning::PlanJointPath(all, ToyLimits(), kStart, kGoal, config), std::invalid_argument);
+  EXPECT_THROW(harness::ParseByName(planning::kPlannerNames, "prm", "seq.planner"), std::invalid_argument);
   EXPECT_THROW(planning::PlanJointPath(all, ToyLimits(), Eigen::Vector2d(0, 0), kGoal, {}), std::invalid_argument);
 }
 

@@ -12,10 +12,7 @@ namespace methods {
 namespace {
 
 std::vector<harness::ParamSpec> RegisteredWithPrefix(const std::string& method, const std::string& prefix) {
-  std::vector<harness::ParamSpec> out;
-  for (const harness::ParamSpec& s : FindMethod(method)->params)
-    if (s.name.rfind(prefix, 0) == 0) out.push_back(s);
-  return out;
+  return test_params::WithPrefix(FindMethod(method)->params, prefix);
 }
 
 TEST(ParamTables, RlDeclaresEveryFieldOnce) {

@@ -11,9 +11,14 @@
 #include "methods/scripted/oracle_policy.h"
 #include "methods/scripted/pick_place_script.h"
 #include "methods/scripted/scripted_method.h"
+#include "tests/harness/param_table_checks.h"
 
 namespace methods::scripted {
 namespace {
+
+TEST(ScriptedParams, EveryFieldIsDeclaredOnce) {
+  test_params::ExpectDeclaredOnce(ScriptedParamTable(), ScriptedMethod().params);
+}
 
 struct OracleCase {
   const char* task;

@@ -10,6 +10,7 @@
 #include "methods/method.h"
 #include "methods/psl/seq_sequencer.h"
 #include "methods/saycan/saycan_skills.h"
+#include "tests/harness/param_table_checks.h"
 #include "tests/rl/memory_recorder.h"
 
 namespace methods::saycan {
@@ -24,6 +25,17 @@ psl::SeqConfig OracleTeleport() {
   c.use_planner = false;  // straight to the IK goal: the grasp, not the planner, is under test
   c.stage_timeout = 1000;
   return c;
+}
+
+TEST(SayCanSkills, EveryParameterIsDeclaredOnce) {
+  test_params::ExpectDeclaredOnce(SkillParamTable(), test_params::WithPrefix(FindMethod("saycan")->params, "saycan."));
+  harness::ParamSet p = test_params::Defaults(SkillParamTable().Specs());
+  p.Set("saycan.stall_steps", int64_t{7});
+  p.Set("saycan.lift_m", 0.2);
+  const SkillConfig c = SkillParamTable().Read(p);
+  EXPECT_EQ(c.stall_steps, 7);
+  EXPECT_EQ(c.lift_m, 0.2);
+  EXPECT_EQ(c.pick_speed, SkillConfig{}.pick_speed);
 }
 
 TEST(SayCanSkills, PickGraspsAndLiftsTheCanWithOraclePoses) {

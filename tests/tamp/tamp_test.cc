@@ -3,13 +3,17 @@
 
 #include <chrono>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "envs/registry.h"
 #include "harness/api/recorder.h"
 #include "methods/manipulation/pose_control.h"
 #include "methods/tamp/domain.h"
 #include "methods/tamp/planner.h"
+#include "methods/tamp/tamp_config.h"
 #include "methods/tamp/tamp_method.h"
+#include "tests/harness/param_table_checks.h"
 
 namespace {
 
@@ -164,12 +168,25 @@ TEST(TampSamplers, PlacementsLieInsideTheirRegion) {
   }
 }
 
+TEST(TampParams, EveryFieldIsDeclaredOnceAndThePlannerIsAnEnum) {
+  test_params::ExpectDeclaredOnce(methods::tamp::TampParamTable(), methods::TampMethod().params);
+  harness::ParamSet p = test_params::Defaults(methods::TampMethod().params);
+  EXPECT_EQ(methods::tamp::TampParamTable().Read(p).planner, planning::Planner::kRrtConnect);
+  p.Set("tamp.planner", std::string("aitstar"));
+  p.Set("tamp.skeletons", int64_t{2});
+  const methods::tamp::TampConfig c = methods::tamp::TampParamTable().Read(p);
+  EXPECT_EQ(c.planner, planning::Planner::kAitStar);
+  EXPECT_EQ(c.skeletons, 2);
+  p.Set("tamp.planner", std::string("prm"));
+  EXPECT_THROW(methods::tamp::TampParamTable().Read(p), std::invalid_argument);
+}
+
 TEST(TampEpisode, CanSeedZeroSucceeds) {
   const auto env = envs::MakeEnv("RS-Can");
   const methods::MethodInfo info = methods::TampMethod();
   std::map<std::string, harness::ParamValue> values;
   for (const auto& spec : info.params) values[spec.name] = spec.default_value;
-  const auto config = methods::tamp::EpisodeConfigFrom(harness::ParamSet(values));
+  const auto config = methods::tamp::TampParamTable().Read(harness::ParamSet(values));
   const methods::tamp::TampEpisode ep = methods::tamp::RunTampEpisode(*env, 0, config);
   EXPECT_TRUE(ep.outcome.success) << "failure: " << ep.failure << " after " << ep.outcome.length << " steps: " << ep.trace;
   EXPECT_EQ(ep.skeleton, "pick(can) place(can,compartment3)");

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     else if (std::holds_alternative<double>(def)) values[key] = std::stod(v);
     else values[key] = v;
   }
-  const auto config = methods::tamp::EpisodeConfigFrom(harness::ParamSet(values));
+  const auto config = methods::tamp::TampParamTable().Read(harness::ParamSet(values));
   const auto env = envs::MakeEnv(task);
   int ok = 0;
   for (int i = 0; i < episodes; ++i) {
