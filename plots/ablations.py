@@ -7,7 +7,7 @@ import numpy as np
 
 import stats
 from figure_io import SUCCESS_LABEL, group_colors, key_label, plt, save
-from store import format_value, same_value
+from store import FINAL_LABEL, format_value, same_value
 
 
 def sweep_values(cells, key):
@@ -78,7 +78,7 @@ def plot_sweep(cells, key, series_of, paper, out_dir, reps=20000, rng=None, expe
     ax.set_xticks(range(len(values)))
     ax.set_xticklabels([format_value(v) for v in values])
     ax.set_xlabel(key_label(key))
-    ax.set_ylabel(f"{SUCCESS_LABEL} (final evaluation)")
+    ax.set_ylabel(f"{SUCCESS_LABEL} ({FINAL_LABEL})")
     ax.set_ylim(-0.03, 1.08)
     ax.grid(axis="y", alpha=0.3)
     tasks = sorted(set(c.task for c in cells))

@@ -9,6 +9,7 @@ import numpy as np
 
 import stats
 from figure_io import SUCCESS_LABEL, group_colors, plt, save
+from store import FINAL_LABEL
 
 MAX_POI_PAIRS = 12  # beyond this the probability-of-improvement figure stops being readable
 
@@ -40,7 +41,7 @@ def plot_aggregates(strata_by_label, out_dir, reps=50000, rng=None, experiment="
             ax.plot([point], [y], "|", color="k", ms=14, mew=2)
         ax.set_title(name)
         ax.set_xlim(-0.02, 1.02)
-        ax.set_xlabel(f"{SUCCESS_LABEL} (final evaluation)")
+        ax.set_xlabel(f"{SUCCESS_LABEL} ({FINAL_LABEL})")
         ax.grid(axis="x", alpha=0.3)
     axes[0].set_yticks(range(len(labels)))
     axes[0].set_yticklabels([f"{label} ({tasks_text(len(strata_by_label[label]))})" for label in labels])
@@ -63,7 +64,7 @@ def plot_profiles(strata_by_label, out_dir, reps=2000, rng=None, experiment=""):
         point, low, high = stats.stratified_bootstrap_ci(strata, statistic, reps=reps, rng=rng)
         ax.plot(taus, point, color=colors[label], lw=1.8, label=label)
         ax.fill_between(taus, low, high, color=colors[label], alpha=0.2, lw=0)
-    ax.set_xlabel(f"{SUCCESS_LABEL} τ (final evaluation)")
+    ax.set_xlabel(f"{SUCCESS_LABEL} τ ({FINAL_LABEL})")
     ax.set_ylabel("fraction of runs with score > τ")
     ax.set_xlim(0, 1)
     ax.set_ylim(-0.02, 1.02)
@@ -110,7 +111,7 @@ def plot_improvement(strata_by_label, out_dir, reps=2000, rng=None, experiment="
     ax.set_yticklabels(names)
     ax.set_ylim(-0.6, len(pairs) - 0.4)
     ax.set_xlim(-0.02, 1.02)
-    ax.set_xlabel("probability of improvement (final evaluation)")
+    ax.set_xlabel(f"probability of improvement ({FINAL_LABEL})")
     ax.set_title(f"{experiment}: probability of improvement\n(95% stratified independent bootstrap CIs)")
     ax.grid(axis="x", alpha=0.3)
     fig.tight_layout()

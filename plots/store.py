@@ -11,6 +11,11 @@ import os
 import sqlite3
 
 
+# Evaluation points averaged into a cell's final success (harness/report_table.h kFinalPoints).
+FINAL_POINTS = 3
+FINAL_LABEL = f"final: mean of last {FINAL_POINTS} evaluations"
+
+
 @dataclasses.dataclass
 class CellResult:
     """One stored cell of the experiment and its learning curve."""
@@ -25,8 +30,12 @@ class CellResult:
     success: list       # success rate at each evaluation point, in [0, 1]
 
     def final_success(self):
-        """Success rate at the last evaluation point (the headline number), or None without points."""
-        return self.success[-1] if self.success else None
+        """The headline number, as `psl-harness table` computes it: the mean success rate of the last
+        FINAL_POINTS evaluation points (fewer when the curve is shorter), or None without points."""
+        if not self.success:
+            return None
+        last = self.success[-FINAL_POINTS:]
+        return sum(last) / len(last)
 
 
 def open_read_only(db_path):

@@ -66,7 +66,7 @@ void RunTable(const TableArgs& args) {
 void AddTableCommand(CLI::App& app) {
   auto args = std::make_shared<TableArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "table", "the paper's table for GRID: our success rate (final evaluation, mean ± std over seeds) beside the paper's");
+      "table", "the paper's table for GRID: our success rate (mean of the last 3 evaluations, mean ± std over seeds) beside the paper's");
   cmd->add_option("grid", args->grid, "grid file, e.g. experiments/table2.yaml")->required();
   cmd->add_option("--format", args->format, "md | csv | latex")->capture_default_str();
   cmd->add_option("--db", args->db, "SQLite store")->capture_default_str();

@@ -23,8 +23,9 @@ std::string BudgetLine(const ResultTable& t) {
 // The legend under every table: what each number means and what is missing.
 std::vector<std::string> Legend(const ResultTable& t, const TableOptions& o) {
   std::vector<std::string> lines = {
-      fmt::format("ours: success rate at the final evaluation point, mean ± sample std over n seeds ({}).",
-                  BudgetLine(t)),
+      fmt::format("ours: final success rate = the mean of a seed's last {} evaluation points (one for planners), then "
+                  "mean ± sample std over n seeds ({}).",
+                  kFinalPoints, BudgetLine(t)),
       "paper: the printed number (the paper trains 10K episodes, 7 seeds, 10 evaluation episodes; Sec. 4.3).",
       "not run: the project has no cell for this row and column (method or task not available yet); "
       "pending (k/N): k of N cells finished; failed: cells failed before any evaluation point; done, no evaluation "

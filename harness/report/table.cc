@@ -123,7 +123,7 @@ void AddCell(const Cell& cell, const StoredCell* stored, Collected* out) {
   out->entry.finished++;
   out->entry.eval_episodes += stored->eval_episodes;
   for (const auto& [reason, count] : stored->failures) out->entry.failures[reason] += count;
-  out->final_values.push_back(stored->curve.back().success_rate);
+  out->final_values.push_back(FinalSuccess(stored->curve));
   double best = 0;
   for (const StoredPoint& p : stored->curve) best = std::max(best, p.success_rate);
   out->max_values.push_back(best);
@@ -167,6 +167,14 @@ void PlacePaperNumbers(const std::vector<PaperNumber>& paper, const std::vector<
 }
 
 }  // namespace
+
+double FinalSuccess(const std::vector<StoredPoint>& curve) {
+  if (curve.empty()) return 0.0;
+  const size_t n = std::min<size_t>(kFinalPoints, curve.size());
+  double sum = 0;
+  for (size_t i = curve.size() - n; i < curve.size(); ++i) sum += curve[i].success_rate;
+  return sum / static_cast<double>(n);
+}
 
 SeedSummary Summarize(const std::vector<double>& values) {
   SeedSummary s;

@@ -28,7 +28,7 @@ struct TableEntry {
   int finished = 0;            // of those, stored with at least one evaluation point
   int failed = 0;              // of those, stored with status "failed" and no evaluation point
   int done_empty = 0;          // of those, stored as "done" but with no evaluation point (a method or resume bug)
-  SeedSummary final_success;   // success at each finished cell's last evaluation point (the headline)
+  SeedSummary final_success;   // FinalSuccess of each finished cell (the headline)
   SeedSummary max_success;     // maximum over each finished cell's evaluation points (what the official code logs)
   std::optional<PaperNumber> paper;
   int64_t eval_episodes = 0;                // evaluation episodes of the finished cells, pooled over seeds
@@ -54,6 +54,11 @@ struct ResultTable {
 };
 
 // A parameter value as comparable text: numbers in shortest round-trip form ("0.1", "0"), others as is.
+// A cell's headline number: the mean success rate of its last kFinalPoints evaluation points (all of them when
+// it has fewer; a planner has one), so one noisy evaluation of 10 episodes does not decide it.
+constexpr size_t kFinalPoints = 3;
+double FinalSuccess(const std::vector<StoredPoint>& curve);
+
 std::string NormalizeText(const std::string& text);
 std::string NormalizeValue(const ParamValue& value);
 

@@ -124,6 +124,18 @@ void SetRequiresGrad(nn::Module& m, bool on) {
   for (auto& p : m.parameters()) p.requires_grad_(on);
 }
 
+// Global L2 norm of a module's gradients (after backward, before the optimizer step).
+double GradNorm(const nn::Module& m) {
+  double sq = 0;
+  for (const auto& p : m.parameters())
+    if (p.grad().defined()) sq += p.grad().pow(2).sum().item<double>();
+  return std::sqrt(sq);
+}
+
+// Share of action components whose tanh output is within 0.01 of a bound: a saturated tanh has almost no
+// gradient, so a policy stuck there learns slowly (one of the collapse candidates).
+constexpr double kSaturated = 0.99;
+
 }  // namespace
 
 struct DrQV2::Impl {
@@ -244,17 +256,20 @@ Metrics DrQV2::Update(const Batch& b, int64_t step) {
   if (m.encoder_opt) m.encoder_opt->zero_grad();
   m.critic_opt->zero_grad();
   critic_loss.backward();
+  const double critic_grad_norm = GradNorm(*m.critic);
   m.critic_opt->step();
   if (m.encoder_opt) m.encoder_opt->step();
 
   // Actor on detached features; the critic is frozen so its weights get no (discarded) gradients.
   Tensor zd = z.detach();
-  Tensor policy_action = ClippedSample(m.actor->forward(zd), std_now, cfg_.stddev_clip, m.Noise(n));
+  Tensor policy_mean = m.actor->forward(zd);
+  Tensor policy_action = ClippedSample(policy_mean, std_now, cfg_.stddev_clip, m.Noise(n));
   SetRequiresGrad(*m.critic, false);
   auto [pq1, pq2] = m.critic->forward(zd, policy_action);
   Tensor actor_loss = -torch::min(pq1, pq2).mean();
   m.actor_opt->zero_grad();
   actor_loss.backward();
+  const double actor_grad_norm = GradNorm(*m.actor);
   m.actor_opt->step();
   SetRequiresGrad(*m.critic, true);
 
@@ -269,9 +284,24 @@ Metrics DrQV2::Update(const Batch& b, int64_t step) {
           {"rl.actor_loss", actor_loss.item<double>()},
           {"rl.critic_q", q1.mean().item<double>()},
           {"rl.critic_target", target.mean().item<double>()},
+          {"rl.critic_target_max", target.max().item<double>()},
+          {"rl.td_error", (q1 - target).abs().mean().item<double>()},
+          {"rl.critic_grad_norm", critic_grad_norm},
+          {"rl.actor_grad_norm", actor_grad_norm},
+          {"rl.actor_saturation", (policy_mean.detach().abs() > kSaturated).to(torch::kFloat).mean().item<double>()},
           {"rl.stddev", std_now},
           {"time.update_prep_s", Seconds(t0, t1)},
           {"time.update_nn_s", Seconds(t1, t2)}};
+}
+
+double DrQV2::Value(const float* state, const uint8_t* pixels, const std::vector<float>& action) {
+  Impl& m = *impl_;
+  if (static_cast<int>(action.size()) != m.action_dim)
+    throw std::invalid_argument(fmt::format("DrQV2::Value: action has {} values, expected {}", action.size(), m.action_dim));
+  torch::NoGradGuard no_grad;
+  Tensor a = torch::from_blob(const_cast<float*>(action.data()), {1, m.action_dim}).to(m.device);
+  auto [q1, q2] = m.critic->forward(m.Encode(m.Input(state, pixels, 1)), a);
+  return torch::min(q1, q2).item<double>();
 }
 
 namespace {

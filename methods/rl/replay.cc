@@ -22,7 +22,13 @@ ReplayBuffer::ReplayBuffer(const ObsSpec& spec, int action_dim, int64_t capacity
   rewards_.resize(capacity_);
   terminal_.resize(capacity_);
   last_.resize(capacity_);
+  success_.resize(capacity_);
   ep_start_.resize(capacity_);
+}
+
+double ReplayBuffer::SuccessShare() const {
+  return transitions_in_store_ > 0 ? static_cast<double>(successes_in_store_) / static_cast<double>(transitions_in_store_)
+                                   : 0.0;
 }
 
 int64_t ReplayBuffer::CapacityFor(const ObsSpec& spec, int action_dim, int64_t capacity, double memory_gb) {
@@ -39,7 +45,7 @@ void ReplayBuffer::AddFirst(const Observation& obs) {
 }
 
 void ReplayBuffer::Add(const std::vector<float>& action, float reward, bool terminated, bool truncated,
-                       const Observation& obs) {
+                       const Observation& obs, bool success) {
   if (!episode_open_) throw std::logic_error("ReplayBuffer::Add before AddFirst (no open episode)");
   if (static_cast<int>(action.size()) != action_dim_)
     throw std::invalid_argument(fmt::format("replay: action has {} values, expected {}", action.size(), action_dim_));
@@ -52,12 +58,15 @@ void ReplayBuffer::Add(const std::vector<float>& action, float reward, bool term
   const int64_t g = total_, s = Slot(g);
   // The step being overwritten leaves the store; it counted as a transition unless it was a first step.
   if (g >= capacity_ && ep_start_[s] != g - capacity_) --transitions_in_store_;
+  if (g >= capacity_ && success_[s]) --successes_in_store_;
   if (spec_.pixels()) std::memcpy(&frames_[s * spec_.frame_bytes()], obs.frame.data(), spec_.frame_bytes());
   else std::copy(obs.state.begin(), obs.state.end(), states_.begin() + s * spec_.state_dim);
   std::copy(action.begin(), action.end(), actions_.begin() + s * action_dim_);
   rewards_[s] = reward;
   terminal_[s] = terminated ? 1 : 0;
   last_[s] = (terminated || truncated) ? 1 : 0;
+  success_[s] = success ? 1 : 0;
+  successes_in_store_ += success ? 1 : 0;
   ep_start_[s] = episode_start_;
   if (g != episode_start_) ++transitions_in_store_;
   ++total_;
@@ -107,12 +116,14 @@ void ReplayBuffer::Sample(int batch_size, int nstep, double gamma, int pad, Rng*
   out->action.resize(static_cast<size_t>(batch_size) * action_dim_);
   out->reward.resize(batch_size);
   out->discount.resize(batch_size);
+  double age_sum = 0;
   for (int b = 0; b < batch_size; ++b) {
     int64_t g = pick(*rng);
     for (int tries = 0; !SampleableStart(g); ++tries) {
       if (tries > 10000) throw std::logic_error("replay: found no sampleable transition in 10000 draws");
       g = pick(*rng);
     }
+    age_sum += static_cast<double>(total_ - 1 - g);
     // n-step window g .. g+k-1, stopping after a step that ends the episode or at the newest step.
     double ret = 0, disc = 1;
     int64_t end = g;
@@ -138,10 +149,11 @@ void ReplayBuffer::Sample(int batch_size, int nstep, double gamma, int pad, Rng*
     CopyObs(g - 1, pad, dx0, dy0, os, op);
     CopyObs(end - 1, pad, dx1, dy1, ns, np);
   }
+  out->mean_age = age_sum / batch_size;
 }
 
 namespace {
-constexpr uint64_t kMagic = 0x31594c5045525350ull;  // "PSREPLY1"
+constexpr uint64_t kMagic = 0x32594c5045525350ull;  // "PSREPLY2" (v2 added the success flags)
 
 template <typename T>
 void WriteVec(std::ofstream& f, const std::vector<T>& v, int64_t n_items, int64_t item) {
@@ -158,7 +170,7 @@ void ReplayBuffer::Save(const std::string& path) const {
   if (!f) throw std::runtime_error(fmt::format("replay: cannot write '{}'", path));
   const int64_t header[] = {static_cast<int64_t>(kMagic), spec_.state_dim, spec_.height, spec_.width,
                             spec_.channels, spec_.frame_stack, action_dim_, capacity_, total_,
-                            transitions_in_store_, episode_start_, episode_open_ ? 1 : 0};
+                            transitions_in_store_, episode_start_, episode_open_ ? 1 : 0, successes_in_store_};
   f.write(reinterpret_cast<const char*>(header), sizeof(header));
   const int64_t n = std::min(total_, capacity_);  // slots in use are 0 .. n-1
   WriteVec(f, frames_, n, spec_.frame_bytes());
@@ -167,6 +179,7 @@ void ReplayBuffer::Save(const std::string& path) const {
   WriteVec(f, rewards_, n, 1);
   WriteVec(f, terminal_, n, 1);
   WriteVec(f, last_, n, 1);
+  WriteVec(f, success_, n, 1);
   WriteVec(f, ep_start_, n, 1);
   if (!f) throw std::runtime_error(fmt::format("replay: write to '{}' failed", path));
 }
@@ -174,7 +187,7 @@ void ReplayBuffer::Save(const std::string& path) const {
 void ReplayBuffer::Load(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error(fmt::format("replay: cannot read '{}'", path));
-  int64_t h[12] = {};
+  int64_t h[13] = {};
   f.read(reinterpret_cast<char*>(h), sizeof(h));
   const int64_t want[] = {static_cast<int64_t>(kMagic), spec_.state_dim, spec_.height, spec_.width,
                           spec_.channels, spec_.frame_stack, action_dim_, capacity_};
@@ -185,6 +198,7 @@ void ReplayBuffer::Load(const std::string& path) {
   transitions_in_store_ = h[9];
   episode_start_ = h[10];
   episode_open_ = h[11] != 0;
+  successes_in_store_ = h[12];
   const int64_t n = std::min(total_, capacity_);
   ReadVec(f, &frames_, n, spec_.frame_bytes());
   ReadVec(f, &states_, n, spec_.state_dim);
@@ -192,6 +206,7 @@ void ReplayBuffer::Load(const std::string& path) {
   ReadVec(f, &rewards_, n, 1);
   ReadVec(f, &terminal_, n, 1);
   ReadVec(f, &last_, n, 1);
+  ReadVec(f, &success_, n, 1);
   ReadVec(f, &ep_start_, n, 1);
   if (!f) throw std::runtime_error(fmt::format("replay: '{}' is truncated", path));
 }

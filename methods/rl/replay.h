@@ -23,6 +23,7 @@ struct Batch {
   std::vector<float> action;                     // size x action_dim
   std::vector<float> reward;                     // size: n-step discounted reward sum R
   std::vector<float> discount;                   // size: D = gamma^k, or 0 when the window hit a terminal state
+  double mean_age = 0;                           // mean of (newest step - sampled step), in stored steps
 };
 
 class ReplayBuffer {
@@ -38,18 +39,23 @@ class ReplayBuffer {
   // Starts an episode with its first observation.
   void AddFirst(const Observation& obs);
   // Appends the step that `action` led to. terminated: true terminal state (no bootstrap); truncated: the
-  // episode ends here but the value bootstraps (time limit). Throws std::logic_error before AddFirst.
-  void Add(const std::vector<float>& action, float reward, bool terminated, bool truncated, const Observation& obs);
+  // episode ends here but the value bootstraps (time limit). success: the task's success test held during the
+  // step (kept only for diagnostics: SuccessShare). Throws std::logic_error before AddFirst.
+  void Add(const std::vector<float>& action, float reward, bool terminated, bool truncated, const Observation& obs,
+           bool success = false);
 
   // Transitions that can be sampled right now (steps that are not an episode's first and still stored).
   int64_t transitions() const { return transitions_in_store_; }
   int64_t total_steps() const { return total_; }
+  // Share of the stored transitions whose step met the task's success test (0 when none is stored).
+  double SuccessShare() const;
   int64_t capacity() const { return capacity_; }
   const ObsSpec& spec() const { return spec_; }
 
   // Samples `batch_size` transitions uniformly, with n-step returns (the window stops early at an episode end
   // or at the newest stored step) and, for pixels, frame stacks shifted by a random offset in [0, 2*pad].
   // Throws std::logic_error when nothing can be sampled.
+  // out->mean_age is the mean age of the sampled start steps, in steps before the newest one.
   void Sample(int batch_size, int nstep, double gamma, int pad, Rng* rng, Batch* out) const;
 
   // The frame stack (or state) of stored step `g` (global index), as the network sees it without augmentation.
@@ -70,6 +76,7 @@ class ReplayBuffer {
   int64_t capacity_ = 0;
   int64_t total_ = 0;                 // steps ever added (global index of the next step)
   int64_t transitions_in_store_ = 0;  // stored steps that are not first steps
+  int64_t successes_in_store_ = 0;    // stored steps with success set
   int64_t episode_start_ = -1;        // global index of the current episode's first step
   bool episode_open_ = false;
   std::vector<uint8_t> frames_;       // capacity x frame_bytes
@@ -78,6 +85,7 @@ class ReplayBuffer {
   std::vector<float> rewards_;        // capacity: reward of that action
   std::vector<uint8_t> terminal_;     // capacity: 1 when this step is a true terminal state
   std::vector<uint8_t> last_;         // capacity: 1 when this step ends its episode (terminated or truncated)
+  std::vector<uint8_t> success_;      // capacity: 1 when the task's success test held during this step
   std::vector<int64_t> ep_start_;     // capacity: global index of the step's episode start
 };
 

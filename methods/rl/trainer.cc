@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -34,6 +35,19 @@ struct MetricMeans {
   }
 };
 
+// Critic and policy diagnostics over the evaluation episodes of one point (methods/rl/README.md "Diagnostics"):
+// the critic's value of the deterministic policy against what the policy then earned.
+struct EvalDiagnostics {
+  double q_first = 0;   // sum over episodes of min(Q1,Q2)(s_0, pi(s_0))
+  double q_gap = 0;     // sum of Q(s_0) - (sum_t gamma^t r_t + gamma^T Q(s_T)): > 0 means the critic overestimates
+  double q_all = 0;     // sum over every evaluated state of Q(s_t, pi(s_t))
+  int64_t states = 0;   // states in q_all
+  int64_t saturated = 0, components = 0;  // action components with |a| > 0.99, of all evaluated components
+  std::vector<double> abs_action;         // per action dimension: sum of |a_i| over evaluated states
+  double last_reward = 0;  // sum over episodes of the last step's reward
+  int episodes = 0;
+};
+
 class Trainer {
  public:
   Trainer(const CellContext& ctx, const DrQV2Config& cfg, const TrainerOptions& opt, const AgentEnvFactory& make,
@@ -55,6 +69,7 @@ class Trainer {
   void TrainEpisode();
   methods::EpisodeOutcome EvalEpisode(uint64_t seed);
   void EvaluateNow();
+  void RecordEvalDiagnostics();
   double WallNow() const { return wall_before_ + std::chrono::duration<double>(Clock::now() - started_).count(); }
   void SaveCheckpoint();
   bool LoadCheckpoint();
@@ -80,6 +95,7 @@ class Trainer {
   TrainSummary summary_;
   MetricMeans means_;          // update metrics
   MetricMeans episode_means_;  // AgentEnv::EpisodeMetrics of training episodes
+  EvalDiagnostics eval_diag_;  // of the evaluation point being run
   double sample_s_ = 0, update_s_ = 0;
 };
 
@@ -98,6 +114,7 @@ void Trainer::TrainEpisode() {
                      &batch_);
       const auto t1 = Clock::now();
       Metrics m = agent_.Update(batch_, agent_step_);
+      m["rl.replay_sample_age"] = batch_.mean_age;
       const auto t2 = Clock::now();
       sample_s_ += std::chrono::duration<double>(t1 - t0).count();
       update_s_ += std::chrono::duration<double>(t2 - t0).count();
@@ -106,7 +123,7 @@ void Trainer::TrainEpisode() {
       ++summary_.updates;
     }
     AgentStep step = train_env_->Step(action);
-    replay_.Add(action, static_cast<float>(step.reward), step.terminated, step.truncated, step.obs);
+    replay_.Add(action, static_cast<float>(step.reward), step.terminated, step.truncated, step.obs, step.success);
     stack_.Push(step.obs);
     ++agent_step_;
     env_steps_ += step.env_steps;
@@ -126,14 +143,40 @@ methods::EpisodeOutcome Trainer::EvalEpisode(uint64_t seed) {
   FrameStack stack(spec_);
   stack.Reset(eval_env_->Reset(seed));
   methods::EpisodeOutcome out;
+  EvalDiagnostics& d = eval_diag_;
+  double q_first = 0, disc_return = 0, disc = 1, last_reward = 0;
+  bool terminal = false;
   for (bool done = false; !done;) {
-    AgentStep step = eval_env_->Step(agent_.Act(stack.state(), stack.pixels(), agent_step_, /*eval=*/true));
+    std::vector<float> action = agent_.Act(stack.state(), stack.pixels(), agent_step_, /*eval=*/true);
+    const double q = agent_.Value(stack.state(), stack.pixels(), action);
+    if (out.length == 0) q_first = q;
+    d.q_all += q;
+    ++d.states;
+    d.abs_action.resize(action.size());
+    for (size_t i = 0; i < action.size(); ++i) {
+      d.saturated += std::abs(action[i]) > 0.99f ? 1 : 0;
+      d.abs_action[i] += std::abs(action[i]);
+    }
+    d.components += static_cast<int64_t>(action.size());
+    AgentStep step = eval_env_->Step(action);
     stack.Push(step.obs);
+    disc_return += disc * step.reward;
+    disc *= cfg_.discount;
+    last_reward = step.reward;
+    terminal = step.terminated;
     out.ret += step.reward;
     out.length += step.env_steps;
     out.success = out.success || step.success;
     done = step.terminated || step.truncated;
   }
+  // The value the critic should have given s_0: the discounted return earned, plus the bootstrapped tail.
+  const double tail = terminal ? 0.0
+                               : agent_.Value(stack.state(), stack.pixels(),
+                                              agent_.Act(stack.state(), stack.pixels(), agent_step_, /*eval=*/true));
+  d.q_first += q_first;
+  d.q_gap += q_first - (disc_return + disc * tail);
+  d.last_reward += last_reward;
+  ++d.episodes;
   out.stages_completed = eval_env_->stages_completed();
   return out;
 }
@@ -144,7 +187,9 @@ void Trainer::EvaluateNow() {
     if (&env != eval_env) throw std::logic_error("rl trainer: evaluation was handed another env instance");
     return EvalEpisode(seed);
   };
+  eval_diag_ = {};
   summary_.last_point = methods::Evaluate(ctx_, *eval_env, run, episode_, env_steps_, WallNow(), rec_);
+  RecordEvalDiagnostics();
   // Update statistics since the previous point, keyed by agent step.
   for (const auto& [k, v] : means_.sum) rec_.Metric(k, agent_step_, v / static_cast<double>(means_.n));
   if (means_.n > 0) {
@@ -156,8 +201,22 @@ void Trainer::EvaluateNow() {
   episode_means_ = {};
   rec_.Metric("rl.updates", agent_step_, static_cast<double>(updates_total_));
   rec_.Metric("rl.replay_transitions", agent_step_, static_cast<double>(replay_.transitions()));
+  rec_.Metric("rl.replay_success_share", agent_step_, replay_.SuccessShare());
   means_ = {};
   sample_s_ = update_s_ = 0;
+}
+
+void Trainer::RecordEvalDiagnostics() {
+  const EvalDiagnostics& d = eval_diag_;
+  if (d.episodes == 0) return;
+  const double n = d.episodes;
+  rec_.Metric("eval.q_first", agent_step_, d.q_first / n);
+  rec_.Metric("eval.q_gap", agent_step_, d.q_gap / n);
+  rec_.Metric("eval.q_mean", agent_step_, d.q_all / static_cast<double>(d.states));
+  rec_.Metric("eval.action_saturation", agent_step_, static_cast<double>(d.saturated) / static_cast<double>(d.components));
+  rec_.Metric("eval.last_reward", agent_step_, d.last_reward / n);
+  for (size_t i = 0; i < d.abs_action.size(); ++i)
+    rec_.Metric(fmt::format("eval.action_abs.{}", i), agent_step_, d.abs_action[i] / static_cast<double>(d.states));
 }
 
 void Trainer::SaveCheckpoint() {

@@ -33,6 +33,15 @@ class FiguresTest(unittest.TestCase):
         return subprocess.run([sys.executable, os.path.join(PLOTS, "make_figures.py"), "--db", self.db, *args],
                               capture_output=True, text=True, env=env, timeout=300)
 
+    def test_final_success_is_the_mean_of_the_last_three_points(self):
+        cell = store.CellResult(id="x", method="psl", task="RS-Lift", seed=0, status="done", params={},
+                                budget="quick", episodes=[0, 1, 2, 3, 4], success=[0.0, 1.0, 1.0, 0.1, 0.7])
+        self.assertAlmostEqual(cell.final_success(), 0.6)
+        cell.success, cell.episodes = [0.4, 0.8], [0, 1]
+        self.assertAlmostEqual(cell.final_success(), 0.6)
+        cell.success, cell.episodes = [], []
+        self.assertIsNone(cell.final_success())
+
     def test_store_reads_cells_curves_and_axes(self):
         cells = store.load_cells(self.db, fixture.EXPERIMENT)
         self.assertEqual(len(cells), 2 * len(fixture.TASKS) * len(fixture.SIGMAS) * len(fixture.SEEDS))

@@ -79,8 +79,8 @@ TEST(BuildTable, TasksAsColumnsKeepPaperRowsAndColumnsThatDoNotRun) {
   // A shared key with another value in another method only (two defaults) is no ablation axis.
   grid.cells.push_back(MakeCell("random", "RS-Can", 0, 0.3));
   std::vector<StoredCell> stored = {
-      Stored(grid.cells[0], {{0, 0.0}, {50, 0.9}, {100, 0.6}}),  // final 0.6, max 0.9
-      Stored(grid.cells[1], {{0, 0.0}, {50, 0.5}, {100, 1.0}}),  // final 1.0, max 1.0
+      Stored(grid.cells[0], {{0, 0.3}, {50, 0.9}, {100, 0.6}, {150, 0.9}}),  // final (0.9+0.6+0.9)/3, max 0.9
+      Stored(grid.cells[1], {{0, 0.0}, {50, 0.5}, {100, 1.0}}),              // final 0.5, max 1.0
       Stored(grid.cells[2], {}, "failed"),
   };
   PaperTable paper;
@@ -98,16 +98,24 @@ TEST(BuildTable, TasksAsColumnsKeepPaperRowsAndColumnsThatDoNotRun) {
   const TableEntry& can = t.entries[0][0];
   EXPECT_EQ(can.expected, 2);
   EXPECT_EQ(can.finished, 2);
-  EXPECT_DOUBLE_EQ(can.final_success.mean, 0.8);
+  EXPECT_DOUBLE_EQ(can.final_success.mean, 0.65);
   EXPECT_DOUBLE_EQ(can.max_success.mean, 0.95);
   EXPECT_DOUBLE_EQ(can.paper->mean, 1.0);
-  EXPECT_EQ(OursText(can, false), "0.80 ± 0.28 (n=2)");
+  EXPECT_EQ(OursText(can, false), "0.65 ± 0.21 (n=2)");
   EXPECT_EQ(OursText(t.entries[0][1], false), "not run");       // RS-Bread: paper only
   EXPECT_EQ(PaperText(t.entries[0][1]), "1.00 ± 0.10");
   EXPECT_EQ(OursText(t.entries[0][2], false), "failed (1/2)");  // RS-Lift: one failed, one not stored
   EXPECT_EQ(PaperText(t.entries[0][2]), "—");
   EXPECT_EQ(OursText(t.entries[1][0], false), "not run");       // E2E: paper only
   EXPECT_EQ(OursText(t.entries[2][0], false), "pending (0/1)");
+}
+
+// The headline is the mean of the last three points, not the last one alone; short curves use what they have.
+TEST(FinalSuccess, IsTheMeanOfTheLastThreeEvaluationPoints) {
+  EXPECT_DOUBLE_EQ(FinalSuccess({{0, 0.0}, {1, 1.0}, {2, 1.0}, {3, 0.1}, {4, 0.7}}), 0.6);
+  EXPECT_DOUBLE_EQ(FinalSuccess({{0, 0.4}, {1, 0.8}}), 0.6);
+  EXPECT_DOUBLE_EQ(FinalSuccess({{0, 0.9}}), 0.9);  // a planner's one evaluation
+  EXPECT_DOUBLE_EQ(FinalSuccess({}), 0.0);
 }
 
 // learn_rs zips the exploration schedule with the task: a value that follows the task is no ablation axis, so
