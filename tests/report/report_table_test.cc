@@ -195,7 +195,7 @@ TEST(BuildTable, ARunningCellsLatestPointIsNotItsFinalOne) {
   grid.budget_name = "quick";
   for (uint64_t seed : {0, 1, 2}) grid.cells.push_back(MakeCell("psl", "RS-Lift", seed, 0));
   ResultTable t = BuildTable(grid,
-                             {Stored(grid.cells[0], {{0, 0.0}, {4000, 1.0}}),
+                             {Stored(grid.cells[0], {{0, 0.0}, {3600, 1.0}, {3800, 1.0}, {4000, 1.0}}),
                               Stored(grid.cells[1], {{0, 0.0}, {3800, 0.1}}, "running"),
                               Stored(grid.cells[2], {{0, 0.0}, {200, 0.9}}, "interrupted")},
                              {});
@@ -224,7 +224,7 @@ TEST(RenderTable, MarkdownCsvAndLatexShowOursBesidePaper) {
   grid.cells.push_back(MakeCell("psl", "RS-Can", 0, 0));
   PaperTable paper;
   paper.numbers = {Paper("PSL", "psl", "RS-Can", 1.0), Paper("TAMP", "tamp", "RS-Can", 0.9)};
-  ResultTable t = BuildTable(grid, {Stored(grid.cells[0], {{0, 0.2}, {100, 0.5}})}, {paper});
+  ResultTable t = BuildTable(grid, {Stored(grid.cells[0], {{0, 0.5}, {100, 0.5}})}, {paper});
   std::string md = RenderTable(t, TableFormat::kMarkdown, {});
   EXPECT_NE(md.find("| method | RS-Can ours | RS-Can paper |"), std::string::npos) << md;
   EXPECT_NE(md.find("| PSL | 0.50 ± 0.00 (n=1) | 1.00 ± 0.10 |"), std::string::npos) << md;
