@@ -13,6 +13,8 @@ const harness::ParamTable<DrQV2Config>& RlParamTable() {
           .String(PSL_FIELD(C, stddev_schedule),
                   "exploration std over agent steps: number | linear(a,b,n) | step_linear(a,b,n,c,m)")
           .Float(PSL_FIELD(C, stddev_clip), 0.0, 10.0, "clip of the policy noise inside updates")
+          .Float(PSL_FIELD(C, actor_preact_reg), 0.0, 100.0,
+                 "weight of the squared pre-tanh action mean in the actor loss (keeps the tanh off saturation)")
           .Int(PSL_FIELD(C, num_expl_steps), 0, 1e12, "agent steps of uniform random actions")
           .Int(PSL_FIELD(C, num_seed_frames), 0, 1e12, "env frames before the first update")
           .Int(PSL_FIELD(C, batch_size), 1, 65536, "transitions per update")

@@ -96,7 +96,8 @@ struct ActorImpl : nn::Module {
     trunk = register_module("trunk", Trunk(repr_dim, c.feature_dim));
     policy = register_module("policy", Mlp(c.feature_dim, c.hidden_dim, action_dim));
   }
-  Tensor forward(const Tensor& z) { return torch::tanh(policy->forward(trunk->forward(z))); }  // the mean
+  Tensor forward(const Tensor& z) { return torch::tanh(preactivation(z)); }  // the mean
+  Tensor preactivation(const Tensor& z) { return policy->forward(trunk->forward(z)); }  // before the tanh
 };
 TORCH_MODULE(Actor);
 
@@ -262,11 +263,15 @@ Metrics DrQV2::Update(const Batch& b, int64_t step) {
 
   // Actor on detached features; the critic is frozen so its weights get no (discarded) gradients.
   Tensor zd = z.detach();
-  Tensor policy_mean = m.actor->forward(zd);
+  Tensor policy_pre = m.actor->preactivation(zd);
+  Tensor policy_mean = torch::tanh(policy_pre);
   Tensor policy_action = ClippedSample(policy_mean, std_now, cfg_.stddev_clip, m.Noise(n));
   SetRequiresGrad(*m.critic, false);
   auto [pq1, pq2] = m.critic->forward(zd, policy_action);
   Tensor actor_loss = -torch::min(pq1, pq2).mean();
+  // Optional pull of the pre-tanh mean toward 0 (methods/rl/README.md "Diagnostics"): a saturated tanh passes
+  // almost no gradient, so without it a policy pinned to the action bounds cannot follow a changing critic.
+  if (cfg_.actor_preact_reg > 0) actor_loss = actor_loss + cfg_.actor_preact_reg * policy_pre.pow(2).sum(1).mean();
   m.actor_opt->zero_grad();
   actor_loss.backward();
   const double actor_grad_norm = GradNorm(*m.actor);
