@@ -6,6 +6,7 @@
   profile.{png,pdf}      performance profiles (run-score distributions)
   improvement.{png,pdf}  probability of improvement between groups that share tasks
   sweep_<key>.{png,pdf}  final success against each ablation axis of the grid, paper numbers beside ours
+  learner.{png,pdf}      learner diagnostics (saturation, overestimation, TD error, gradient norm), DrQ-v2 cells
 
 A group is a method plus the values of the grid's ablation axes. Usage:
   make_figures.py --db results/psl.db --experiment noise_ablation [--budget quick] --out DIR [--paper CSV ...]
@@ -23,6 +24,7 @@ import numpy as np  # noqa: E402
 import ablations  # noqa: E402
 import aggregates  # noqa: E402
 import curves  # noqa: E402
+import learner  # noqa: E402
 import store  # noqa: E402
 
 
@@ -93,6 +95,7 @@ def main(argv):
         series_of = lambda c, others=others: store.group_label(c, others)  # noqa: E731
         written += ablations.plot_sweep(done, key, series_of, paper, args.out, rng=rng,
                                          experiment=args.experiment)
+    written += learner.plot_learner(finished, label_of, args.db, args.out, experiment=args.experiment)
     skipped = len(cells) - len(finished)
     if skipped:
         print(f"make_figures: {skipped} of {len(cells)} cells have no evaluation point yet and are not shown")

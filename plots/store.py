@@ -74,6 +74,23 @@ def load_cells(db_path, experiment, budget=None, ids=None):
     return list(cells.values())
 
 
+def load_metrics(db_path, cell_ids, keys):
+    """{cell_id: {key: [value at each evaluation point, in step order]}} for the learner metrics `keys` (the
+    trainer records them once per evaluation point, keyed by agent step)."""
+    con = open_read_only(db_path)
+    out = {cid: {} for cid in cell_ids}
+    try:
+        marks = ",".join("?" * len(keys))
+        for cid in cell_ids:
+            rows = con.execute(f"SELECT key, value FROM metrics WHERE cell_id = ? AND key IN ({marks}) ORDER BY step",
+                               (cid, *keys)).fetchall()
+            for key, value in rows:
+                out[cid].setdefault(key, []).append(float(value))
+    finally:
+        con.close()
+    return out
+
+
 def stored_budgets(db_path, experiment):
     """Budget names under which cells of `experiment` are stored (for a helpful error message)."""
     con = open_read_only(db_path)
