@@ -27,6 +27,9 @@ class E2EAgentEnv final : public rl::AgentEnv {
   int action_dim() const override { return env_->task().action_dim; }
   rl::Observation Reset(uint64_t seed) override;
   rl::AgentStep Step(const std::vector<float>& action) override;
+  int64_t episode_agent_steps() const override {
+    return (horizon_ + options_.action_repeat - 1) / options_.action_repeat;
+  }
   envs::Env& env() override { return *env_; }
 
  private:

@@ -34,6 +34,9 @@ class PslAgentEnv final : public rl::AgentEnv {
   int action_dim() const override { return env_->task().action_dim; }
   rl::Observation Reset(uint64_t seed) override;
   rl::AgentStep Step(const std::vector<float>& action) override;
+  int64_t episode_agent_steps() const override {
+    return (env_->task().horizon + options_.action_repeat - 1) / options_.action_repeat;
+  }
   int stages_completed() const override { return seq_->stages_completed(); }
   std::map<std::string, double> EpisodeMetrics() const override { return seq_->Metrics(); }
   envs::Env& env() override { return *env_; }

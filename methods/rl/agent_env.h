@@ -32,6 +32,9 @@ class AgentEnv {
   virtual Observation Reset(uint64_t seed) = 0;
   // Applies one agent action in [-1, 1]^action_dim.
   virtual AgentStep Step(const std::vector<float>& action) = 0;
+  // The most agent steps one episode takes (its horizon over the action repeat, rounded up); 0 when unknown.
+  // Sizes schedules given as a share of the training budget (rl.stddev_schedule "linear(1,0.1,50%)").
+  virtual int64_t episode_agent_steps() const { return 0; }
   // Plan stages completed so far in this episode (0 for methods without stages).
   virtual int stages_completed() const { return 0; }
   // Numbers about the episode that just ended (e.g. the sequencer's seq.* statistics); the trainer records

@@ -39,6 +39,9 @@ struct DrQV2Config {
   int image_size = 84;            // camera frames are rendered at image_size x image_size
   int threads = 1;                // torch intra-op threads for this worker (1 is fastest for MLPs here)
   Device device = Device::kAuto;
+  // Derived, not a parameter: agent steps the whole training takes (train_episodes x agent steps per episode),
+  // filled by the trainer; resolves schedules whose durations are shares of the budget. 0: unknown.
+  int64_t planned_agent_steps = 0;
 
   bool operator==(const DrQV2Config&) const = default;
 };

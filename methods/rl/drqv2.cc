@@ -170,7 +170,7 @@ DrQV2::DrQV2(const DrQV2Config& cfg, const ObsSpec& spec, int action_dim, uint64
   Impl& m = *impl_;
   m.spec = spec;
   m.action_dim = action_dim;
-  m.stddev = ParseSchedule(cfg.stddev_schedule);
+  m.stddev = ParseSchedule(cfg.stddev_schedule, cfg.planned_agent_steps);
   m.rng.seed(seed);
   at::set_num_threads(cfg.threads);
   const bool cuda = torch::cuda::is_available();

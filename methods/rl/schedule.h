@@ -1,5 +1,7 @@
 // Exploration-noise schedules as DrQ-v2 writes them: "0.2" (constant), "linear(init,final,duration)" and
-// "step_linear(init,final1,duration1,final2,duration2)", all counted in agent steps (methods.md §1.4).
+// "step_linear(init,final1,duration1,final2,duration2)", counted in agent steps (methods/rl/README.md). A duration
+// may also be a share of the cell's planned agent steps, "linear(1.0,0.1,50%)": the schedule then fits any task
+// horizon and budget (an RS-Lift episode has half the agent steps of an RS-Can one).
 #pragma once
 
 #include <cstdint>
@@ -17,7 +19,9 @@ struct Schedule {
   double At(int64_t step) const;
 };
 
-// Parses a schedule string; throws std::invalid_argument quoting the text and the accepted forms.
-Schedule ParseSchedule(const std::string& text);
+// Parses a schedule string; `planned_steps` (agent steps the whole training will take) resolves '%' durations,
+// 0 when unknown. Throws std::invalid_argument quoting the text and the accepted forms, or for a '%' duration
+// without planned steps.
+Schedule ParseSchedule(const std::string& text, int64_t planned_steps = 0);
 
 }  // namespace methods::rl

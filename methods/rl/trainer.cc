@@ -25,6 +25,13 @@ using Clock = std::chrono::steady_clock;
 constexpr uint64_t kAgentSeedSalt = 0x6167656e74ull;   // "agent"
 constexpr uint64_t kReplaySeedSalt = 0x7265706cull;    // "repl"
 
+// The config with its derived planned_agent_steps: every training episode runs to its horizon (stage ends and
+// time limits bootstrap; only a simulation fault ends one early), so the budget in agent steps is known up front.
+DrQV2Config WithPlannedSteps(DrQV2Config cfg, const methods::Budget& budget, const AgentEnv& env) {
+  cfg.planned_agent_steps = budget.train_episodes * env.episode_agent_steps();
+  return cfg;
+}
+
 // Running means of update metrics between two evaluation points.
 struct MetricMeans {
   std::map<std::string, double> sum;
@@ -44,6 +51,7 @@ struct EvalDiagnostics {
   int64_t states = 0;   // states in q_all
   int64_t saturated = 0, components = 0;  // action components with |a| > 0.99, of all evaluated components
   std::vector<double> abs_action;         // per action dimension: sum of |a_i| over evaluated states
+  std::vector<double> sum_action;         // per action dimension: sum of a_i (its sign: e.g. gripper closing)
   double last_reward = 0;  // sum over episodes of the last step's reward
   int episodes = 0;
 };
@@ -54,7 +62,7 @@ class Trainer {
           harness::Recorder& rec)
       : ctx_(ctx), cfg_(cfg), opt_(opt), rec_(rec), train_env_(make(ctx.make_env())), eval_env_(make(ctx.make_env())),
         spec_(train_env_->spec()),
-        agent_(cfg, spec_, train_env_->action_dim(), ctx.seed ^ kAgentSeedSalt),
+        agent_(WithPlannedSteps(cfg, ctx.budget, *train_env_), spec_, train_env_->action_dim(), ctx.seed ^ kAgentSeedSalt),
         replay_(spec_, train_env_->action_dim(),
                 ReplayBuffer::CapacityFor(spec_, train_env_->action_dim(), cfg.replay_capacity, cfg.replay_memory_gb)),
         replay_rng_(ctx.seed ^ kReplaySeedSalt), stack_(spec_) {
@@ -153,9 +161,11 @@ methods::EpisodeOutcome Trainer::EvalEpisode(uint64_t seed) {
     d.q_all += q;
     ++d.states;
     d.abs_action.resize(action.size());
+    d.sum_action.resize(action.size());
     for (size_t i = 0; i < action.size(); ++i) {
       d.saturated += std::abs(action[i]) > 0.99f ? 1 : 0;
       d.abs_action[i] += std::abs(action[i]);
+      d.sum_action[i] += action[i];
     }
     d.components += static_cast<int64_t>(action.size());
     AgentStep step = eval_env_->Step(action);
@@ -215,8 +225,10 @@ void Trainer::RecordEvalDiagnostics() {
   rec_.Metric("eval.q_mean", agent_step_, d.q_all / static_cast<double>(d.states));
   rec_.Metric("eval.action_saturation", agent_step_, static_cast<double>(d.saturated) / static_cast<double>(d.components));
   rec_.Metric("eval.last_reward", agent_step_, d.last_reward / n);
-  for (size_t i = 0; i < d.abs_action.size(); ++i)
+  for (size_t i = 0; i < d.abs_action.size(); ++i) {
     rec_.Metric(fmt::format("eval.action_abs.{}", i), agent_step_, d.abs_action[i] / static_cast<double>(d.states));
+    rec_.Metric(fmt::format("eval.action_mean.{}", i), agent_step_, d.sum_action[i] / static_cast<double>(d.states));
+  }
 }
 
 void Trainer::SaveCheckpoint() {

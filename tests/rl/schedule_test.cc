@@ -38,3 +38,19 @@ TEST(Schedule, BadTextNamesTheProblem) {
 
 }  // namespace
 }  // namespace methods::rl
+
+// A share of the budget: "50%" of 96000 planned agent steps is 48000, whatever the task's horizon.
+TEST(Schedule, ADurationMayBeAShareOfThePlannedSteps) {
+  const Schedule s = ParseSchedule("linear(1.0,0.1,50%)", 96000);
+  EXPECT_EQ(s.duration1, 48000);
+  EXPECT_DOUBLE_EQ(s.At(24000), 0.55);
+  EXPECT_DOUBLE_EQ(s.At(96000), 0.1);
+  EXPECT_EQ(ParseSchedule("step_linear(1,0.5,25%,0.1,25%)", 1000).duration2, 250);
+  try {
+    ParseSchedule("linear(1.0,0.1,50%)");
+    FAIL() << "a share without planned steps must throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("planned agent steps"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParseSchedule("linear(50%,0.1,100)", 1000), std::invalid_argument);  // only durations
+}
