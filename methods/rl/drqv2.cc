@@ -89,6 +89,13 @@ nn::Sequential Mlp(int64_t in, int hidden, int64_t out) {
   return nn::Sequential(nn::Linear(in, hidden), nn::ReLU(), nn::Linear(hidden, hidden), nn::ReLU(),
                         nn::Linear(hidden, out));
 }
+// The critic head with LayerNorm after each hidden Linear (rl.critic_layernorm): bounds the features the last
+// layer sees, a known stabilizer of TD learning with growing value targets.
+nn::Sequential NormMlp(int64_t in, int hidden, int64_t out) {
+  auto ln = [hidden] { return nn::LayerNorm(nn::LayerNormOptions({hidden})); };
+  return nn::Sequential(nn::Linear(in, hidden), ln(), nn::ReLU(), nn::Linear(hidden, hidden), ln(), nn::ReLU(),
+                        nn::Linear(hidden, out));
+}
 
 struct ActorImpl : nn::Module {
   nn::Sequential trunk, policy;
@@ -105,8 +112,9 @@ struct CriticImpl : nn::Module {
   nn::Sequential trunk, q1, q2;
   CriticImpl(int64_t repr_dim, int action_dim, const DrQV2Config& c) {
     trunk = register_module("trunk", Trunk(repr_dim, c.feature_dim));
-    q1 = register_module("q1", Mlp(c.feature_dim + action_dim, c.hidden_dim, 1));
-    q2 = register_module("q2", Mlp(c.feature_dim + action_dim, c.hidden_dim, 1));
+    auto head = c.critic_layernorm ? NormMlp : Mlp;
+    q1 = register_module("q1", head(c.feature_dim + action_dim, c.hidden_dim, 1));
+    q2 = register_module("q2", head(c.feature_dim + action_dim, c.hidden_dim, 1));
   }
   std::pair<Tensor, Tensor> forward(const Tensor& z, const Tensor& action) {
     Tensor ha = torch::cat({trunk->forward(z), action}, 1);
@@ -261,22 +269,30 @@ Metrics DrQV2::Update(const Batch& b, int64_t step) {
   m.critic_opt->step();
   if (m.encoder_opt) m.encoder_opt->step();
 
-  // Actor on detached features; the critic is frozen so its weights get no (discarded) gradients.
-  Tensor zd = z.detach();
-  Tensor policy_pre = m.actor->preactivation(zd);
-  Tensor policy_mean = torch::tanh(policy_pre);
-  Tensor policy_action = ClippedSample(policy_mean, std_now, cfg_.stddev_clip, m.Noise(n));
-  SetRequiresGrad(*m.critic, false);
-  auto [pq1, pq2] = m.critic->forward(zd, policy_action);
-  Tensor actor_loss = -torch::min(pq1, pq2).mean();
-  // Optional pull of the pre-tanh mean toward 0 (methods/rl/README.md "Diagnostics"): a saturated tanh passes
-  // almost no gradient, so without it a policy pinned to the action bounds cannot follow a changing critic.
-  if (cfg_.actor_preact_reg > 0) actor_loss = actor_loss + cfg_.actor_preact_reg * policy_pre.pow(2).sum(1).mean();
-  m.actor_opt->zero_grad();
-  actor_loss.backward();
-  const double actor_grad_norm = GradNorm(*m.actor);
-  m.actor_opt->step();
-  SetRequiresGrad(*m.critic, true);
+  // Actor on detached features; the critic is frozen so its weights get no (discarded) gradients. With
+  // rl.actor_update_every k > 1 the actor steps on every k-th update only (TD3's delayed policy updates).
+  Metrics out;
+  // The update's index follows from the agent step (one update every update_every_steps), so a resumed cell keeps
+  // the phase.
+  if ((step / cfg_.update_every_steps) % cfg_.actor_update_every == 0) {
+    Tensor zd = z.detach();
+    Tensor policy_pre = m.actor->preactivation(zd);
+    Tensor policy_mean = torch::tanh(policy_pre);
+    Tensor policy_action = ClippedSample(policy_mean, std_now, cfg_.stddev_clip, m.Noise(n));
+    SetRequiresGrad(*m.critic, false);
+    auto [pq1, pq2] = m.critic->forward(zd, policy_action);
+    Tensor actor_loss = -torch::min(pq1, pq2).mean();
+    // Optional pull of the pre-tanh mean toward 0 (methods/rl/README.md "Diagnostics"): a saturated tanh passes
+    // almost no gradient, so without it a policy pinned to the action bounds cannot follow a changing critic.
+    if (cfg_.actor_preact_reg > 0) actor_loss = actor_loss + cfg_.actor_preact_reg * policy_pre.pow(2).sum(1).mean();
+    m.actor_opt->zero_grad();
+    actor_loss.backward();
+    out["rl.actor_grad_norm"] = GradNorm(*m.actor);
+    m.actor_opt->step();
+    SetRequiresGrad(*m.critic, true);
+    out["rl.actor_loss"] = actor_loss.item<double>();
+    out["rl.actor_saturation"] = (policy_mean.detach().abs() > kSaturated).to(torch::kFloat).mean().item<double>();
+  }
 
   // Polyak averaging of the target critic.
   {
@@ -285,18 +301,16 @@ Metrics DrQV2::Update(const Batch& b, int64_t step) {
     for (size_t i = 0; i < src.size(); ++i) dst[i].mul_(1.0 - cfg_.critic_tau).add_(src[i], cfg_.critic_tau);
   }
   const auto t2 = std::chrono::steady_clock::now();
-  return {{"rl.critic_loss", critic_loss.item<double>()},
-          {"rl.actor_loss", actor_loss.item<double>()},
-          {"rl.critic_q", q1.mean().item<double>()},
-          {"rl.critic_target", target.mean().item<double>()},
-          {"rl.critic_target_max", target.max().item<double>()},
-          {"rl.td_error", (q1 - target).abs().mean().item<double>()},
-          {"rl.critic_grad_norm", critic_grad_norm},
-          {"rl.actor_grad_norm", actor_grad_norm},
-          {"rl.actor_saturation", (policy_mean.detach().abs() > kSaturated).to(torch::kFloat).mean().item<double>()},
-          {"rl.stddev", std_now},
-          {"time.update_prep_s", Seconds(t0, t1)},
-          {"time.update_nn_s", Seconds(t1, t2)}};
+  out["rl.critic_loss"] = critic_loss.item<double>();
+  out["rl.critic_q"] = q1.mean().item<double>();
+  out["rl.critic_target"] = target.mean().item<double>();
+  out["rl.critic_target_max"] = target.max().item<double>();
+  out["rl.td_error"] = (q1 - target).abs().mean().item<double>();
+  out["rl.critic_grad_norm"] = critic_grad_norm;
+  out["rl.stddev"] = std_now;
+  out["time.update_prep_s"] = Seconds(t0, t1);
+  out["time.update_nn_s"] = Seconds(t1, t2);
+  return out;
 }
 
 double DrQV2::Value(const float* state, const uint8_t* pixels, const std::vector<float>& action) {

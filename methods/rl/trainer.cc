@@ -35,11 +35,16 @@ DrQV2Config WithPlannedSteps(DrQV2Config cfg, const methods::Budget& budget, con
 // Running means of update metrics between two evaluation points.
 struct MetricMeans {
   std::map<std::string, double> sum;
+  std::map<std::string, int64_t> count;  // per key: an update may omit a key (no actor step)
   int64_t n = 0;
   void Add(const Metrics& m) {
-    for (const auto& [k, v] : m) sum[k] += v;
+    for (const auto& [k, v] : m) {
+      sum[k] += v;
+      ++count[k];
+    }
     ++n;
   }
+  double Mean(const std::string& k) const { return sum.at(k) / static_cast<double>(count.at(k)); }
 };
 
 // Critic and policy diagnostics over the evaluation episodes of one point (methods/rl/README.md "Diagnostics"):
@@ -201,13 +206,13 @@ void Trainer::EvaluateNow() {
   summary_.last_point = methods::Evaluate(ctx_, *eval_env, run, episode_, env_steps_, WallNow(), rec_);
   RecordEvalDiagnostics();
   // Update statistics since the previous point, keyed by agent step.
-  for (const auto& [k, v] : means_.sum) rec_.Metric(k, agent_step_, v / static_cast<double>(means_.n));
+  for (const auto& [k, v] : means_.sum) rec_.Metric(k, agent_step_, means_.Mean(k));
   if (means_.n > 0) {
     rec_.Metric("time.update_s", agent_step_, update_s_ / static_cast<double>(means_.n));
     rec_.Metric("time.sample_s", agent_step_, sample_s_ / static_cast<double>(means_.n));
   }
   for (const auto& [k, v] : episode_means_.sum)
-    rec_.Metric(k, agent_step_, v / static_cast<double>(episode_means_.n));
+    rec_.Metric(k, agent_step_, episode_means_.Mean(k));
   episode_means_ = {};
   rec_.Metric("rl.updates", agent_step_, static_cast<double>(updates_total_));
   rec_.Metric("rl.replay_transitions", agent_step_, static_cast<double>(replay_.transitions()));

@@ -36,9 +36,6 @@ TEST(Schedule, BadTextNamesTheProblem) {
   EXPECT_THROW(ParseSchedule("linear(1,x,10)"), std::invalid_argument);
 }
 
-}  // namespace
-}  // namespace methods::rl
-
 // A share of the budget: "50%" of 96000 planned agent steps is 48000, whatever the task's horizon.
 TEST(Schedule, ADurationMayBeAShareOfThePlannedSteps) {
   const Schedule s = ParseSchedule("linear(1.0,0.1,50%)", 96000);
@@ -54,3 +51,6 @@ TEST(Schedule, ADurationMayBeAShareOfThePlannedSteps) {
   }
   EXPECT_THROW(ParseSchedule("linear(50%,0.1,100)", 1000), std::invalid_argument);  // only durations
 }
+
+}  // namespace
+}  // namespace methods::rl
