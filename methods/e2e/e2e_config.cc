@@ -9,7 +9,7 @@ const harness::ParamTable<E2EConfig>& E2EParamTable() {
           .Enum(PSL_FIELD(C, obs), kE2EObsNames,
                 "global view: every object's world pose + proprioception, or the agentview camera")
           .Int(PSL_FIELD(C, action_repeat), 1, 100, "env steps per agent action (paper: 2 for E2E)")
-          .Int(PSL_FIELD(C, horizon), 0, 100000, "env steps per episode; 0 = the task's horizon (official E2E used 500)");
+          .Int(PSL_FIELD(C, horizon), 0, 100000, "env steps per episode (official E2E: 500); 0 = the task's PSL horizon");
   return table;
 }
 

@@ -17,7 +17,9 @@ inline constexpr harness::EnumName<E2EObs> kE2EObsNames[] = {{E2EObs::kStateGlob
 struct E2EConfig {
   E2EObs obs = E2EObs::kStateGlobal;
   int action_repeat = 2;  // env steps per agent action (paper: 2 for E2E)
-  int horizon = 0;        // env steps per episode; 0: the task's own horizon
+  // Env steps per episode; 0: the task's own (PSL path length, which even the scripted oracle cannot finish from
+  // the reset pose: it needs ~4x). 500 is the official E2E's length (README.md, "Horizon").
+  int horizon = 500;
 
   bool operator==(const E2EConfig&) const = default;
 };

@@ -16,9 +16,11 @@ std::vector<harness::ParamSpec> RegisteredWithPrefix(const std::string& method, 
 }
 
 TEST(ParamTables, RlDeclaresEveryFieldOnce) {
-  test_params::ExpectDeclaredOnce(rl::RlParamTable(), rl::RlParamSpecs());
-  test_params::ExpectDeclaredOnce(rl::RlParamTable(), RegisteredWithPrefix("e2e", "rl."));
-  test_params::ExpectDeclaredOnce(rl::RlParamTable(), RegisteredWithPrefix("psl", "rl."));
+  // DrQV2Config::planned_agent_steps is derived by the trainer (train_episodes x episode length), not a parameter.
+  constexpr std::size_t kDerived = 1;
+  test_params::ExpectDeclaredOnce(rl::RlParamTable(), rl::RlParamSpecs(), kDerived);
+  test_params::ExpectDeclaredOnce(rl::RlParamTable(), RegisteredWithPrefix("e2e", "rl."), kDerived);
+  test_params::ExpectDeclaredOnce(rl::RlParamTable(), RegisteredWithPrefix("psl", "rl."), kDerived);
 }
 
 TEST(ParamTables, E2EDeclaresEveryFieldOnce) {
@@ -40,10 +42,10 @@ TEST(ParamTables, ModesAreParsedWhenTheConfigIsRead) {
 
   harness::ParamSet e = test_params::Defaults(e2e::E2EParamTable().Specs());
   e.Set("e2e.obs", std::string("fixed"));
-  e.Set("e2e.horizon", int64_t{500});
+  e.Set("e2e.horizon", int64_t{0});  // the PSL-horizon arm
   const e2e::E2EConfig c = e2e::E2EParamTable().Read(e);
   EXPECT_EQ(c.obs, e2e::E2EObs::kFixed);
-  EXPECT_EQ(c.horizon, 500);
+  EXPECT_EQ(c.horizon, 0);
   EXPECT_EQ(c.action_repeat, 2);
 
   harness::ParamSet r = test_params::Defaults(RandomParamTable().Specs());
