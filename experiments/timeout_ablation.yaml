@@ -15,4 +15,4 @@ grid:
 methods:
   psl: {psl.obs: state_local, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
 fixed:
-  rl.stddev_schedule: "linear(1.0,0.1,100000)"
+  rl.stddev_schedule: "linear(1.0,0.1,50%)"

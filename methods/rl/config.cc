@@ -16,7 +16,7 @@ const harness::ParamTable<DrQV2Config>& RlParamTable() {
           .Float(PSL_FIELD(C, actor_preact_reg), 0.0, 100.0,
                  "weight of the squared pre-tanh action mean in the actor loss (keeps the tanh off saturation)")
           .Int(PSL_FIELD(C, actor_update_every), 1, 100, "the actor steps on every this many updates (TD3: 2)")
-          .Bool(PSL_FIELD(C, critic_layernorm), "LayerNorm after each hidden layer of the Q heads")
+          .Bool(PSL_FIELD(C, critic_layernorm), "LayerNorm after each hidden layer of the Q heads (false: DrQ-v2's heads)")
           .Int(PSL_FIELD(C, num_expl_steps), 0, 1e12, "agent steps of uniform random actions")
           .Int(PSL_FIELD(C, num_seed_frames), 0, 1e12, "env frames before the first update")
           .Int(PSL_FIELD(C, batch_size), 1, 65536, "transitions per update")

@@ -27,7 +27,9 @@ struct DrQV2Config {
   double stddev_clip = 0.3;       // noise clip inside the updates
   double actor_preact_reg = 0.0;  // weight of E[sum_i u_i^2] (u: the actor's pre-tanh mean) in the actor loss
   int actor_update_every = 1;     // the actor steps on every this many updates (TD3's policy delay: 2)
-  bool critic_layernorm = false;  // LayerNorm after each hidden layer of the Q heads
+  // LayerNorm after each hidden layer of the Q heads: not in DrQ-v2; without it RS-Lift collapsed on seeds nobody
+  // tuned (methods/rl/README.md, "Learning stability"). false gives DrQ-v2's heads.
+  bool critic_layernorm = true;
   int64_t num_expl_steps = 2000;  // agent steps of uniform random actions
   int64_t num_seed_frames = 4000; // env frames before the first update (steps = frames / action_repeat)
   int batch_size = 256;

@@ -36,11 +36,15 @@ void FillStates(ReplayBuffer* rb, int episodes, int length, int dim, int adim) {
 TEST(DrQV2, StateNetworkShapesAndActionRange) {
   const ObsSpec spec{10, 0, 0, 0, 1};
   DrQV2 agent(SmallConfig(), spec, 4, 1);
-  // actor: 10*50+50 + 2*50 (LN) + 50*32+32 + 32*32+32 + 32*4+4; critic: trunk + 2 heads on 50+4 inputs.
+  // actor: 10*50+50 + 2*50 (LN) + 50*32+32 + 32*32+32 + 32*4+4; critic: trunk + 2 heads on 50+4 inputs, each
+  // with a LayerNorm (2*32) after both hidden layers (rl.critic_layernorm, the default).
   const int64_t trunk = 10 * 50 + 50 + 100;
   const int64_t actor = trunk + (50 * 32 + 32) + (32 * 32 + 32) + (32 * 4 + 4);
-  const int64_t head = (54 * 32 + 32) + (32 * 32 + 32) + (32 + 1);
+  const int64_t head = (54 * 32 + 32) + (32 * 32 + 32) + (32 + 1) + 2 * (2 * 32);
   EXPECT_EQ(agent.parameter_count(), actor + trunk + 2 * head);
+  DrQV2Config plain = SmallConfig();
+  plain.critic_layernorm = false;  // DrQ-v2's heads
+  EXPECT_EQ(DrQV2(plain, spec, 4, 1).parameter_count(), actor + trunk + 2 * (head - 2 * (2 * 32)));
   std::vector<float> s(10, 0.3f);
   for (bool eval : {true, false}) {
     const auto a = agent.Act(s.data(), nullptr, 100, eval);
@@ -61,7 +65,7 @@ TEST(DrQV2, PixelEncoderIsPaperSizedAndUpdatesAtTinyBatch) {
   const int64_t encoder = (9 * 9 * 32 + 32) + 3 * (32 * 9 * 32 + 32);
   const int64_t trunk = 32 * 35 * 35 * 50 + 50 + 100;  // repr_dim 39200, as in DrQ-v2
   const int64_t actor = trunk + (50 * 32 + 32) + (32 * 32 + 32) + (32 * 7 + 7);
-  const int64_t head = (57 * 32 + 32) + (32 * 32 + 32) + 33;
+  const int64_t head = (57 * 32 + 32) + (32 * 32 + 32) + 33 + 2 * (2 * 32);  // + the heads' LayerNorms
   EXPECT_EQ(agent.parameter_count(), encoder + actor + trunk + 2 * head);
   ReplayBuffer rb(spec, 7, 64);
   Rng rng(4);
