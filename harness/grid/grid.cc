@@ -205,20 +205,27 @@ ParamValue GridBuilder::Canonical(const Entry& e, const YAML::Node& value) const
 }
 
 void GridBuilder::CheckAxes() {
-  for (const Entry* e : grid_spec::AxisEntries(spec_)) {
-    KeyKind kind = Classify(*e, nullptr);
-    if (kind == KeyKind::kBudget)
-      Fail(file_, e->key_node, e->path, "a budget key cannot be an axis; set it under fixed: or per method");
-    kinds_[e->key] = kind;
-    std::vector<std::pair<ParamValue, int>> seen;  // value, line
-    for (const YAML::Node& v : e->value) {
-      ParamValue value = Canonical(*e, v);
-      for (const auto& [earlier, line] : seen)
-        if (earlier == value)
-          Fail(file_, LineOf(v, e->key_node), e->path,
-               fmt::format("duplicated value {} (also at line {})", ParamValueToString(value), line));
-      seen.emplace_back(value, LineOf(v, e->key_node));
+  for (const grid_spec::Factor& f : spec_.factors) {
+    // One row per position: the canonical values of every key of the factor (one key for a plain axis, several
+    // for a zip group). A repeated row would make equal cells; in a zip group one key may repeat a value as
+    // long as the rows differ (zip: {rl.lr: [1e-4, 1e-4], rl.tau: [0.01, 0.005]}).
+    std::vector<std::vector<ParamValue>> rows(f.size());
+    for (const Entry& e : f.axes) {
+      KeyKind kind = Classify(e, nullptr);
+      if (kind == KeyKind::kBudget)
+        Fail(file_, e.key_node, e.path, "a budget key cannot be an axis; set it under fixed: or per method");
+      kinds_[e.key] = kind;
+      for (size_t i = 0; i < e.value.size() && i < rows.size(); ++i) rows[i].push_back(Canonical(e, e.value[i]));
     }
+    const Entry& first = f.axes.front();
+    for (size_t i = 0; i < rows.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (rows[i] == rows[j]) {
+          const int line_i = LineOf(first.value[i], first.key_node), line_j = LineOf(first.value[j], first.key_node);
+          const std::string what = f.axes.size() == 1 ? fmt::format("duplicated value {}", ParamValueToString(rows[i][0]))
+                                                      : fmt::format("zip position {} repeats position {}", i + 1, j + 1);
+          Fail(file_, line_i, first.path, fmt::format("{} (also at line {})", what, line_j));
+        }
   }
   kinds_["seed"] = KeyKind::kSeed;  // also when seeds come from the budget (exclude terms may name them)
 }

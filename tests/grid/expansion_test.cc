@@ -64,6 +64,23 @@ zip:
   EXPECT_EQ(g.axes, (std::vector<std::string>{"task", "psl.obs"}));
 }
 
+// A zip key may repeat a value when the positions differ in another key (one arm changes one thing each).
+TEST(GridExpansion, ZipKeyMayRepeatAValueAcrossDistinctPositions) {
+  harness::Grid g = Load(R"(
+name: arms
+budget: smoke
+fixed: {method: psl, task: RS-Can, seed: 0}
+zip:
+  psl.use_llm: [false, true, false]
+  seq.pose_noise_sigma: [0.0, 0.0, 0.1]
+)");
+  ASSERT_EQ(g.cells.size(), 3u);
+  EXPECT_FALSE(g.cells[0].params.GetBool("psl.use_llm"));
+  EXPECT_TRUE(g.cells[1].params.GetBool("psl.use_llm"));
+  EXPECT_DOUBLE_EQ(g.cells[2].params.GetFloat("seq.pose_noise_sigma"), 0.1);
+  EXPECT_NE(g.cells[0].id, g.cells[2].id);
+}
+
 TEST(GridExpansion, SeveralZipGroupsMultiplyWithTheAxes) {
   harness::Grid g = Load(R"(
 name: zips
