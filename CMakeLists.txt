@@ -58,4 +58,7 @@ add_subdirectory(harness)
 
 enable_testing()
 include(GoogleTest)
+# Test discovery runs each test binary with --gtest_list_tests when ctest starts; on a loaded 2-core machine the
+# default 5 s limit is not enough (binaries link MuJoCo, torch and OMPL), and ctest then aborts the whole run.
+set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_TIMEOUT 120)
 psl_add_modules(tests)
