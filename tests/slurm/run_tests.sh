@@ -115,9 +115,12 @@ test_scancel() {
     "  train_episodes: 8\n  random.debug_sleep_s: 1.0"
   job=$(submit "$grid" "$dir")
   wait_for 120 has_running "$job"
-  sleep 4   # past the first evaluation point: there is a checkpoint to resume from
   task=$(running_task "$job")
   ok "scancel: a task runs" test -n "$task"
+  # Cancel only once the task's cell has a checkpoint to resume from (a fixed sleep was too short at high load).
+  local id
+  id=$(q "$dir/psl.db" "SELECT cell_id FROM slurm_tasks WHERE job_id = '$job' AND task_id = ${task##*_}")
+  ok "scancel: the task's cell checkpoints" wait_for 300 test -s "$dir/results/checkpoints/$id/random_progress.txt"
   scancel "$task"
   wait_for 600 job_gone "$job"
   collect "$grid" "$dir"
@@ -138,8 +141,9 @@ checkpoint_past() { # TRAINER_JSON EPISODE: the learner's checkpoint is at EPISO
 }
 test_requeue() {
   local dir=$WORK/requeue grid=$WORK/requeue/grid.yaml job task id ckpt
+  # e2e.horizon 0: the task's own 25-step episodes keep this learner cell near a minute (500 steps: ~10x).
   write_grid "$grid" faults_requeue "  method: [e2e]\n  task: [RS-Lift]\n  seed: [0]" \
-    "  train_episodes: 24\n  eval_episodes: 1\n  rl.threads: 1"
+    "  train_episodes: 24\n  eval_episodes: 1\n  rl.threads: 1\n  e2e.horizon: 0"
   job=$(submit "$grid" "$dir")
   id=$(q "$dir/psl.db" "SELECT cell_id FROM slurm_tasks WHERE job_id = '$job'")
   ckpt=$dir/results/checkpoints/$id/ckpt/trainer.json
