@@ -167,8 +167,12 @@ test_usr1() {
     "  train_episodes: 8\n  random.debug_sleep_s: 1.0"
   job=$(submit "$grid" "$dir")
   wait_for 120 has_running "$job"
-  sleep 4
   task=$(running_task "$job")
+  # Signal only once the worker is up and has a checkpoint: a USR1 during the binary's start (seconds at high
+  # load, before the worker's handler exists) ends the attempt by the default SIGTERM action, without requeue.
+  local id
+  id=$(q "$dir/psl.db" "SELECT cell_id FROM slurm_tasks WHERE job_id = '$job' AND task_id = ${task##*_}")
+  ok "usr1: the task's cell checkpoints" wait_for 300 test -s "$dir/results/checkpoints/$id/random_progress.txt"
   # What Slurm sends kSlurmSignalLeadS before the time limit (--signal=B:USR1@120): USR1 to the batch shell.
   scancel --signal=USR1 --batch "$task"
   wait_for 600 job_gone "$job"
