@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   harness::cli::AddListCommand(app);
   harness::cli::AddParamsCommand(app);
   harness::cli::AddExportCommand(app);
+  harness::cli::AddImportCommand(app);
   harness::cli::AddTableCommand(app);
   harness::cli::AddPlotCommand(app);
   harness::cli::AddRenderCommand(app);

@@ -1,0 +1,126 @@
+// `psl-harness export GRID` and `import DIR` end to end with the real binary: a grid of real cells (the random
+// method on RS-Lift at the smoke budget, half of them failing on purpose) is run, exported and imported into a
+// fresh store, and `table`, `status` (of the grid and of the whole store) and `plot` (the PNGs)
+// give the same bytes on both stores. A second import changes nothing; a damaged folder exits 2 and creates no
+// store.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadFile(const fs::path& path) {
+  std::stringstream s;
+  s << std::ifstream(path, std::ios::binary).rdbuf();
+  return s.str();
+}
+
+class ResultsCli : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(testing::TempDir()) / "results_cli";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::copy_file(fs::path(PSL_SOURCE_DIR) / "experiments" / "budgets.yaml", dir_ / "budgets.yaml");
+    grid_ = (dir_ / "io.yaml").string();
+    std::ofstream(grid_) << "name: io\ndescription: export/import test\nbudget: smoke\ngrid:\n"
+                            "  method: [random]\n  task: [RS-Lift]\n  seed: [0, 1]\n"
+                            "  random.debug_fail: [none, throw]\n";
+  }
+
+  // Runs psl-harness; returns its exit code, stdout in out_, stderr in err_.
+  int Harness(const std::vector<std::string>& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const pid_t pid = fork();
+    if (pid == 0) {
+      const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(o, STDOUT_FILENO);
+      dup2(e, STDERR_FILENO);
+      std::vector<std::string> argv = {PSL_HARNESS_BIN};
+      argv.insert(argv.end(), args.begin(), args.end());
+      std::vector<char*> raw;
+      for (std::string& a : argv) raw.push_back(a.data());
+      raw.push_back(nullptr);
+      execv(raw[0], raw.data());
+      _exit(127);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    out_ = ReadFile(out);
+    err_ = ReadFile(err);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
+  // What the reports print for a store: the table (its other formats: results_csv_test.cc), status of the grid
+  // and of the store.
+  std::vector<std::string> Reports(const std::string& db) {
+    std::vector<std::string> out;
+    EXPECT_EQ(Harness({"table", grid_, "--db", db, "--max"}), 0) << err_;
+    out.push_back(out_);
+    EXPECT_EQ(Harness({"status", grid_, "--db", db}), 0) << err_;
+    out.push_back(out_);
+    EXPECT_EQ(Harness({"status", "--db", db}), 0) << err_;
+    out.push_back(out_);
+    return out;
+  }
+
+  fs::path dir_;
+  std::string grid_, out_, err_;
+};
+
+TEST_F(ResultsCli, TableStatusAndPlotReadAnImportedStoreAsTheOriginal) {
+  const std::string source = (dir_ / "source.db").string(), target = (dir_ / "target.db").string();
+  const std::string folder = (dir_ / "measured" / "io").string();
+  ASSERT_EQ(Harness({"run", grid_, "--db", source, "--jobs", "2"}), 1) << err_;  // two cells fail on purpose
+  ASSERT_EQ(Harness({"export", grid_, "--db", source, "--out", folder}), 0) << err_;
+  EXPECT_NE(out_.find("export io (budget smoke): 4 cells"), std::string::npos) << out_;
+  ASSERT_EQ(Harness({"import", folder, "--db", target}), 0) << err_;
+  EXPECT_NE(out_.find("4 cells, 4 new, 0 replaced"), std::string::npos) << out_;
+  const std::vector<std::string> want = Reports(source), got = Reports(target);
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) EXPECT_EQ(got[i], want[i]) << "report " << i;
+  EXPECT_NE(want[0].find("failed"), std::string::npos) << want[0];
+
+  for (const std::string& db : {source, target})
+    ASSERT_EQ(Harness({"plot", grid_, "--db", db, "--reps", "100", "--out", db + ".figures"}), 0) << err_;
+  int pngs = 0;
+  for (const auto& f : fs::directory_iterator(source + ".figures")) {
+    if (f.path().extension() != ".png") continue;  // PDFs carry their creation time
+    pngs += 1;
+    EXPECT_EQ(ReadFile(fs::path(target + ".figures") / f.path().filename()), ReadFile(f.path())) << f.path();
+  }
+  EXPECT_GT(pngs, 0);
+
+  ASSERT_EQ(Harness({"import", folder, "--db", target}), 0) << err_;
+  EXPECT_NE(out_.find("0 new, 0 replaced (unfinished in the store), 4 unchanged"), std::string::npos) << out_;
+}
+
+TEST_F(ResultsCli, ADamagedFolderExitsTwoNamingFileAndLineAndCreatesNoStore) {
+  const std::string source = (dir_ / "source.db").string(), target = (dir_ / "target.db").string();
+  const fs::path folder = dir_ / "measured";
+  ASSERT_EQ(Harness({"run", grid_, "--db", source, "--jobs", "2", "--filter", "random.debug_fail=none"}), 0) << err_;
+  ASSERT_EQ(Harness({"export", grid_, "--db", source, "--out", folder.string()}), 0) << err_;
+  std::string curve = ReadFile(folder / "curve.csv");
+  curve.replace(curve.find(",n_eval\n"), 8, "\n");
+  std::ofstream(folder / "curve.csv", std::ios::binary) << curve;
+  EXPECT_EQ(Harness({"import", folder.string(), "--db", target}), 2);
+  const std::string expected = std::string("psl-harness: ") + (folder / "curve.csv").string() +
+                               ":1: missing column 'n_eval' (format version 1 has: cell, episodes, env_steps, wall_s, "
+                               "success_rate, return_mean, stages_mean, n_eval)\n";
+  EXPECT_EQ(err_, expected);
+  EXPECT_FALSE(fs::exists(target));
+  // --table dumps whole tables and takes no grid.
+  EXPECT_EQ(Harness({"export", grid_, "--db", source, "--table", "curve"}), 2);
+}
+
+}  // namespace
