@@ -26,6 +26,11 @@ void Import(const ImportArgs& a) {
              "unchanged{}\n",
              a.dir, folder.grid, folder.budget, a.db, folder.cells.size(), s.added, s.replaced, s.unchanged,
              s.experiment_added ? "" : "; the store's experiment row was kept");
+  if (!folder.stale.empty())
+    fmt::print("warning: {} cells were recorded by a build whose methods or tasks differ from this one; they are "
+               "imported, but `table` lists them as stale (check out their code version to read them as they ran):\n"
+               "  {}\n",
+               folder.stale.size(), fmt::join(folder.stale, "\n  "));
 }
 
 }  // namespace

@@ -132,32 +132,46 @@ DbRow ParseRow(const Table& t, size_t r, const std::vector<CsvColumn>& columns, 
   return row;
 }
 
-// The config must still describe a cell of this build, with this id, method, task and seed.
-void CheckConfig(const CellResults& c, const std::string& grid, const GridSchema& schema, const std::string& where) {
-  nlohmann::json config = nlohmann::json::parse(std::get<std::string>(c.Field("config")), nullptr, false);
-  if (config.is_discarded()) throw UsageError(fmt::format("{}: config: not valid JSON", where));
-  Cell cell;
-  try {
-    cell = CellFromConfig(config, grid, schema);
-  } catch (const std::exception& e) {
-    throw UsageError(fmt::format("{}: config of cell {} no longer validates: {}", where, c.id(), e.what()));
-  }
-  if (cell.id != c.id())
-    throw UsageError(fmt::format("{}: id {} is not the sha256 of its config ({}; was the config edited?)", where,
-                                 c.id(), cell.id));
-  const DbRow expect = {cell.method, cell.task, static_cast<int64_t>(cell.seed)};
-  const char* names[] = {"method", "task", "seed"};
-  for (size_t i = 0; i < 3; ++i)
-    if (c.Field(names[i]) != expect[i])
-      throw UsageError(fmt::format("{}: {} {} but its config says {}", where, names[i], ValueText(c.Field(names[i])),
-                                   ValueText(expect[i])));
-  static const std::set<std::string> kStatuses = {"pending", "running", "done", "failed", "interrupted"};
-  if (!kStatuses.count(c.status()))
-    throw UsageError(fmt::format("{}: status '{}' is none of pending, running, done, failed, interrupted", where,
-                                 c.status()));
+// config[key] as a value of the store: a text, an integer, else NULL.
+DbValue JsonValue(const nlohmann::json& config, const char* key) {
+  if (!config.contains(key)) return std::monostate{};
+  const nlohmann::json& v = config.at(key);
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_integer()) return v.get<int64_t>();
+  return std::monostate{};
 }
 
-std::vector<CellResults> ReadCells(const Table& t, const std::string& grid, const GridSchema& schema) {
+// The config must be the one the id names, with this method, task and seed. Whether it still validates against
+// this build's methods and tasks is only reported: a parameter added since makes every cell of that method
+// stale here, as it would in the store the folder came from (`table` notes stale cells instead of showing them).
+// Returns "" or why the config does not validate.
+std::string CheckConfig(const CellResults& c, const std::string& grid, const GridSchema& schema,
+                        const std::string& where) {
+  const nlohmann::json config = nlohmann::json::parse(std::get<std::string>(c.Field("config")), nullptr, false);
+  if (config.is_discarded() || !config.is_object())
+    throw UsageError(fmt::format("{}: column config: not a JSON object", where));
+  if (CellId(config) != c.id())
+    throw UsageError(fmt::format("{}: column id: {} is not the sha256 of the row's config ({}; was the config "
+                                 "edited?)",
+                                 where, c.id(), CellId(config)));
+  for (const char* name : {"method", "task", "seed"})
+    if (c.Field(name) != JsonValue(config, name))
+      throw UsageError(fmt::format("{}: column {}: {}, but the row's config says {}", where, name,
+                                   ValueText(c.Field(name)), ValueText(JsonValue(config, name))));
+  static const std::set<std::string> kStatuses = {"pending", "running", "done", "failed", "interrupted"};
+  if (!kStatuses.count(c.status()))
+    throw UsageError(fmt::format("{}: column status: '{}' is none of pending, running, done, failed, interrupted",
+                                 where, c.status()));
+  try {
+    CellFromConfig(config, grid, schema);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::vector<CellResults> ReadCells(const Table& t, const std::string& grid, const GridSchema& schema,
+                                   std::vector<std::string>* stale) {
   const std::vector<size_t> at = MapColumns(t, ColumnNames(CellsFile()));
   std::vector<CellResults> cells;
   std::map<std::string, int> seen;  // id -> line
@@ -165,14 +179,16 @@ std::vector<CellResults> ReadCells(const Table& t, const std::string& grid, cons
     const int64_t number = std::get<int64_t>(ParseValue(t.records[r][at[0]], {"cell", ColumnType::kInt, false},
                                                         Where(t, r)));
     if (number != static_cast<int64_t>(r))
-      throw UsageError(fmt::format("{}: cell: {}, but rows are numbered 0, 1, ... in order (expected {})", Where(t, r),
-                                   number, r));
+      throw UsageError(fmt::format("{}: column cell: {}, but rows are numbered 0, 1, ... in order (expected {})",
+                                   Where(t, r), number, r));
     CellResults c;
     for (size_t i = 0; i < CellsFile().columns.size(); ++i) {
       const CsvColumn& col = CellsFile().columns[i];
       (col.membership ? c.membership : c.row).push_back(ParseValue(t.records[r][at[i + 1]], col, Where(t, r)));
     }
-    CheckConfig(c, grid, schema, Where(t, r));
+    if (std::string why = CheckConfig(c, grid, schema, Where(t, r)); !why.empty())
+      stale->push_back(fmt::format("{}: cell {} (code version {}): {}", Where(t, r), c.id().substr(0, 10),
+                                   ValueText(c.Field("code_version")), why));
     if (auto [it, fresh] = seen.emplace(c.id(), t.lines[r]); !fresh)
       throw UsageError(fmt::format("{}: cell {} repeats line {}", Where(t, r), c.id(), it->second));
     cells.push_back(std::move(c));
@@ -184,7 +200,8 @@ std::vector<CellResults> ReadCells(const Table& t, const std::string& grid, cons
 size_t CellNumber(const Table& t, size_t r, size_t at, size_t cells) {
   const int64_t n = std::get<int64_t>(ParseValue(t.records[r][at], {"cell", ColumnType::kInt, false}, Where(t, r)));
   if (n < 0 || n >= static_cast<int64_t>(cells))
-    throw UsageError(fmt::format("{}: cell: {} is no row of cells.csv (it has {} rows)", Where(t, r), n, cells));
+    throw UsageError(
+        fmt::format("{}: column cell: {} is no row of cells.csv (it has {} rows)", Where(t, r), n, cells));
   return static_cast<size_t>(n);
 }
 
@@ -260,7 +277,7 @@ ResultsFolder ReadResultsFolder(const std::string& dir, const GridSchema& schema
   folder.grid = m.Value("grid");
   folder.budget = m.Value("budget");
   folder.experiment = ReadExperiment(ReadCounted(dir, ExperimentFile().name, m), folder.grid);
-  folder.cells = ReadCells(ReadCounted(dir, CellsFile().name, m), folder.grid, schema);
+  folder.cells = ReadCells(ReadCounted(dir, CellsFile().name, m), folder.grid, schema, &folder.stale);
   if (static_cast<int64_t>(folder.cells.size()) != m.Count("cells"))
     throw UsageError(fmt::format("{}: {} cells, but {} counts {}", CellsFile().name, folder.cells.size(),
                                  m.WhereOf("cells"), m.Count("cells")));

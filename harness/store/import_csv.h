@@ -19,13 +19,16 @@ struct ResultsFolder {
   std::string budget;               // manifest: the budget it ran at
   DbRow experiment;                 // ExperimentFile() columns
   std::vector<CellResults> cells;   // in cells.csv order
+  // Cells whose config this build no longer accepts (a parameter added or removed since they ran), each as
+  // "cells.csv:LINE: cell ID (code version V): why". They are imported all the same; `table` notes them as
+  // stale, as it would in the store they came from.
+  std::vector<std::string> stale;
 };
 
 // Reads and checks every file of `dir`. Throws UsageError "DIR/FILE:LINE: what is wrong" for a missing file or
 // column, a field count that is not the header's, a truncated file (a quote never closed, no final newline, fewer
-// rows than the manifest counts), an unknown format version, a value of the wrong type, a reference to a cell
-// that cells.csv lacks, a repeated key, and a cell whose config no longer validates against this build's methods
-// and tasks or whose id is not its config's.
+// rows than the manifest counts), an unknown format version, a value of the wrong type (naming the column), a
+// reference to a cell that cells.csv lacks, a repeated key, and a cell whose id is not its config's sha256.
 ResultsFolder ReadResultsFolder(const std::string& dir);
 // Same, with the methods and tasks of `schema` (tests).
 ResultsFolder ReadResultsFolder(const std::string& dir, const GridSchema& schema);

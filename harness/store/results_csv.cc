@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -233,22 +234,27 @@ std::string ValueText(const DbValue& v) {
 
 DbValue ParseValue(const CsvField& field, const CsvColumn& column, const std::string& where) {
   if (!field || (column.type == ColumnType::kReal && *field == "nan")) {
-    if (!column.nullable) throw UsageError(fmt::format("{}: {}: empty, but a value is required", where, column.name));
+    if (!column.nullable)
+      throw UsageError(fmt::format("{}: column {}: empty, but a value is required", where, column.name));
     return std::monostate{};
   }
   const std::string& s = *field;
   char* end = nullptr;
   errno = 0;
+  const bool padded = !s.empty() && (std::isspace(static_cast<unsigned char>(s.front())) ||
+                                     std::isspace(static_cast<unsigned char>(s.back())));
+  if (column.type != ColumnType::kText && padded)
+    throw UsageError(fmt::format("{}: column {}: '{}' has spaces around the number", where, column.name, s));
   if (column.type == ColumnType::kInt) {
     const long long n = std::strtoll(s.c_str(), &end, 10);
     if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
-      throw UsageError(fmt::format("{}: {}: '{}' is not an integer", where, column.name, s));
+      throw UsageError(fmt::format("{}: column {}: '{}' is not an integer", where, column.name, s));
     return static_cast<int64_t>(n);
   }
   if (column.type == ColumnType::kReal) {
     const double d = std::strtod(s.c_str(), &end);
     if (s.empty() || end != s.c_str() + s.size() || std::isnan(d))
-      throw UsageError(fmt::format("{}: {}: '{}' is not a number", where, column.name, s));
+      throw UsageError(fmt::format("{}: column {}: '{}' is not a number", where, column.name, s));
     return d;
   }
   return s;

@@ -56,7 +56,7 @@ using DbRow = std::vector<DbValue>;
 
 // The field that represents `value` in a column of `type` (reals in shortest round-trip form).
 CsvField FormatValue(const DbValue& value);
-// Parses a field of `column`; throws UsageError "WHERE: COLUMN: what is wrong". For reals, "nan" is NULL.
+// Parses a field of `column`; throws UsageError "WHERE: column COLUMN: what is wrong". For reals, "nan" is NULL.
 DbValue ParseValue(const CsvField& field, const CsvColumn& column, const std::string& where);
 // For messages: "NULL", "12", "0.25", the text.
 std::string ValueText(const DbValue& value);

@@ -1,8 +1,8 @@
 // `psl-harness export GRID` and `import DIR` end to end with the real binary: a grid of real cells (the random
 // method on RS-Lift at the smoke budget, half of them failing on purpose) is run, exported and imported into a
 // fresh store, and `table`, `status` (of the grid and of the whole store) and `plot` (the PNGs)
-// give the same bytes on both stores. A second import changes nothing; a damaged folder exits 2 and creates no
-// store.
+// give the same bytes on both stores, and so does a second export, from the imported store. A second import
+// changes nothing; a damaged folder exits 2 naming file, line and column, and leaves the store as it was.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -101,24 +101,50 @@ TEST_F(ResultsCli, TableStatusAndPlotReadAnImportedStoreAsTheOriginal) {
   }
   EXPECT_GT(pngs, 0);
 
+  // Every row of every exported file: the imported store exports the same bytes.
+  const std::string again = (dir_ / "measured" / "again").string();
+  ASSERT_EQ(Harness({"export", grid_, "--db", target, "--out", again}), 0) << err_;
+  int files = 0;
+  for (const auto& f : fs::directory_iterator(folder)) {
+    files += 1;
+    EXPECT_EQ(ReadFile(fs::path(again) / f.path().filename()), ReadFile(f.path())) << f.path();
+  }
+  EXPECT_EQ(files, 7);
+
+  const std::string once = ReadFile(target);
   ASSERT_EQ(Harness({"import", folder, "--db", target}), 0) << err_;
   EXPECT_NE(out_.find("0 new, 0 replaced (unfinished in the store), 4 unchanged"), std::string::npos) << out_;
+  EXPECT_EQ(ReadFile(target), once);
 }
 
-TEST_F(ResultsCli, ADamagedFolderExitsTwoNamingFileAndLineAndCreatesNoStore) {
+TEST_F(ResultsCli, ADamagedFolderExitsTwoNamingFileLineAndColumnAndTouchesNoStore) {
   const std::string source = (dir_ / "source.db").string(), target = (dir_ / "target.db").string();
   const fs::path folder = dir_ / "measured";
   ASSERT_EQ(Harness({"run", grid_, "--db", source, "--jobs", "2", "--filter", "random.debug_fail=none"}), 0) << err_;
   ASSERT_EQ(Harness({"export", grid_, "--db", source, "--out", folder.string()}), 0) << err_;
-  std::string curve = ReadFile(folder / "curve.csv");
-  curve.replace(curve.find(",n_eval\n"), 8, "\n");
-  std::ofstream(folder / "curve.csv", std::ios::binary) << curve;
+  const std::string curve = ReadFile(folder / "curve.csv");
+
+  // A missing column: the store named by --db is not even created.
+  std::string edited = curve;
+  edited.replace(edited.find(",n_eval\n"), 8, "\n");
+  std::ofstream(folder / "curve.csv", std::ios::binary) << edited;
   EXPECT_EQ(Harness({"import", folder.string(), "--db", target}), 2);
-  const std::string expected = std::string("psl-harness: ") + (folder / "curve.csv").string() +
-                               ":1: missing column 'n_eval' (format version 1 has: cell, episodes, env_steps, wall_s, "
-                               "success_rate, return_mean, stages_mean, n_eval)\n";
-  EXPECT_EQ(err_, expected);
+  EXPECT_EQ(err_, std::string("psl-harness: ") + (folder / "curve.csv").string() +
+                      ":1: missing column 'n_eval' (format version 1 has: cell, episodes, env_steps, wall_s, "
+                      "success_rate, return_mean, stages_mean, n_eval)\n");
   EXPECT_FALSE(fs::exists(target));
+
+  // A bad value: a store that exists keeps every byte.
+  std::ofstream(folder / "curve.csv", std::ios::binary) << curve;
+  ASSERT_EQ(Harness({"import", folder.string(), "--db", target}), 0) << err_;
+  const std::string before = ReadFile(target);
+  edited = curve;
+  const size_t second_line = edited.find('\n') + 1;
+  edited.replace(edited.find(',', second_line), 1, ",x");  // the episodes field of line 2 becomes "x<number>"
+  std::ofstream(folder / "curve.csv", std::ios::binary) << edited;
+  EXPECT_EQ(Harness({"import", folder.string(), "--db", target}), 2);
+  EXPECT_NE(err_.find((folder / "curve.csv").string() + ":2: column episodes: 'x"), std::string::npos) << err_;
+  EXPECT_EQ(ReadFile(target), before);
   // --table dumps whole tables and takes no grid.
   EXPECT_EQ(Harness({"export", grid_, "--db", source, "--table", "curve"}), 2);
 }

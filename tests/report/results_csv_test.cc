@@ -343,20 +343,40 @@ TEST_F(BadFolder, UnknownFormatVersion) {
                                   "psl-harness wrote this folder?)");
 }
 
-TEST_F(BadFolder, ConfigThatNoLongerValidates) {
-  // As if the folder came from a build where psl had no seq.stage_timeout (a parameter added since).
-  const std::string e = Error("cells.csv", [](std::string t) { return Replace(t, ",\"\"seq.stage_timeout\"\":25", ""); });
-  EXPECT_NE(e.find(Out("cells.csv") + ":2: config of cell " + CellOf("psl", 0).id + " no longer validates"),
-            std::string::npos) << e;
-  EXPECT_NE(e.find("seq.stage_timeout"), std::string::npos) << e;
+TEST_F(BadFolder, AConfigThatIsNotTheIdsIsAnError) {
+  // An edited config: the id no longer names it.
+  const std::string e = Error("cells.csv", [](std::string t) {
+    return Replace(t, "\"\"seq.stage_timeout\"\":25", "\"\"seq.stage_timeout\"\":26");
+  });
+  EXPECT_NE(e.find(Out("cells.csv") + ":2: column id: " + CellOf("psl", 0).id +
+                   " is not the sha256 of the row's config"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(ResultsCsv, CellsOfABuildWithOtherParametersAreImportedAndReportedAsStale) {
+  Store source = Source();
+  ExportGridResults(source, grid_, (dir_ / "out").string());
+  // This build as if psl had gained a parameter since the folder was written.
+  GridSchema newer = RegistrySchema();
+  for (methods::MethodInfo& m : newer.methods)
+    if (m.name == "psl") m.params.push_back(IntParam("psl.added_since", 1, 0, 9, "a parameter added later"));
+  const ResultsFolder folder = ReadResultsFolder((dir_ / "out").string(), newer);
+  ASSERT_EQ(folder.stale.size(), 2u);  // psl seeds 0 and 1
+  EXPECT_NE(folder.stale[0].find("cells.csv:2: cell " + CellOf("psl", 0).id.substr(0, 10) +
+                                 " (code version 96ac876-dirty): "),
+            std::string::npos) << folder.stale[0];
+  EXPECT_NE(folder.stale[0].find("psl.added_since"), std::string::npos) << folder.stale[0];
+  Store target = Fresh("target.db");
+  EXPECT_EQ(ImportResults(target, folder).added, 6);
 }
 
 TEST_F(BadFolder, ValueOfTheWrongTypeAndAReferenceToNoCell) {
   EXPECT_NE(Error("curve.csv", [](std::string t) { return Replace(t, "\n0,3,", "\n0,three,"); })
-                .find(Out("curve.csv") + ":3: episodes: 'three' is not an integer"),
+                .find(Out("curve.csv") + ":3: column episodes: 'three' is not an integer"),
             std::string::npos);
   EXPECT_NE(Error("eval_episodes.csv", [](std::string t) { return Replace(t, "\n0,", "\n17,"); })
-                .find(Out("eval_episodes.csv") + ":2: cell: 17 is no row of cells.csv (it has 6 rows)"),
+                .find(Out("eval_episodes.csv") + ":2: column cell: 17 is no row of cells.csv (it has 6 rows)"),
             std::string::npos);
 }
 
