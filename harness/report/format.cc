@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstring>
 #include <vector>
 
 #include "harness/api/errors.h"
@@ -20,16 +21,25 @@ std::string BudgetLine(const ResultTable& t) {
                      b.name, b.train_episodes, b.eval_episodes, b.eval_every);
 }
 
-// The legend under every table: what each number means and what is missing.
-std::vector<std::string> Legend(const ResultTable& t, const TableOptions& o) {
+// The legend under every table: what each number means, what each method ran with, and what is missing. With
+// `setting_lines` false the settings themselves are left to the caller (Markdown shows them as a table).
+std::vector<std::string> Legend(const ResultTable& t, const TableOptions& o, bool setting_lines = true) {
   std::vector<std::string> lines = {
       fmt::format("ours: final success rate = the mean of a seed's last {} evaluation points (one for planners), then "
                   "mean ± sample std over n seeds ({}).",
                   kFinalPoints, BudgetLine(t)),
       "paper: the printed number (the paper trains 10K episodes, 7 seeds, 10 evaluation episodes; Sec. 4.3).",
+      fmt::format("setting: what each method ran with, from its cells' recorded configs, beside the paper's{}; —: "
+                  "the method has no such part.",
+                  setting_lines ? "" : " (table below)")};
+  if (setting_lines) {
+    lines.push_back(SettingLine(PaperSetting()));
+    for (const MethodSetting& s : t.settings) lines.push_back(SettingLine(s));
+  }
+  lines.push_back(
       "not run: the project has no cell for this row and column (method or task not available yet); "
       "pending (k/N): k of N cells finished; failed: cells failed before any evaluation point; done, no evaluation "
-      "point: cells marked done that stored no curve (see psl-harness status); —: not printed."};
+      "point: cells marked done that stored no curve (see psl-harness status); —: not printed.");
   if (o.show_max)
     lines.push_back("ours max: the maximum over evaluation points per seed, then mean ± std (optimistic; what the "
                     "official code logs as 'Max overall success rate').");
@@ -69,6 +79,28 @@ std::string FailureSection(const ResultTable& t) {
   return out;
 }
 
+std::string MarkdownCell(const std::string& text) {
+  std::string out;
+  for (char ch : text) out += ch == '|' || ch == '*' ? std::string("\\") + ch : std::string(1, ch);
+  return out;
+}
+
+// The settings as a table: the paper's first, then one row per method of the grid.
+std::string SettingSection(const ResultTable& t) {
+  std::string out = "\n### Setting\n\n| method | observation | poses | motion planning | execution | learner | budget "
+                    "| exploration | seeds |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<MethodSetting> rows = {PaperSetting()};
+  rows.insert(rows.end(), t.settings.begin(), t.settings.end());
+  for (const MethodSetting& s : rows) {
+    const std::string name = s.in_paper ? s.method : s.method + " (not in the paper: a reference row of ours)";
+    for (const std::string* field : {&name, &s.observation, &s.poses, &s.motion_planning, &s.execution, &s.learner,
+                                     &s.budget, &s.exploration, &s.seeds})
+      out += "| " + MarkdownCell(*field) + " ";
+    out += "|\n";
+  }
+  return out;
+}
+
 std::string Markdown(const ResultTable& t, const TableOptions& o) {
   std::string out = fmt::format("## {}\n\n", t.grid_name);
   if (!t.description.empty()) out += t.description + "\n\n";
@@ -89,8 +121,8 @@ std::string Markdown(const ResultTable& t, const TableOptions& o) {
     out += "\n";
   }
   out += "\n";
-  for (const std::string& line : Legend(t, o)) out += "- " + line + "\n";
-  return out + FailureSection(t);
+  for (const std::string& line : Legend(t, o, /*setting_lines=*/false)) out += "- " + line + "\n";
+  return out + SettingSection(t) + FailureSection(t);
 }
 
 std::string CsvField(const std::string& s) {
@@ -102,7 +134,7 @@ std::string CsvField(const std::string& s) {
 
 std::string Number(double v) { return fmt::format("{:.4f}", v); }
 
-std::string Csv(const ResultTable& t) {
+std::string Csv(const ResultTable& t, const TableOptions& o) {
   std::string out =
       "row,method,setting,column_key,column,ours_final_mean,ours_final_std,ours_max_mean,ours_max_std,ours_n,"
       "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget,eval_episodes,failures\n";
@@ -126,17 +158,34 @@ std::string Csv(const ResultTable& t) {
       out += fmt::format("{}\n", fmt::join(f.begin(), f.end(), ","));
     }
   }
+  // The legend after the data, as comment lines (pandas: read_csv(..., comment='#')).
+  for (const std::string& line : Legend(t, o)) out += "# " + line + "\n";
   return out;
 }
 
 std::string Latex(const std::string& s) {
   std::string out;
-  for (char ch : s) {
-    if (std::string("&%$#_{}").find(ch) != std::string::npos) out += std::string("\\") + ch;
-    else if (ch == '~') out += "\\textasciitilde{}";
-    else if (ch == '^') out += "\\textasciicircum{}";
-    else if (ch == '\\') out += "\\textbackslash{}";
-    else out += ch;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
+    if (s.compare(i, std::strlen("—"), "—") == 0) {
+      out += "---";
+      i += std::strlen("—") - 1;
+    } else if (s.compare(i, std::strlen("±"), "±") == 0) {
+      out += "$\\pm$";
+      i += std::strlen("±") - 1;
+    } else if (std::string("&%$#_{}").find(ch) != std::string::npos) {
+      out += std::string("\\") + ch;
+    } else if (ch == '~') {
+      out += "\\textasciitilde{}";
+    } else if (ch == '^') {
+      out += "\\textasciicircum{}";
+    } else if (ch == '\\') {
+      out += "\\textbackslash{}";
+    } else if (ch == '|' || ch == '<' || ch == '>') {
+      out += fmt::format("\\text{}{{}}", ch == '|' ? "bar" : ch == '<' ? "less" : "greater");
+    } else {
+      out += ch;
+    }
   }
   return out;
 }
@@ -158,8 +207,9 @@ std::string LatexTable(const ResultTable& t, const TableOptions& o) {
   int per = o.show_max ? 3 : 2;
   std::string spec = "l";
   for (size_t c = 0; c < t.columns.size(); ++c) spec += o.show_max ? "|ccc" : "|cc";
-  std::string out = fmt::format("% psl-harness table: {} ({})\n\\begin{{tabular}}{{{}}}\n\\hline\n", Latex(t.grid_name),
-                                Latex(BudgetLine(t)), spec);
+  std::string out = fmt::format("% psl-harness table: {} ({})\n\\begin{{table}}[htbp]\n\\centering\n"
+                                "\\begin{{tabular}}{{{}}}\n\\hline\n",
+                                Latex(t.grid_name), Latex(BudgetLine(t)), spec);
   std::string top, sub = "method";
   for (size_t c = 0; c < t.columns.size(); ++c) {
     top += fmt::format(" & \\multicolumn{{{}}}{{c{}}}{{{}}}", per, c + 1 < t.columns.size() ? "|" : "",
@@ -177,7 +227,16 @@ std::string LatexTable(const ResultTable& t, const TableOptions& o) {
     out += " \\\\\n";
   }
   out += "\\hline\n\\end{tabular}\n";
-  for (const std::string& line : Legend(t, o)) out += "% " + line + "\n";
+  // The caption holds the legend lines a reader needs to read the numbers (ours, the paper's, the settings);
+  // the rest (how to read "not run", notes) follow as comments.
+  std::vector<std::string> caption, comments;
+  for (const std::string& line : Legend(t, o)) {
+    const bool in_caption = line.rfind("ours", 0) == 0 || line.rfind("paper:", 0) == 0 || line.rfind("setting", 0) == 0;
+    if (in_caption) caption.push_back(Latex(line));
+    else comments.push_back("% " + line + "\n");
+  }
+  out += fmt::format("\\caption{{{}: {}}}\n\\end{{table}}\n", Latex(t.grid_name), fmt::join(caption, " "));
+  for (const std::string& line : comments) out += line;
   return out;
 }
 
@@ -230,7 +289,7 @@ std::string PaperText(const TableEntry& e) {
 std::string RenderTable(const ResultTable& table, TableFormat format, const TableOptions& options) {
   switch (format) {
     case TableFormat::kMarkdown: return Markdown(table, options);
-    case TableFormat::kCsv: return Csv(table);
+    case TableFormat::kCsv: return Csv(table, options);
     case TableFormat::kLatex: return LatexTable(table, options);
   }
   return "";

@@ -247,6 +247,12 @@ ResultTable BuildTable(const Grid& grid, const std::vector<StoredCell>& stored, 
       if (r < placed.size() && pc < placed[r].size()) t.entries[r][c].paper = placed[r][pc];
     }
   }
+  std::vector<nlohmann::json> configs;
+  for (const Cell& cell : grid.cells) {
+    auto it = by_id.find(cell.id);
+    configs.push_back(it != by_id.end() && it->second->config.is_object() ? it->second->config : cell.config);
+  }
+  t.settings = DescribeSettings(configs);
   for (const auto& [method, count] : without_column_key)
     t.notes.push_back(fmt::format("{} cells of '{}' are not shown: the method does not declare {}", count, method,
                                   t.column_key));

@@ -10,6 +10,7 @@
 
 #include "harness/grid/grid.h"
 #include "harness/report/paper.h"
+#include "harness/report/setting.h"
 #include "harness/report/stored_cells.h"
 
 namespace harness {
@@ -51,6 +52,7 @@ struct ResultTable {
   std::vector<std::vector<TableEntry>> entries; // [row][column]
   std::vector<std::string> paper_titles;        // one per paper table shown
   std::vector<std::string> notes;               // stale or unmatched cells, dropped paper numbers
+  std::vector<MethodSetting> settings;          // per method of the grid, from its cells' configs (row order)
 };
 
 // A parameter value as comparable text: numbers in shortest round-trip form ("0.1", "0"), others as is.
@@ -65,7 +67,8 @@ std::string NormalizeValue(const ParamValue& value);
 // Lays out the table. Columns are the grid's tasks (plus the paper's), unless the grid has one task that is
 // also the paper's only task and sweeps a parameter: then that parameter's values are the columns (Table 3).
 // Rows are methods plus the values of the other swept parameters. Paper rows or columns the grid does not
-// run stay in the table with no results of ours.
+// run stay in the table with no results of ours. `settings` describe each method from the recorded configs of
+// its stored cells (the grid's own config for a cell not stored yet: the same text, as the id is its hash).
 ResultTable BuildTable(const Grid& grid, const std::vector<StoredCell>& stored, const std::vector<PaperTable>& paper);
 
 }  // namespace harness

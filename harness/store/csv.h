@@ -38,7 +38,4 @@ class CsvReader {
   int record_line_ = 0;
 };
 
-// The whole file; throws UsageError naming it when it cannot be read.
-std::string ReadTextFile(const std::string& path);
-
 }  // namespace harness

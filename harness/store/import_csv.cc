@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/api/errors.h"
+#include "harness/grid/yaml.h"
 
 namespace harness {
 namespace {
@@ -27,7 +28,7 @@ struct Table {
 Table ReadTable(const std::string& path) {
   if (!fs::is_regular_file(path))
     throw UsageError(fmt::format("{}: no such file (is the folder one that `psl-harness export GRID` wrote?)", path));
-  CsvReader reader(ReadTextFile(path), path);
+  CsvReader reader(grid_yaml::ReadFile(path), path);
   Table t;
   t.path = path;
   std::vector<CsvField> fields;
