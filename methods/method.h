@@ -48,7 +48,6 @@ struct MethodInfo {
   std::vector<harness::ParamSpec> params;     // every key the method reads, with defaults
   std::function<std::unique_ptr<Method>()> make;
   bool learns = true;                         // false: evaluates once (eval_episodes), ignores train_episodes
-  bool in_paper = true;                       // false: a reference row of ours the paper reports no numbers for
 };
 
 // All registered methods, sorted by name. Defined in methods/registry.cc, which lists every method explicitly.

@@ -54,6 +54,7 @@ void RunTable(const TableArgs& args) {
   else
     std::fprintf(stderr, "table: %s does not exist yet; showing the grid with no results\n", args.db.c_str());
   ResultTable table = BuildTable(grid, stored, PaperFor(args, grid));
+  MarkPaperMethods(PaperMethods(args.paper_dir), &table.settings);
   std::string text = RenderTable(table, format, TableOptions{args.show_max});
   if (args.out.empty())
     std::fputs(text.c_str(), stdout);

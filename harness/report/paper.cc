@@ -123,7 +123,10 @@ PaperTable LoadPaperTable(const std::string& path) {
   return ParsePaperTable(text.str(), path);
 }
 
-std::vector<PaperTable> PaperTablesForGrid(const std::string& dir, const std::string& grid_name) {
+namespace {
+
+// Every *.csv in `dir`, sorted by file name; empty if `dir` is missing.
+std::vector<PaperTable> AllPaperTables(const std::string& dir) {
   namespace fs = std::filesystem;
   std::vector<std::string> paths;
   std::error_code ec;
@@ -132,12 +135,25 @@ std::vector<PaperTable> PaperTablesForGrid(const std::string& dir, const std::st
     if (entry.path().extension() == ".csv") paths.push_back(entry.path().string());
   std::sort(paths.begin(), paths.end());
   std::vector<PaperTable> tables;
-  for (const std::string& path : paths) {
-    PaperTable table = LoadPaperTable(path);
+  for (const std::string& path : paths) tables.push_back(LoadPaperTable(path));
+  return tables;
+}
+
+}  // namespace
+
+std::vector<PaperTable> PaperTablesForGrid(const std::string& dir, const std::string& grid_name) {
+  std::vector<PaperTable> tables;
+  for (PaperTable& table : AllPaperTables(dir))
     if (std::find(table.grids.begin(), table.grids.end(), grid_name) != table.grids.end())
       tables.push_back(std::move(table));
-  }
   return tables;
+}
+
+std::set<std::string> PaperMethods(const std::string& dir) {
+  std::set<std::string> methods;
+  for (const PaperTable& table : AllPaperTables(dir))
+    for (const PaperNumber& n : table.numbers) methods.insert(n.method);
+  return methods;
 }
 
 std::string DefaultPaperDir() { return std::string(PSL_SOURCE_DIR) + "/results/paper"; }

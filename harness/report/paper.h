@@ -4,6 +4,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ PaperTable LoadPaperTable(const std::string& path);
 
 // Every *.csv in `dir` whose `# grids:` line names `grid_name`, sorted by file name; empty if `dir` is missing.
 std::vector<PaperTable> PaperTablesForGrid(const std::string& dir, const std::string& grid_name);
+
+// The methods some *.csv in `dir` gives numbers for (psl, e2e, raps, saycan, tamp): the paper's methods.
+std::set<std::string> PaperMethods(const std::string& dir);
 
 // The directory of the paper CSVs in this source tree.
 std::string DefaultPaperDir();

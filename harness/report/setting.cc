@@ -92,11 +92,23 @@ std::string ActionRepeat(const Json& c) {
   return ParamOr(c, method + ".action_repeat", "1");
 }
 
+// What the learner changes from DrQ-v2 as published: "" or ", LayerNorm Q heads, actor every 2 updates".
+std::string LearnerChanges(const Json& c) {
+  std::string out;
+  if (ParamOr(c, "rl.critic_layernorm", "false") == "true") out += ", LayerNorm Q heads";
+  if (const std::string every = ParamOr(c, "rl.actor_update_every", "1"); every != "1")
+    out += fmt::format(", actor every {} updates", every);
+  if (const std::string reg = ParamOr(c, "rl.actor_preact_reg", "0"); reg != "0")
+    out += fmt::format(", actor pre-activation penalty {}", reg);
+  return out;
+}
+
 std::string Learner(const Json& c) {
   if (!Param(c, "rl.hidden_dim")) return fmt::format("{} (no learner)", kNone);
-  return fmt::format("DrQ-v2: hidden {}, batch {}, lr {}, 1 update per {} agent steps, action repeat {}, device {}",
+  return fmt::format("DrQ-v2: hidden {}, batch {}, lr {}, 1 update per {} agent steps{}, action repeat {}, device {}",
                      ParamOr(c, "rl.hidden_dim", "?"), ParamOr(c, "rl.batch_size", "?"), ParamOr(c, "rl.lr", "?"),
-                     ParamOr(c, "rl.update_every_steps", "?"), ActionRepeat(c), ParamOr(c, "rl.device", "?"));
+                     ParamOr(c, "rl.update_every_steps", "?"), LearnerChanges(c), ActionRepeat(c),
+                     ParamOr(c, "rl.device", "?"));
 }
 
 std::string Budget(const Json& c, bool learns) {
@@ -134,8 +146,6 @@ struct Collected {
 MethodSetting Finish(const Collected& c) {
   MethodSetting s;
   s.method = c.method;
-  const methods::MethodInfo* info = methods::FindMethod(c.method);
-  s.in_paper = info == nullptr || info->in_paper;
   s.observation = c.observation.Text();
   s.poses = c.poses.Text();
   s.motion_planning = c.motion_planning.Text();
@@ -170,6 +180,10 @@ std::vector<MethodSetting> DescribeSettings(const std::vector<nlohmann::json>& c
   std::vector<MethodSetting> out;
   for (const Collected& c : by_method) out.push_back(Finish(c));
   return out;
+}
+
+void MarkPaperMethods(const std::set<std::string>& paper_methods, std::vector<MethodSetting>* settings) {
+  for (MethodSetting& s : *settings) s.in_paper = paper_methods.count(s.method) > 0;
 }
 
 const MethodSetting& PaperSetting() {

@@ -3,6 +3,7 @@
 // Pure: it reads nothing itself. Owner: results.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace harness {
 // differs between the method's cells lists each value once, in the cells' order, joined by " | ".
 struct MethodSetting {
   std::string method;            // "psl"; for the paper, "paper (PSL)"
-  bool in_paper = true;          // false: a row of ours the paper does not report (methods::MethodInfo::in_paper)
+  bool in_paper = true;          // false: a row of ours the paper reports no numbers for (MarkPaperMethods)
   std::string observation;       // learner input: "state_local (state vector)", "wrist (84x84 pixels, 3 frames)"
   std::string poses;             // where stage targets come from: "oracle (sim state)", "vision (RGB-D + ...)"
   std::string motion_planning;   // "AIT* 1 s, collision pointcloud", "none (jumps to the IK goal)"
@@ -29,6 +30,10 @@ struct MethodSetting {
 // method, task, seed, params, budget). Configs that are not objects with a method (a cell stored without
 // one) are skipped.
 std::vector<MethodSetting> DescribeSettings(const std::vector<nlohmann::json>& configs);
+
+// Sets `in_paper` of each setting: whether its method is one of `paper_methods` (report/paper.h, PaperMethods:
+// the methods results/paper/*.csv gives numbers for; scripted and random are not).
+void MarkPaperMethods(const std::set<std::string>& paper_methods, std::vector<MethodSetting>* settings);
 
 // The setting of the paper's PSL numbers (Sec. 4 and App. D of the paper, and the official code's defaults
 // where the paper gives none; sources in harness/README.md, "The table legend").

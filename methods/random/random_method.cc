@@ -145,7 +145,6 @@ const harness::ParamTable<RandomConfig>& RandomParamTable() {
 MethodInfo RandomMethod() {
   MethodInfo info;
   info.name = "random";
-  info.in_paper = false;
   info.doc = "uniform random actions in [-1, 1]; the floor every learner should beat";
   info.params = RandomParamTable().Specs();
   info.make = [] { return std::make_unique<RandomMethodImpl>(); };

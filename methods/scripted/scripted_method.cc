@@ -72,7 +72,6 @@ MethodInfo ScriptedMethod() {
   MethodInfo info;
   info.name = "scripted";
   info.learns = false;
-  info.in_paper = false;
   info.doc = "privileged-state oracle scripts (grasp, carry, place, release; door: grasp, turn, pull) via the OSC";
   info.params = scripted::ScriptedParamTable().Specs();
   info.make = [] { return std::make_unique<scripted::ScriptedMethodImpl>(); };

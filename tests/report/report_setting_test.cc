@@ -6,6 +6,7 @@
 
 #include "harness/grid/grid.h"
 #include "harness/report/format.h"
+#include "harness/report/paper.h"
 #include "harness/report/table.h"
 
 namespace harness {
@@ -25,7 +26,7 @@ constexpr char kGrid[] =
 constexpr char kPslFields[] =
     "observation state_local (state vector); poses oracle (sim state); motion planning none (jumps to the IK goal); "
     "execution teleport (joints set); learner DrQ-v2: hidden 256, batch 256, lr 0.0001, 1 update per 2 agent steps, "
-    "action repeat 1, device auto; budget quick: 4000 training episodes, 10 evaluation episodes every 200; "
+    "LayerNorm Q heads, action repeat 1, device auto; budget quick: 4000 training episodes, 10 evaluation episodes every 200; "
     "exploration std linear(1.0,0.1,50000) over agent steps, after 2000 uniform-random steps; seeds 3 (0, 1, 2)";
 constexpr char kScriptedFields[] =
     "observation — (no learner); poses —; motion planning —; execution —; learner — (no learner); budget quick: 10 "
@@ -42,8 +43,12 @@ std::vector<nlohmann::json> Configs(const Grid& grid) {
 }
 
 TEST(Setting, EachMethodFromItsConfigsAndTheNonPaperRowMarked) {
-  const std::vector<MethodSetting> s = DescribeSettings(Configs(LoadTestGrid(kGrid)));
+  std::vector<MethodSetting> s = DescribeSettings(Configs(LoadTestGrid(kGrid)));
   ASSERT_EQ(s.size(), 2u);
+  // The paper's methods are those its number files name: psl is one, scripted is not.
+  const std::set<std::string> paper = PaperMethods(DefaultPaperDir());
+  EXPECT_EQ(paper, (std::set<std::string>{"e2e", "psl", "raps", "saycan", "tamp"}));
+  MarkPaperMethods(paper, &s);
   EXPECT_EQ(SettingLine(s[0]), std::string("setting of psl: ") + kPslFields);
   EXPECT_TRUE(s[0].in_paper);
   EXPECT_EQ(SettingLine(s[1]),
@@ -92,7 +97,8 @@ TEST(Setting, TheTableLegendReadsTheStoredConfigs) {
     stored.push_back(s);
   }
   stored[0].config["params"]["psl.obs"] = "state_global";
-  const ResultTable t = BuildTable(grid, stored, {});
+  ResultTable t = BuildTable(grid, stored, {});
+  MarkPaperMethods({"psl"}, &t.settings);
   ASSERT_EQ(t.settings.size(), 2u);
   EXPECT_EQ(t.settings[0].observation, "state_global (state vector) | state_local (state vector)");
 
