@@ -124,7 +124,7 @@ TEST(Setting, TheTableLegendReadsTheStoredConfigs) {
       << csv;
 
   const std::string tex = RenderTable(t, TableFormat::kLatex, {});
-  EXPECT_NE(tex.find("\\caption{g: ours: success rate"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("\\caption{g: ours: final success rate"), std::string::npos) << tex;
   EXPECT_NE(tex.find("setting of psl: observation state\\_global (state vector) \\textbar{} state\\_local"),
             std::string::npos)
       << tex;
