@@ -6,3 +6,12 @@ add_library(psl_rl STATIC ${PSL_RL_SOURCES})
 target_link_libraries(psl_rl PUBLIC psl_harness_api psl_envs psl_methods fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE ${TORCH_LIBRARIES})
 target_include_directories(psl_rl PRIVATE ${TORCH_INCLUDE_DIRS})
+# oneDNN (Debian libdnnl-dev; libtorch already links its runtime) gives the learner's MLP GEMMs AVX-512 kernels
+# regardless of OPENBLAS_CORETYPE (README.md here, "The update"). Without it the same code runs on torch's BLAS.
+find_package(dnnl CONFIG QUIET)
+if(dnnl_FOUND)
+  target_link_libraries(psl_rl PRIVATE DNNL::dnnl)
+  set_source_files_properties(drqv2_mlp.cc PROPERTIES COMPILE_DEFINITIONS PSL_HAVE_DNNL=1)
+else()
+  message(STATUS "psl_rl: oneDNN not found (apt-get install libdnnl-dev); the learner's GEMMs use torch's BLAS")
+endif()

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "methods/rl/drqv2_flat.h"
+#include "methods/rl/drqv2_mlp.h"
 #include "methods/rl/schedule.h"
 
 namespace methods::rl {
@@ -21,14 +23,16 @@ double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
   return std::chrono::duration<double>(b - a).count();
 }
 
-// N(0, 1) noise drawn from the agent's own generator, so runs are reproducible and checkpointable.
-Tensor Normal(std::vector<int64_t> shape, Rng* rng) {
-  int64_t n = 1;
-  for (int64_t s : shape) n *= s;
+// N(0, 1) noise from the agent's own generator (so runs are reproducible and checkpointable), into `t` (a CPU
+// float tensor): row-major, with a fresh distribution per call.
+void FillNormal(Tensor t, Rng* rng) {
   std::normal_distribution<float> dist(0.0f, 1.0f);
-  Tensor t = torch::empty(shape, torch::kFloat);
   float* p = t.data_ptr<float>();
-  for (int64_t i = 0; i < n; ++i) p[i] = dist(*rng);
+  for (int64_t i = 0, n = t.numel(); i < n; ++i) p[i] = dist(*rng);
+}
+Tensor Normal(std::vector<int64_t> shape, Rng* rng) {
+  Tensor t = torch::empty(shape, torch::kFloat);
+  FillNormal(t, rng);
   return t;
 }
 
@@ -89,13 +93,6 @@ nn::Sequential Mlp(int64_t in, int hidden, int64_t out) {
   return nn::Sequential(nn::Linear(in, hidden), nn::ReLU(), nn::Linear(hidden, hidden), nn::ReLU(),
                         nn::Linear(hidden, out));
 }
-// The critic head with LayerNorm after each hidden Linear (rl.critic_layernorm): bounds the features the last
-// layer sees, a known stabilizer of TD learning with growing value targets.
-nn::Sequential NormMlp(int64_t in, int hidden, int64_t out) {
-  auto ln = [hidden] { return nn::LayerNorm(nn::LayerNormOptions({hidden})); };
-  return nn::Sequential(nn::Linear(in, hidden), ln(), nn::ReLU(), nn::Linear(hidden, hidden), ln(), nn::ReLU(),
-                        nn::Linear(hidden, out));
-}
 
 struct ActorImpl : nn::Module {
   nn::Sequential trunk, policy;
@@ -103,8 +100,7 @@ struct ActorImpl : nn::Module {
     trunk = register_module("trunk", Trunk(repr_dim, c.feature_dim));
     policy = register_module("policy", Mlp(c.feature_dim, c.hidden_dim, action_dim));
   }
-  Tensor forward(const Tensor& z) { return torch::tanh(preactivation(z)); }  // the mean
-  Tensor preactivation(const Tensor& z) { return policy->forward(trunk->forward(z)); }  // before the tanh
+  Tensor forward(const Tensor& z) { return torch::tanh(policy->forward(trunk->forward(z))); }  // the mean
 };
 TORCH_MODULE(Actor);
 
@@ -112,9 +108,8 @@ struct CriticImpl : nn::Module {
   nn::Sequential trunk, q1, q2;
   CriticImpl(int64_t repr_dim, int action_dim, const DrQV2Config& c) {
     trunk = register_module("trunk", Trunk(repr_dim, c.feature_dim));
-    auto head = c.critic_layernorm ? NormMlp : Mlp;
-    q1 = register_module("q1", head(c.feature_dim + action_dim, c.hidden_dim, 1));
-    q2 = register_module("q2", head(c.feature_dim + action_dim, c.hidden_dim, 1));
+    q1 = register_module("q1", Mlp(c.feature_dim + action_dim, c.hidden_dim, 1));
+    q2 = register_module("q2", Mlp(c.feature_dim + action_dim, c.hidden_dim, 1));
   }
   std::pair<Tensor, Tensor> forward(const Tensor& z, const Tensor& action) {
     Tensor ha = torch::cat({trunk->forward(z), action}, 1);
@@ -123,33 +118,72 @@ struct CriticImpl : nn::Module {
 };
 TORCH_MODULE(Critic);
 
-// mean + clip(std * eps, +-clip), clamped to (-1, 1) with a straight-through gradient (TruncatedNormal.sample).
-Tensor ClippedSample(const Tensor& mu, double stddev, double clip, const Tensor& eps) {
-  Tensor a = mu + (eps * stddev).clamp(-clip, clip);
-  return a + (a.clamp(-1.0 + 1e-6, 1.0 - 1e-6) - a).detach();
+// Into `a`: mean + clip(std * eps, +-clip), clamped to (-1, 1) with a straight-through gradient
+// (TruncatedNormal.sample): the value a + (clamp(a) - a), computed as the autograd expression would; the gradient
+// is the identity, so the update passes dLoss/da to dLoss/dmu unchanged. Overwrites eps and `scratch`.
+void ClippedSampleInto(const Tensor& mu, double stddev, double clip, Tensor eps, Tensor scratch, Tensor a) {
+  eps.mul_(stddev).clamp_(-clip, clip);
+  at::add_out(a, mu, eps);
+  at::clamp_out(scratch, a, -1.0 + 1e-6, 1.0 - 1e-6);
+  scratch.sub_(a);
+  a.add_(scratch);
 }
 
-void SetRequiresGrad(nn::Module& m, bool on) {
-  for (auto& p : m.parameters()) p.requires_grad_(on);
+// Flat layout of trunk + K heads: the trunk's parameters, then the heads' interleaved (q1.0.weight,
+// q2.0.weight, q1.0.bias, q2.0.bias, ...), so each layer of all heads is one contiguous block.
+std::vector<Tensor> Layout(const nn::Sequential& trunk, const std::vector<nn::Sequential>& heads) {
+  std::vector<Tensor> out = trunk->parameters();
+  std::vector<std::vector<Tensor>> per_head;
+  for (const auto& h : heads) per_head.push_back(h->parameters());
+  for (size_t i = 0; i < per_head[0].size(); ++i)
+    for (const auto& p : per_head) out.push_back(p[i]);
+  return out;
 }
 
-// Global L2 norm of a module's gradients (after backward, before the optimizer step).
-double GradNorm(const nn::Module& m) {
-  double sq = 0;
-  for (const auto& p : m.parameters())
-    if (p.grad().defined()) sq += p.grad().pow(2).sum().item<double>();
-  return std::sqrt(sq);
+// The blocks of a trunk + K heads network (Actor or Critic) as views of `buf`, a buffer in Layout() order.
+struct NetView {
+  TrunkParams trunk;
+  HeadsParams heads;
+};
+NetView MakeNetView(const FlatParams& f, const Tensor& buf, int64_t k, int64_t in, int64_t hidden, int64_t out,
+                    double ln_eps) {
+  NetView v;
+  v.trunk = {f.View(buf, 0), f.View(buf, 1), f.View(buf, 2), f.View(buf, 3), ln_eps};
+  HeadsParams& h = v.heads;
+  h.k = k;
+  h.w1 = f.Span(buf, 4 + 0 * k, k, {k * hidden, in});
+  h.b1 = f.Span(buf, 4 + 1 * k, k, {k * hidden});
+  h.w2 = f.Span(buf, 4 + 2 * k, k, {k, hidden, hidden});
+  h.b2 = f.Span(buf, 4 + 3 * k, k, {k, hidden});
+  h.w3 = f.Span(buf, 4 + 4 * k, k, {k, out, hidden});
+  h.b3 = f.Span(buf, 4 + 5 * k, k, {k, out});
+  return v;
 }
 
-// Share of action components whose tanh output is within 0.01 of a bound: a saturated tanh has almost no
-// gradient, so a policy stuck there learns slowly (one of the collapse candidates).
-constexpr double kSaturated = 0.99;
+// Activations and scratch of one update, sized for one batch size (reallocated when it changes).
+struct Workspace {
+  int64_t batch = 0;
+  TrunkActs actor_trunk;   // t: the actor trunk's output [B, F]
+  HeadsActs actor_heads;   // y: pre-tanh mean [B, A]
+  Tensor mu;               // actor mean [B, A]
+  Tensor action;           // sampled action [B, A] (target action, then policy action)
+  Tensor scratch, dmu;     // [B, A]
+  Tensor noise_cpu, noise; // N(0,1) draws [B, A] (noise is noise_cpu on CPU)
+  Tensor critic_x;         // heads' input [B, F + A]: the critic trunk's output, then the action
+  TrunkActs critic_trunk;  // t: critic_x[:, :F]
+  HeadsActs critic_heads;  // y: [B, 2] = (Q1, Q2)
+  Tensor dq;               // dLoss/d(Q1, Q2) [B, 2]
+  Tensor dt;               // dLoss/d(trunk output) [B, F]
+  Tensor da;               // dLoss/d(policy action) [B, A]
+  Tensor dz;               // dLoss/d(encoder output) [B, repr_dim], pixels only
+};
 
 }  // namespace
 
 struct DrQV2::Impl {
   ObsSpec spec;
   int action_dim = 0;
+  int64_t repr_dim = 0;
   Schedule stddev;
   torch::Device device{torch::kCPU};
   std::string device_name;
@@ -157,7 +191,14 @@ struct DrQV2::Impl {
   Encoder encoder{nullptr};  // pixels only; state observations go straight to the trunks
   Actor actor{nullptr};
   Critic critic{nullptr}, critic_target{nullptr};
-  std::unique_ptr<torch::optim::Adam> encoder_opt, actor_opt, critic_opt;
+  // The MLPs' parameters live in flat buffers (the modules' parameters are views of them); Adam runs on those.
+  std::unique_ptr<FlatParams> actor_flat, critic_flat, target_flat;
+  std::unique_ptr<FlatAdam> actor_adam, critic_adam;
+  NetView actor_p, actor_g, critic_p, critic_g, target_p;  // values and gradients, as layer blocks
+  std::unique_ptr<torch::optim::Adam> encoder_opt;
+  // torch's Adam over the module parameters, used only to read and write checkpoints in its format.
+  std::unique_ptr<torch::optim::Adam> actor_opt, critic_opt;
+  Workspace ws;
 
   // Network input of `n` observations (state floats or NHWC uint8), on the device.
   Tensor Input(const float* state, const uint8_t* pixels, int64_t n) const {
@@ -169,7 +210,139 @@ struct DrQV2::Impl {
   }
   Tensor Encode(const Tensor& x) { return spec.pixels() ? encoder->forward(x) : x; }
   Tensor Noise(int64_t n) { return Normal({n, action_dim}, &rng).to(device); }
+  // ws.noise <- N(0, 1) from the agent's generator (the draws Noise(batch) would make).
+  void DrawNoise() {
+    FillNormal(ws.noise_cpu, &rng);
+    if (!ws.noise.is_same(ws.noise_cpu)) ws.noise.copy_(ws.noise_cpu);
+  }
+
+  void Flatten(const DrQV2Config& cfg);
+  void EnsureWorkspace(int64_t batch, int feature_dim);
+  void ActorMean(const Tensor& z);
+  void CriticQ(const NetView& p, const Tensor& z, const Tensor& action);
+  Tensor Target(const Tensor& next, const Tensor& reward, const Tensor& discount, double std_now, double clip);
+  void UpdateCritic(const Tensor& z, const Tensor& action, const Tensor& target, Metrics* out);
+  void UpdateActor(const Tensor& zd, double std_now, double clip, Metrics* out);
 };
+
+// Moves the actor's, critic's and target critic's parameters into flat buffers and builds the block views.
+void DrQV2::Impl::Flatten(const DrQV2Config& cfg) {
+  const double eps = nn::LayerNormOptions({cfg.feature_dim}).eps();
+  actor_flat = std::make_unique<FlatParams>(Layout(actor->trunk, {actor->policy}));
+  critic_flat = std::make_unique<FlatParams>(Layout(critic->trunk, {critic->q1, critic->q2}));
+  target_flat = std::make_unique<FlatParams>(Layout(critic_target->trunk, {critic_target->q1, critic_target->q2}));
+  const int64_t f = cfg.feature_dim, h = cfg.hidden_dim;
+  actor_p = MakeNetView(*actor_flat, actor_flat->data(), 1, f, h, action_dim, eps);
+  actor_g = MakeNetView(*actor_flat, actor_flat->grad(), 1, f, h, action_dim, eps);
+  critic_p = MakeNetView(*critic_flat, critic_flat->data(), 2, f + action_dim, h, 1, eps);
+  critic_g = MakeNetView(*critic_flat, critic_flat->grad(), 2, f + action_dim, h, 1, eps);
+  target_p = MakeNetView(*target_flat, target_flat->data(), 2, f + action_dim, h, 1, eps);
+  actor_adam = std::make_unique<FlatAdam>(actor_flat.get(), cfg.lr);
+  critic_adam = std::make_unique<FlatAdam>(critic_flat.get(), cfg.lr);
+}
+
+void DrQV2::Impl::EnsureWorkspace(int64_t b, int f) {
+  if (ws.batch == b) return;
+  const auto opt = torch::TensorOptions().dtype(torch::kFloat).device(device);
+  const int64_t h = actor_p.heads.w2.size(1), a = action_dim;
+  ws = Workspace{};
+  ws.batch = b;
+  ws.actor_trunk = MakeTrunkActs(b, f, opt, torch::empty({b, f}, opt));
+  ws.actor_heads = MakeHeadsActs(b, 1, h, a, opt);
+  for (Tensor* t : {&ws.mu, &ws.action, &ws.scratch, &ws.dmu, &ws.da}) *t = torch::empty({b, a}, opt);
+  ws.noise_cpu = torch::empty({b, a}, torch::kFloat);
+  ws.noise = device.is_cpu() ? ws.noise_cpu : torch::empty({b, a}, opt);
+  ws.critic_x = torch::empty({b, f + a}, opt);
+  ws.critic_trunk = MakeTrunkActs(b, f, opt, ws.critic_x.narrow(1, 0, f));
+  ws.critic_heads = MakeHeadsActs(b, 2, h, 1, opt);
+  ws.dq = torch::empty({b, 2}, opt);
+  ws.dt = torch::empty({b, f}, opt);
+  if (spec.pixels()) ws.dz = torch::empty({b, repr_dim}, opt);
+}
+
+// ws.mu <- the actor's mean on features z; keeps the activations for the actor's backward.
+void DrQV2::Impl::ActorMean(const Tensor& z) {
+  TrunkForward(actor_p.trunk, z, &ws.actor_trunk);
+  HeadsForward(actor_p.heads, ws.actor_trunk.t, &ws.actor_heads);
+  at::tanh_out(ws.mu, ws.actor_heads.y);
+}
+
+// ws.critic_heads.y <- (Q1, Q2) of critic `p` on (z, action); keeps the activations for the backward.
+void DrQV2::Impl::CriticQ(const NetView& p, const Tensor& z, const Tensor& action) {
+  TrunkForward(p.trunk, z, &ws.critic_trunk);
+  ws.critic_x.narrow(1, ws.critic_trunk.t.size(1), action_dim).copy_(action);
+  HeadsForward(p.heads, ws.critic_x, &ws.critic_heads);
+}
+
+// Clipped double-Q target y = R + D min(Q1', Q2')(z', a') from the target critic, a' from the actor with
+// clipped noise; z' is the online encoder's output (no target encoder in DrQ-v2).
+Tensor DrQV2::Impl::Target(const Tensor& next, const Tensor& reward, const Tensor& discount, double std_now,
+                           double clip) {
+  Tensor nz = Encode(next);
+  ActorMean(nz);
+  DrawNoise();
+  ClippedSampleInto(ws.mu, std_now, clip, ws.noise, ws.scratch, ws.action);
+  CriticQ(target_p, nz, ws.action);
+  const Tensor& q = ws.critic_heads.y;
+  return reward + discount * torch::min(q.narrow(1, 0, 1), q.narrow(1, 1, 1));
+}
+
+// Critic step: L = MSE(Q1, y) + MSE(Q2, y) on (z, a); gradients by hand into the flat buffer, then Adam.
+// Pixels: dL/dz goes through the encoder's autograd graph, and the encoder takes its Adam step (it learns only
+// from this loss).
+void DrQV2::Impl::UpdateCritic(const Tensor& z, const Tensor& action, const Tensor& target, Metrics* out) {
+  const Tensor zd = z.detach();
+  CriticQ(critic_p, zd, action);
+  const Tensor& q = ws.critic_heads.y;
+  const Tensor q1 = q.narrow(1, 0, 1), q2 = q.narrow(1, 1, 1);
+  const Tensor loss = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
+  at::sub_out(ws.dq, q, target);
+  ws.dq.mul_(2.0 / static_cast<double>(q.size(0)));  // mse_loss's gradient, each head
+  HeadsBackward(critic_p.heads, ws.critic_x, ws.dq, &ws.critic_heads, &critic_g.heads, ws.dt, 0);
+  TrunkBackward(critic_p.trunk, zd, ws.dt, &ws.critic_trunk, &critic_g.trunk, spec.pixels() ? ws.dz : Tensor());
+  (*out)["rl.critic_loss"] = loss.item<double>();
+  (*out)["rl.critic_q"] = q1.mean().item<double>();
+  (*out)["rl.critic_target"] = target.mean().item<double>();
+  (*out)["rl.td_error"] = (q1 - target).abs().mean().item<double>();
+  (*out)["rl.critic_grad_norm"] = critic_flat->grad().norm().item<double>();
+  critic_adam->Step();
+  if (spec.pixels()) {
+    encoder_opt->zero_grad();
+    {
+      torch::AutoGradMode grad_on(true);
+      z.backward(ws.dz);
+    }
+    double sq = 0;
+    for (const auto& p : encoder->parameters()) sq += p.grad().pow(2).sum().item<double>();
+    (*out)["rl.encoder_grad_norm"] = std::sqrt(sq);
+    encoder_opt->step();
+  }
+}
+
+// Actor step on detached features: L = -mean(min(Q1, Q2)(zd, a~)) with the just-updated critic, a~ = the clipped
+// noisy policy action. Only dL/da~ is taken through the critic (its weights are not trained by this loss).
+void DrQV2::Impl::UpdateActor(const Tensor& zd, double std_now, double clip, Metrics* out) {
+  ActorMean(zd);
+  DrawNoise();
+  ClippedSampleInto(ws.mu, std_now, clip, ws.noise, ws.scratch, ws.action);
+  CriticQ(critic_p, zd, ws.action);
+  const Tensor& q = ws.critic_heads.y;
+  const Tensor q1 = q.narrow(1, 0, 1), q2 = q.narrow(1, 1, 1);
+  (*out)["rl.actor_loss"] = (-torch::min(q1, q2).mean()).item<double>();
+  // Gradient of -mean(min(Q1, Q2)): -1/B to the smaller head, split in halves on ties (as torch's min backward).
+  const Tensor w1 = (q1 < q2).to(torch::kFloat) + 0.5 * (q1 == q2).to(torch::kFloat);
+  const double g = -1.0 / static_cast<double>(q.size(0));
+  ws.dq.narrow(1, 0, 1).copy_(w1 * g);
+  ws.dq.narrow(1, 1, 1).copy_((1 - w1) * g);
+  const int64_t f = ws.critic_trunk.t.size(1);
+  HeadsBackward(critic_p.heads, ws.critic_x, ws.dq, &ws.critic_heads, nullptr, ws.da, f);
+  // Straight-through sample: dL/dmu = dL/da~; then through the actor's tanh, heads and trunk.
+  at::tanh_backward_out(ws.dmu, ws.da, ws.mu);
+  HeadsBackward(actor_p.heads, ws.actor_trunk.t, ws.dmu, &ws.actor_heads, &actor_g.heads, ws.dt, 0);
+  TrunkBackward(actor_p.trunk, zd, ws.dt, &ws.actor_trunk, &actor_g.trunk, Tensor());
+  (*out)["rl.actor_grad_norm"] = actor_flat->grad().norm().item<double>();
+  actor_adam->Step();
+}
 
 DrQV2::DrQV2(const DrQV2Config& cfg, const ObsSpec& spec, int action_dim, uint64_t seed)
     : cfg_(cfg), impl_(std::make_unique<Impl>()) {
@@ -178,7 +351,7 @@ DrQV2::DrQV2(const DrQV2Config& cfg, const ObsSpec& spec, int action_dim, uint64
   Impl& m = *impl_;
   m.spec = spec;
   m.action_dim = action_dim;
-  m.stddev = ParseSchedule(cfg.stddev_schedule, cfg.planned_agent_steps);
+  m.stddev = ParseSchedule(cfg.stddev_schedule);
   m.rng.seed(seed);
   at::set_num_threads(cfg.threads);
   const bool cuda = torch::cuda::is_available();
@@ -187,15 +360,15 @@ DrQV2::DrQV2(const DrQV2Config& cfg, const ObsSpec& spec, int action_dim, uint64
   m.device = (cfg.device == Device::kCuda || (cfg.device == Device::kAuto && cuda)) ? torch::Device(torch::kCUDA)
                                                                                     : torch::Device(torch::kCPU);
   m.device_name = m.device.is_cuda() ? "cuda" : "cpu";
-  int64_t repr_dim = spec.state_dim;
+  m.repr_dim = spec.state_dim;
   if (spec.pixels()) {
     m.encoder = Encoder(spec.stacked_channels(), spec.height, spec.width);
     InitWeights(*m.encoder, &m.rng);
-    repr_dim = m.encoder->repr_dim;
+    m.repr_dim = m.encoder->repr_dim;
   }
-  m.actor = Actor(repr_dim, action_dim, cfg);
-  m.critic = Critic(repr_dim, action_dim, cfg);
-  m.critic_target = Critic(repr_dim, action_dim, cfg);
+  m.actor = Actor(m.repr_dim, action_dim, cfg);
+  m.critic = Critic(m.repr_dim, action_dim, cfg);
+  m.critic_target = Critic(m.repr_dim, action_dim, cfg);
   InitWeights(*m.actor, &m.rng);
   InitWeights(*m.critic, &m.rng);
   {
@@ -203,11 +376,11 @@ DrQV2::DrQV2(const DrQV2Config& cfg, const ObsSpec& spec, int action_dim, uint64
     auto src = m.critic->parameters(), dst = m.critic_target->parameters();
     for (size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
   }
-  SetRequiresGrad(*m.critic_target, false);
   if (m.encoder) m.encoder->to(m.device);
   m.actor->to(m.device);
   m.critic->to(m.device);
   m.critic_target->to(m.device);
+  m.Flatten(cfg);
   auto adam = [&](nn::Module& mod) {
     return std::make_unique<torch::optim::Adam>(mod.parameters(), torch::optim::AdamOptions(cfg.lr));
   };
@@ -238,6 +411,8 @@ std::vector<float> DrQV2::Act(const float* state, const uint8_t* pixels, int64_t
   return a;
 }
 
+// DrQ-v2's update (methods/rl/README.md, "The update"): critic (+ encoder) step, actor step with the updated
+// critic, Polyak step of the target critic. The MLPs' gradients are computed by hand (drqv2_mlp.h).
 Metrics DrQV2::Update(const Batch& b, int64_t step) {
   Impl& m = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
@@ -248,79 +423,21 @@ Metrics DrQV2::Update(const Batch& b, int64_t step) {
   Tensor reward = torch::from_blob(const_cast<float*>(b.reward.data()), {n, 1}).to(m.device);
   Tensor discount = torch::from_blob(const_cast<float*>(b.discount.data()), {n, 1}).to(m.device);
   const double std_now = StddevAt(step);
+  m.EnsureWorkspace(n, cfg_.feature_dim);
   const auto t1 = std::chrono::steady_clock::now();
 
-  // Critic and encoder: clipped double-Q target from the target critic; the encoder learns only here.
-  Tensor z = m.Encode(obs);
-  Tensor target;
-  {
-    torch::NoGradGuard no_grad;
-    Tensor nz = m.Encode(next);
-    Tensor next_action = ClippedSample(m.actor->forward(nz), std_now, cfg_.stddev_clip, m.Noise(n));
-    auto [tq1, tq2] = m.critic_target->forward(nz, next_action);
-    target = reward + discount * torch::min(tq1, tq2);
-  }
-  auto [q1, q2] = m.critic->forward(z, action);
-  Tensor critic_loss = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
-  if (m.encoder_opt) m.encoder_opt->zero_grad();
-  m.critic_opt->zero_grad();
-  critic_loss.backward();
-  const double critic_grad_norm = GradNorm(*m.critic);
-  m.critic_opt->step();
-  if (m.encoder_opt) m.encoder_opt->step();
-
-  // Actor on detached features; the critic is frozen so its weights get no (discarded) gradients. With
-  // rl.actor_update_every k > 1 the actor steps on every k-th update only (TD3's delayed policy updates).
   Metrics out;
-  // The update's index follows from the agent step (one update every update_every_steps), so a resumed cell keeps
-  // the phase.
-  if ((step / cfg_.update_every_steps) % cfg_.actor_update_every == 0) {
-    Tensor zd = z.detach();
-    Tensor policy_pre = m.actor->preactivation(zd);
-    Tensor policy_mean = torch::tanh(policy_pre);
-    Tensor policy_action = ClippedSample(policy_mean, std_now, cfg_.stddev_clip, m.Noise(n));
-    SetRequiresGrad(*m.critic, false);
-    auto [pq1, pq2] = m.critic->forward(zd, policy_action);
-    Tensor actor_loss = -torch::min(pq1, pq2).mean();
-    // Optional pull of the pre-tanh mean toward 0 (methods/rl/README.md "Diagnostics"): a saturated tanh passes
-    // almost no gradient, so without it a policy pinned to the action bounds cannot follow a changing critic.
-    if (cfg_.actor_preact_reg > 0) actor_loss = actor_loss + cfg_.actor_preact_reg * policy_pre.pow(2).sum(1).mean();
-    m.actor_opt->zero_grad();
-    actor_loss.backward();
-    out["rl.actor_grad_norm"] = GradNorm(*m.actor);
-    m.actor_opt->step();
-    SetRequiresGrad(*m.critic, true);
-    out["rl.actor_loss"] = actor_loss.item<double>();
-    out["rl.actor_saturation"] = (policy_mean.detach().abs() > kSaturated).to(torch::kFloat).mean().item<double>();
-  }
-
-  // Polyak averaging of the target critic.
-  {
-    torch::NoGradGuard no_grad;
-    auto src = m.critic->parameters(), dst = m.critic_target->parameters();
-    for (size_t i = 0; i < src.size(); ++i) dst[i].mul_(1.0 - cfg_.critic_tau).add_(src[i], cfg_.critic_tau);
-  }
+  Tensor z = m.Encode(obs);  // pixels: keeps the encoder's graph for the critic's gradient
+  torch::NoGradGuard no_grad;
+  const Tensor target = m.Target(next, reward, discount, std_now, cfg_.stddev_clip);
+  m.UpdateCritic(z, action, target, &out);
+  m.UpdateActor(z.detach(), std_now, cfg_.stddev_clip, &out);
+  m.target_flat->data().mul_(1.0 - cfg_.critic_tau).add_(m.critic_flat->data(), cfg_.critic_tau);  // Polyak
   const auto t2 = std::chrono::steady_clock::now();
-  out["rl.critic_loss"] = critic_loss.item<double>();
-  out["rl.critic_q"] = q1.mean().item<double>();
-  out["rl.critic_target"] = target.mean().item<double>();
-  out["rl.critic_target_max"] = target.max().item<double>();
-  out["rl.td_error"] = (q1 - target).abs().mean().item<double>();
-  out["rl.critic_grad_norm"] = critic_grad_norm;
   out["rl.stddev"] = std_now;
   out["time.update_prep_s"] = Seconds(t0, t1);
   out["time.update_nn_s"] = Seconds(t1, t2);
   return out;
-}
-
-double DrQV2::Value(const float* state, const uint8_t* pixels, const std::vector<float>& action) {
-  Impl& m = *impl_;
-  if (static_cast<int>(action.size()) != m.action_dim)
-    throw std::invalid_argument(fmt::format("DrQV2::Value: action has {} values, expected {}", action.size(), m.action_dim));
-  torch::NoGradGuard no_grad;
-  Tensor a = torch::from_blob(const_cast<float*>(action.data()), {1, m.action_dim}).to(m.device);
-  auto [q1, q2] = m.critic->forward(m.Encode(m.Input(state, pixels, 1)), a);
-  return torch::min(q1, q2).item<double>();
 }
 
 namespace {
@@ -349,7 +466,7 @@ void LoadModule(torch::serialize::InputArchive* ar, const std::string& key, nn::
 }  // namespace
 
 void DrQV2::Save(const std::string& path) const {
-  const Impl& m = *impl_;
+  Impl& m = *impl_;
   torch::serialize::OutputArchive ar;
   if (m.encoder) {
     SaveModule(&ar, "encoder", *m.encoder);
@@ -358,8 +475,13 @@ void DrQV2::Save(const std::string& path) const {
   SaveModule(&ar, "actor", *m.actor);
   SaveModule(&ar, "critic", *m.critic);
   SaveModule(&ar, "critic_target", *m.critic_target);
+  // The flat Adam states in torch::optim::Adam's format: checkpoints read and write as before flat buffers.
+  m.actor_adam->ExportState(m.actor_opt.get());
+  m.critic_adam->ExportState(m.critic_opt.get());
   SaveOpt(&ar, "actor_opt", *m.actor_opt);
   SaveOpt(&ar, "critic_opt", *m.critic_opt);
+  m.actor_opt->state().clear();
+  m.critic_opt->state().clear();
   std::ostringstream rng;
   rng << m.rng;
   ar.write("rng", c10::IValue(rng.str()));
@@ -380,12 +502,19 @@ void DrQV2::Load(const std::string& path) {
     LoadModule(&ar, "encoder", m.encoder.ptr().get());
     LoadOpt(&ar, "encoder_opt", m.encoder_opt.get());
   }
+  // Module::load gives the parameters new storage: copy them back into the flat buffers.
   LoadModule(&ar, "actor", m.actor.ptr().get());
   LoadModule(&ar, "critic", m.critic.ptr().get());
   LoadModule(&ar, "critic_target", m.critic_target.ptr().get());
-  SetRequiresGrad(*m.critic_target, false);
+  m.actor_flat->Rebind();
+  m.critic_flat->Rebind();
+  m.target_flat->Rebind();
   LoadOpt(&ar, "actor_opt", m.actor_opt.get());
   LoadOpt(&ar, "critic_opt", m.critic_opt.get());
+  m.actor_adam->ImportState(*m.actor_opt);
+  m.critic_adam->ImportState(*m.critic_opt);
+  m.actor_opt->state().clear();
+  m.critic_opt->state().clear();
   ar.read("rng", rng);
   std::istringstream in(rng.toStringRef());
   in >> m.rng;

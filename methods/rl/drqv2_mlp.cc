@@ -1,0 +1,142 @@
+#include "methods/rl/drqv2_mlp.h"
+
+#include <ATen/ATen.h>
+
+#ifdef PSL_HAVE_DNNL
+#include <oneapi/dnnl/dnnl.h>
+#endif
+
+#include <stdexcept>
+
+namespace methods::rl {
+namespace {
+
+// How BLAS sees a 2-D float tensor: 'N' with leading dimension ld when its rows are contiguous, 'T' when its
+// columns are (a transposed view). False when neither (then the torch path takes it).
+bool BlasLayout(const at::Tensor& t, char* trans, int64_t* ld) {
+  if (t.stride(1) == 1 && t.stride(0) >= std::max<int64_t>(1, t.size(1))) {
+    *trans = 'N';
+    *ld = t.stride(0);
+    return true;
+  }
+  if (t.stride(0) == 1 && t.stride(1) >= std::max<int64_t>(1, t.size(0))) {
+    *trans = 'T';
+    *ld = t.stride(1);
+    return true;
+  }
+  return false;
+}
+
+// c = beta * c + a @ b for [M, K] x [K, N] float views (beta 0 or 1). With oneDNN (PSL_HAVE_DNNL) on the CPU this
+// is dnnl_sgemm, whose JIT kernels use the widest vector ISA the CPU has whatever OPENBLAS_CORETYPE says
+// (methods/rl/README.md, "The update"); otherwise torch's mm/addmm (OpenBLAS).
+void Gemm(at::Tensor c, const at::Tensor& a, const at::Tensor& b, float beta) {
+#ifdef PSL_HAVE_DNNL
+  char ta = 0, tb = 0;
+  int64_t lda = 0, ldb = 0;
+  if (c.is_cpu() && c.stride(1) == 1 && BlasLayout(a, &ta, &lda) && BlasLayout(b, &tb, &ldb)) {
+    const dnnl_status_t st = dnnl_sgemm(ta, tb, c.size(0), c.size(1), a.size(1), 1.0f, a.data_ptr<float>(), lda,
+                                        b.data_ptr<float>(), ldb, beta, c.data_ptr<float>(), c.stride(0));
+    if (st != dnnl_success) throw std::runtime_error("dnnl_sgemm failed with status " + std::to_string(st));
+    return;
+  }
+#endif
+  if (beta == 0.0f) at::mm_out(c, a, b);
+  else at::addmm_out(c, c, a, b);
+}
+
+// out = x @ w^T + b (nn::Linear): the bias broadcast into `out`, then one GEMM accumulating onto it.
+void Linear(at::Tensor out, const at::Tensor& x, const at::Tensor& w, const at::Tensor& b) {
+  out.copy_(b.expand_as(out));
+  Gemm(out, x, w.t(), 1.0f);
+}
+
+// Column block j (of width `w`) of a [B, K*w] activation buffer: head j's part, row stride K*w.
+at::Tensor Block(const at::Tensor& t, int64_t j, int64_t w) { return t.narrow(1, j * w, w); }
+
+}  // namespace
+
+TrunkActs MakeTrunkActs(int64_t batch, int64_t features, const at::TensorOptions& opt, at::Tensor t) {
+  TrunkActs a;
+  a.u = at::empty({batch, features}, opt);
+  a.ln_out = at::empty({batch, features}, opt);
+  a.mean = at::empty({batch, 1}, opt);
+  a.rstd = at::empty({batch, 1}, opt);
+  a.dln = at::empty({batch, features}, opt);
+  a.t = std::move(t);
+  return a;
+}
+
+void TrunkForward(const TrunkParams& p, const at::Tensor& x, TrunkActs* a) {
+  Linear(a->u, x, p.w, p.b);
+  at::native_layer_norm_out(a->ln_out, a->mean, a->rstd, a->u, {p.w.size(0)}, p.ln_w, p.ln_b, p.ln_eps);
+  at::tanh_out(a->t, a->ln_out);
+}
+
+void TrunkBackward(const TrunkParams& p, const at::Tensor& x, const at::Tensor& dt, TrunkActs* a,
+                   const TrunkParams* g, at::Tensor dx) {
+  at::tanh_backward_out(a->dln, dt, a->t);
+  // dLoss/du goes into ln_out, which the backward no longer needs.
+  at::Tensor du = a->ln_out, gw = g->ln_w, gb = g->ln_b;
+  at::native_layer_norm_backward_out(du, gw, gb, a->dln, a->u, {p.w.size(0)}, a->mean, a->rstd, p.ln_w, p.ln_b,
+                                     {true, true, true});
+  at::Tensor b = g->b;
+  Gemm(g->w, du.t(), x, 0.0f);
+  at::sum_out(b, du, {0});
+  if (dx.defined()) Gemm(dx, du, p.w, 0.0f);
+}
+
+HeadsActs MakeHeadsActs(int64_t batch, int64_t k, int64_t hidden, int64_t out, const at::TensorOptions& opt) {
+  HeadsActs a;
+  a.h1 = at::empty({batch, k * hidden}, opt);
+  a.h2 = at::empty({batch, k * hidden}, opt);
+  a.y = at::empty({batch, k * out}, opt);
+  a.dh1 = at::empty({batch, k * hidden}, opt);
+  a.dh2 = at::empty({batch, k * hidden}, opt);
+  return a;
+}
+
+void HeadsForward(const HeadsParams& p, const at::Tensor& x, HeadsActs* a) {
+  const int64_t h = p.w2.size(1), o = p.w3.size(1);
+  Linear(a->h1, x, p.w1, p.b1);
+  a->h1.relu_();
+  for (int64_t j = 0; j < p.k; ++j) Linear(Block(a->h2, j, h), Block(a->h1, j, h), p.w2[j], p.b2[j]);
+  a->h2.relu_();
+  for (int64_t j = 0; j < p.k; ++j) Linear(Block(a->y, j, o), Block(a->h2, j, h), p.w3[j], p.b3[j]);
+}
+
+void HeadsBackward(const HeadsParams& p, const at::Tensor& x, const at::Tensor& dy, HeadsActs* a,
+                   const HeadsParams* g, at::Tensor dx, int64_t dx_col0) {
+  const int64_t h = p.w2.size(1), o = p.w3.size(1);
+  // Layer 3 (linear output), then the ReLU of layer 2.
+  for (int64_t j = 0; j < p.k; ++j) {
+    at::Tensor dy_j = Block(dy, j, o), dh2_j = Block(a->dh2, j, h);
+    if (g) Gemm(g->w3[j], dy_j.t(), Block(a->h2, j, h), 0.0f);
+    Gemm(dh2_j, dy_j, p.w3[j], 0.0f);
+  }
+  if (g) {
+    at::Tensor gb = g->b3.view({-1});
+    at::sum_out(gb, dy, {0});
+  }
+  at::threshold_backward_out(a->dh2, a->dh2, a->h2, 0);
+  // Layer 2, then the ReLU of layer 1.
+  for (int64_t j = 0; j < p.k; ++j) {
+    at::Tensor dh2_j = Block(a->dh2, j, h), dh1_j = Block(a->dh1, j, h);
+    if (g) Gemm(g->w2[j], dh2_j.t(), Block(a->h1, j, h), 0.0f);
+    Gemm(dh1_j, dh2_j, p.w2[j], 0.0f);
+  }
+  if (g) {
+    at::Tensor gb = g->b2.view({-1});
+    at::sum_out(gb, a->dh2, {0});
+  }
+  at::threshold_backward_out(a->dh1, a->dh1, a->h1, 0);
+  // Layer 1: one GEMM over the stacked heads for the weights, and one for the input (summing the heads).
+  if (g) {
+    at::Tensor gb = g->b1;
+    Gemm(g->w1, a->dh1.t(), x, 0.0f);
+    at::sum_out(gb, a->dh1, {0});
+  }
+  if (dx.defined()) Gemm(dx, a->dh1, p.w1.narrow(1, dx_col0, dx.size(1)), 0.0f);
+}
+
+}  // namespace methods::rl
