@@ -11,14 +11,14 @@ BIN       := $(BUILD_DIR)/psl-harness
 # The exact Debian 12 package list (see ../shared/reference/dependencies.md for why each one is here).
 DEB_PACKAGES := \
   build-essential cmake pkg-config ccache git sqlite3 \
-  libmujoco-dev libosmesa6-dev libompl-dev libpcl-dev libopencv-dev libtorch-dev \
+  libmujoco-dev libosmesa6-dev libompl-dev libpcl-dev libopencv-dev libtorch-dev libdnnl-dev \
   libopenblas0-openmp libeigen3-dev libcli11-dev libfmt-dev libyaml-cpp-dev \
   libsqlite3-dev libgtest-dev libssl-dev nlohmann-json3-dev libcpp-httplib-dev \
   python3-matplotlib python3-numpy
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps configure build test ctest smoke grids-check test-slurm bench reproduce-table2 clean help
+.PHONY: deps configure build test ctest smoke grids-check test-slurm bench bench-peer reproduce-table2 clean help
 
 help:
 	@echo "make deps | build | test | smoke | bench | reproduce-table2   (see README.md)"
@@ -67,6 +67,13 @@ test-slurm: build
 
 bench: build
 	$(BIN) bench env --task RS-Lift
+
+# Our DrQ-v2 state update against the PyTorch one (methods/rl/bench/drqv2_peer.py), alternating rounds, same
+# machine and environment; installs Debian's python3-torch first when $(PYTHON) cannot import torch.
+bench-peer: build
+	@$(PYTHON) -c 'import torch' 2>/dev/null || { echo "make bench-peer: installing python3-torch"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-torch; }
+	PSL_PYTHON=$(PYTHON) $(BIN) bench learn --peer --no-pixel --batches 256
 
 # Paper reproductions (owner: results). Each runs its grid at $(BUDGET) (quick by default; BUDGET=smoke for a
 # minute-long check, BUDGET=paper needs GPUs or a cluster), then writes the table results/<grid>.md (ours beside

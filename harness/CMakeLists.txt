@@ -9,7 +9,7 @@ file(GLOB PSL_HARNESS_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/grid/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
 list(REMOVE_ITEM PSL_HARNESS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc)
-psl_uses_source_dir(cli/plot.cc report/paper.cc grid/budgets.cc)
+psl_uses_source_dir(cli/plot.cc report/paper.cc grid/budgets.cc bench/learn.cc)
 # The code version workers store with each cell, taken at build time (cmake/code_version.cmake runs every build).
 set(PSL_CODE_VERSION_CC ${CMAKE_BINARY_DIR}/generated/code_version.cc)
 add_custom_target(psl_code_version

@@ -1,16 +1,20 @@
 // `psl-harness bench learn`: DrQ-v2 speed on this machine. Updates/s for the state and pixel variants at each
 // batch size, acting steps/s, and the share of an update spent outside the network's forward/backward/Adam
 // (replay sampling with stacking and augmentation, tensor building). Synthetic replay data; no env involved.
+// With --peer: our update and the PyTorch one (methods/rl/bench/drqv2_peer.py) in alternating rounds.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
 #include "harness/api/errors.h"
 #include "harness/bench/bench.h"
+#include "harness/run/child_process.h"
 #include "methods/rl/drqv2.h"
 #include "methods/rl/replay.h"
 
@@ -31,6 +35,9 @@ struct LearnBenchOptions {
   int pixel_updates = 2;
   bool skip_pixel = false;
   std::string batches = "256,128";
+  bool peer = false;         // alternate rounds with the PyTorch peer
+  int peer_rounds = 3;       // rounds per side
+  double peer_seconds = 5;   // timed seconds per round and side (state; pixel rounds time >= 2 updates too)
 };
 
 // A replay of random data shaped like `spec` (frames of random bytes, random-walk states).
@@ -51,21 +58,24 @@ void FillReplay(const rl::ObsSpec& spec, int action_dim, int steps, rl::ReplayBu
   }
 }
 
-// Times `updates` sample+update rounds after one warm-up round.
-nlohmann::json TimeUpdates(rl::DrQV2* agent, const rl::ReplayBuffer& rb, int batch, int pad, int updates) {
+// Times sample+update rounds after one warm-up round: at least `updates` of them and at least `seconds`.
+nlohmann::json TimeUpdates(rl::DrQV2* agent, const rl::ReplayBuffer& rb, int batch, int pad, int updates,
+                           double seconds = 0) {
   rl::Rng rng(2);
   rl::Batch b;
   double sample_s = 0, prep_s = 0, nn_s = 0;
-  for (int i = 0; i <= updates; ++i) {
+  int i = 0;
+  for (; i <= updates || sample_s + prep_s + nn_s < seconds; ++i) {
     const auto t0 = Clock::now();
     rb.Sample(batch, 3, 0.99, pad, &rng, &b);
     const auto t1 = Clock::now();
     const rl::Metrics m = agent->Update(b, 100000 + i);
-    if (i == 0) continue;  // warm-up (allocator, oneDNN primitive caches)
+    if (i == 0) continue;  // warm-up (allocator, oneDNN kernels, workspace)
     sample_s += std::chrono::duration<double>(t1 - t0).count();
     prep_s += m.at("time.update_prep_s");
     nn_s += m.at("time.update_nn_s");
   }
+  updates = i - 1;
   const double total = sample_s + prep_s + nn_s;
   return {{"batch", batch},
           {"updates", updates},
@@ -101,11 +111,16 @@ std::vector<int> ParseBatches(const std::string& text) {
   return out;
 }
 
-nlohmann::json BenchVariant(const LearnBenchOptions& o, const rl::ObsSpec& spec, int updates, int act_iters) {
+rl::DrQV2Config BenchConfig(const LearnBenchOptions& o) {
   rl::DrQV2Config cfg;
   cfg.hidden_dim = o.hidden;
   cfg.threads = o.threads;
   cfg.num_expl_steps = 0;
+  return cfg;
+}
+
+nlohmann::json BenchVariant(const LearnBenchOptions& o, const rl::ObsSpec& spec, int updates, int act_iters) {
+  const rl::DrQV2Config cfg = BenchConfig(o);
   rl::DrQV2 agent(cfg, spec, o.action_dim, 0);
   rl::ReplayBuffer rb(spec, o.action_dim, 4000);
   FillReplay(spec, o.action_dim, spec.pixels() ? 300 : 4000, &rb);
@@ -117,6 +132,119 @@ nlohmann::json BenchVariant(const LearnBenchOptions& o, const rl::ObsSpec& spec,
   for (int batch : ParseBatches(o.batches))
     v["by_batch"].push_back(TimeUpdates(&agent, rb, batch, spec.pixels() ? cfg.augment_pad : 0, updates));
   return v;
+}
+
+// ---- --peer: the PyTorch update in alternating rounds ----
+
+std::string PeerScript() { return std::string(PSL_SOURCE_DIR) + "/methods/rl/bench/drqv2_peer.py"; }
+
+// Fails with the fix when the interpreter cannot import torch (Debian: python3-torch).
+void CheckPeerAvailable() {
+  std::string out;
+  const int rc = RunChild({PythonInterpreter(), "-c", "import torch; print(torch.__version__)"}, {}, &out);
+  if (rc != 0)
+    throw UsageError(fmt::format(
+        "bench learn --peer: {} cannot import torch; install it with `apt-get install -y python3-torch` "
+        "(`make bench-peer` does), or point PSL_PYTHON at an interpreter that has it",
+        PythonInterpreter()));
+}
+
+// One timed round of the peer with the same sizes; its JSON line (updates_per_s, ...).
+nlohmann::json PeerRound(const LearnBenchOptions& o, const rl::ObsSpec& spec, int batch, double seconds) {
+  std::vector<std::string> argv = {PythonInterpreter(), PeerScript(), "--json",
+                                   "--mode", spec.pixels() ? "pixel" : "state",
+                                   "--hidden", std::to_string(o.hidden), "--batch", std::to_string(batch),
+                                   "--threads", std::to_string(o.threads), "--seconds", fmt::format("{}", seconds),
+                                   "--action-dim", std::to_string(o.action_dim), "--min-updates",
+                                   spec.pixels() ? "2" : "3"};
+  if (spec.pixels()) {
+    for (const auto& [k, v] : {std::pair{"--image", spec.height}, {"--channels", spec.channels},
+                               {"--frame-stack", spec.frame_stack}}) {
+      argv.push_back(k);
+      argv.push_back(std::to_string(v));
+    }
+  } else {
+    argv.push_back("--state-dim");
+    argv.push_back(std::to_string(spec.state_dim));
+  }
+  std::string out;
+  const int rc = RunChild(argv, {}, &out);
+  if (rc != 0) throw std::runtime_error(fmt::format("bench learn --peer: {} exited with status {}", PeerScript(), rc));
+  try {
+    return nlohmann::json::parse(out.substr(out.rfind('{')));
+  } catch (const std::exception&) {
+    throw std::runtime_error(fmt::format("bench learn --peer: {} printed no JSON: '{}'", PeerScript(), out));
+  }
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Our sample+update and the peer's update, alternating `peer_rounds` times each, for one variant and batch.
+nlohmann::json PeerCompare(const LearnBenchOptions& o, const rl::ObsSpec& spec, int batch) {
+  const rl::DrQV2Config cfg = BenchConfig(o);
+  rl::DrQV2 agent(cfg, spec, o.action_dim, 0);
+  rl::ReplayBuffer rb(spec, o.action_dim, 4000);
+  FillReplay(spec, o.action_dim, spec.pixels() ? 300 : 4000, &rb);
+  const int pad = spec.pixels() ? cfg.augment_pad : 0, min_updates = spec.pixels() ? 2 : 3;
+  nlohmann::json rounds = nlohmann::json::array();
+  std::vector<double> ours, theirs, ratios;
+  for (int r = 0; r < o.peer_rounds; ++r) {
+    const nlohmann::json a = TimeUpdates(&agent, rb, batch, pad, min_updates, o.peer_seconds);
+    const nlohmann::json p = PeerRound(o, spec, batch, o.peer_seconds);
+    ours.push_back(a["updates_per_s"].get<double>());
+    theirs.push_back(p["updates_per_s"].get<double>());
+    ratios.push_back(ours.back() / theirs.back());
+    rounds.push_back({{"ours", a}, {"pytorch", p}, {"ratio", ratios.back()}});
+  }
+  return {{"obs", spec.ToString()}, {"batch", batch}, {"rounds", rounds},
+          {"ours_median_updates_per_s", Median(ours)}, {"pytorch_median_updates_per_s", Median(theirs)},
+          {"ratio_of_medians", Median(ours) / Median(theirs)},
+          {"ratio_min", *std::min_element(ratios.begin(), ratios.end())},
+          {"ratio_max", *std::max_element(ratios.begin(), ratios.end())},
+          {"pytorch_version", rounds[0]["pytorch"].value("torch", "?")}};
+}
+
+void PrintPeerText(const nlohmann::json& r) {
+  fmt::print("bench learn --peer: DrQ-v2 update, psl-harness (C++) vs PyTorch ({}), hidden {}, {} thread(s), "
+             "{} alternating rounds each, OPENBLAS_CORETYPE={}\n",
+             r["peer_script"].get<std::string>(), r["hidden_dim"].get<int>(), r["threads"].get<int>(),
+             r["rounds"].get<int>(), r["openblas_coretype"].get<std::string>());
+  fmt::print("{:<28} {:>6} {:>6} {:>12} {:>12} {:>7}\n", "variant", "batch", "round", "ours upd/s", "torch upd/s",
+             "ratio");
+  for (const auto& v : r["peer"]) {
+    int i = 0;
+    for (const auto& rd : v["rounds"])
+      fmt::print("{:<28} {:>6} {:>6} {:>12.2f} {:>12.2f} {:>7.2f}\n", v["obs"].get<std::string>(),
+                 v["batch"].get<int>(), ++i, rd["ours"]["updates_per_s"].get<double>(),
+                 rd["pytorch"]["updates_per_s"].get<double>(), rd["ratio"].get<double>());
+    fmt::print("{:<28} {:>6} {:>6} {:>12.2f} {:>12.2f} {:>7.2f}   (ratio of medians; rounds {:.2f}-{:.2f}, "
+               "PyTorch {})\n",
+               v["obs"].get<std::string>(), v["batch"].get<int>(), "median",
+               v["ours_median_updates_per_s"].get<double>(), v["pytorch_median_updates_per_s"].get<double>(),
+               v["ratio_of_medians"].get<double>(), v["ratio_min"].get<double>(), v["ratio_max"].get<double>(),
+               v["pytorch_version"].get<std::string>());
+  }
+  fmt::print("ours: replay sampling (+ augmentation for pixels) and the update; PyTorch: the update (+ its "
+             "grid_sample augmentation for pixels) on one fixed batch\n");
+}
+
+void RunPeer(const LearnBenchOptions& o) {
+  CheckPeerAvailable();
+  const char* coretype = std::getenv("OPENBLAS_CORETYPE");
+  nlohmann::json r = {{"hidden_dim", o.hidden}, {"threads", o.threads}, {"action_dim", o.action_dim},
+                      {"rounds", o.peer_rounds}, {"seconds_per_round", o.peer_seconds},
+                      {"peer_script", "methods/rl/bench/drqv2_peer.py"},
+                      {"openblas_coretype", coretype ? coretype : "(unset)"}, {"peer", nlohmann::json::array()}};
+  std::vector<rl::ObsSpec> specs = {rl::ObsSpec{o.state_dim, 0, 0, 0, 1}};
+  if (!o.skip_pixel) specs.push_back(rl::ObsSpec{0, o.image, o.image, 3, 3});
+  for (const rl::ObsSpec& spec : specs)
+    for (int batch : ParseBatches(o.batches)) r["peer"].push_back(PeerCompare(o, spec, batch));
+  if (o.json) fmt::print("{}\n", r.dump(1));
+  else PrintPeerText(r);
 }
 
 void PrintText(const nlohmann::json& r) {
@@ -147,7 +275,14 @@ void AddBenchLearnCommand(CLI::App& bench) {
   cmd->add_option("--pixel-updates", opt->pixel_updates, "timed updates per pixel batch size")->check(CLI::Range(1, 10000));
   cmd->add_option("--batches", opt->batches, "comma-separated batch sizes");
   cmd->add_flag("--no-pixel", opt->skip_pixel, "skip the pixel variant (about 10 s per batch size at 256)");
+  cmd->add_flag("--peer", opt->peer,
+                "alternate rounds with the PyTorch update (methods/rl/bench/drqv2_peer.py, /usr/bin/python3 with "
+                "python3-torch) and print both rates and their ratio");
+  cmd->add_option("--peer-rounds", opt->peer_rounds, "--peer: rounds per side")->check(CLI::Range(1, 100));
+  cmd->add_option("--peer-seconds", opt->peer_seconds, "--peer: timed seconds per round and side")
+      ->check(CLI::Range(0.1, 3600.0));
   cmd->callback([opt] {
+    if (opt->peer) return RunPeer(*opt);
     nlohmann::json r = {{"hidden_dim", opt->hidden}, {"threads", opt->threads}, {"action_dim", opt->action_dim},
                         {"variants", nlohmann::json::array()}};
     r["variants"].push_back(BenchVariant(*opt, rl::ObsSpec{opt->state_dim, 0, 0, 0, 1}, opt->state_updates, 2000));

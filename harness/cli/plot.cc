@@ -2,7 +2,6 @@
 // results and writes PNG and PDF figures: learning curves, aggregates, performance profiles, ablation sweeps.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -16,6 +15,7 @@
 #include "harness/cli/cli.h"
 #include "harness/grid/grid.h"
 #include "harness/report/paper.h"
+#include "harness/run/child_process.h"
 
 namespace harness::cli {
 namespace {
@@ -27,31 +27,6 @@ struct PlotArgs {
   std::optional<std::string> budget;
   int reps = 50000;
 };
-
-// The interpreter with matplotlib: /usr/bin/python3 (Debian's), unless PSL_PYTHON names another.
-std::string Python() {
-  const char* env = std::getenv("PSL_PYTHON");
-  return env && *env ? env : "/usr/bin/python3";
-}
-
-// Runs argv with MPLBACKEND=Agg and returns its exit status; stdout and stderr pass through.
-int RunChild(const std::vector<std::string>& argv) {
-  std::fflush(stdout);
-  pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("plot: fork failed");
-  if (pid == 0) {
-    setenv("MPLBACKEND", "Agg", 1);
-    std::vector<char*> cargv;
-    for (const std::string& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-    cargv.push_back(nullptr);
-    execv(cargv[0], cargv.data());
-    std::fprintf(stderr, "plot: cannot run %s\n", cargv[0]);
-    _exit(127);
-  }
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) throw std::runtime_error("plot: waitpid failed");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
 
 // The grid's cell ids, one per line, in a temporary file that lives as long as this object.
 class CellIdFile {
@@ -89,11 +64,11 @@ void RunPlot(const PlotArgs& args) {
   // Only the grid's current cells: cells an earlier version of the file registered under the same name stay
   // in the store (with their results) but must not be mixed into today's figures.
   CellIdFile ids(grid);
-  std::vector<std::string> argv = {Python(), script, "--db", args.db, "--experiment", grid.name,
+  std::vector<std::string> argv = {PythonInterpreter(), script, "--db", args.db, "--experiment", grid.name,
                                    "--budget", grid.budget_name, "--out", out, "--cells", ids.path(),
                                    "--reps", std::to_string(args.reps), "--paper"};
   for (const PaperTable& t : PaperTablesForGrid(DefaultPaperDir(), grid.name)) argv.push_back(t.path);
-  int rc = RunChild(argv);
+  int rc = RunChild(argv, {{"MPLBACKEND", "Agg"}});
   if (rc == 2) throw UsageError("plot: nothing to plot (see the message above)");
   if (rc != 0) throw std::runtime_error(fmt::format("plot: {} exited with status {}", script, rc));
   std::printf("plot: figures in %s/\n", out.c_str());
