@@ -15,3 +15,5 @@ if(dnnl_FOUND)
 else()
   message(STATUS "psl_rl: oneDNN not found (apt-get install libdnnl-dev); the learner's GEMMs use torch's BLAS")
 endif()
+# The fused Adam loop vectorizes its sqrt only without errno (no other effect: the loop never sees a negative).
+set_source_files_properties(drqv2_flat.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -304,8 +304,7 @@ void DrQV2::Impl::UpdateCritic(const Tensor& z, const Tensor& action, const Tens
   (*out)["rl.critic_q"] = q1.mean().item<double>();
   (*out)["rl.critic_target"] = target.mean().item<double>();
   (*out)["rl.td_error"] = (q1 - target).abs().mean().item<double>();
-  (*out)["rl.critic_grad_norm"] = critic_flat->grad().norm().item<double>();
-  critic_adam->Step();
+  (*out)["rl.critic_grad_norm"] = critic_adam->Step();
   if (spec.pixels()) {
     encoder_opt->zero_grad();
     {
@@ -340,8 +339,7 @@ void DrQV2::Impl::UpdateActor(const Tensor& zd, double std_now, double clip, Met
   at::tanh_backward_out(ws.dmu, ws.da, ws.mu);
   HeadsBackward(actor_p.heads, ws.actor_trunk.t, ws.dmu, &ws.actor_heads, &actor_g.heads, ws.dt, 0);
   TrunkBackward(actor_p.trunk, zd, ws.dt, &ws.actor_trunk, &actor_g.trunk, Tensor());
-  (*out)["rl.actor_grad_norm"] = actor_flat->grad().norm().item<double>();
-  actor_adam->Step();
+  (*out)["rl.actor_grad_norm"] = actor_adam->Step();
 }
 
 DrQV2::DrQV2(const DrQV2Config& cfg, const ObsSpec& spec, int action_dim, uint64_t seed)
@@ -432,7 +430,7 @@ Metrics DrQV2::Update(const Batch& b, int64_t step) {
   const Tensor target = m.Target(next, reward, discount, std_now, cfg_.stddev_clip);
   m.UpdateCritic(z, action, target, &out);
   m.UpdateActor(z.detach(), std_now, cfg_.stddev_clip, &out);
-  m.target_flat->data().mul_(1.0 - cfg_.critic_tau).add_(m.critic_flat->data(), cfg_.critic_tau);  // Polyak
+  PolyakUpdate(*m.critic_flat, m.target_flat.get(), cfg_.critic_tau);
   const auto t2 = std::chrono::steady_clock::now();
   out["rl.stddev"] = std_now;
   out["time.update_prep_s"] = Seconds(t0, t1);

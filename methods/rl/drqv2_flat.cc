@@ -59,21 +59,87 @@ size_t FlatParams::IndexOf(const at::Tensor& param) const {
 FlatAdam::FlatAdam(FlatParams* params, double lr) : params_(params), lr_(lr) {
   exp_avg_ = at::zeros_like(params->data());
   exp_avg_sq_ = at::zeros_like(params->data());
-  denom_ = at::empty_like(params->data());
 }
 
-void FlatAdam::Step() {
+namespace {
+
+// Adam's update in one pass over n elements (torch's terms and order, in float as torch's float kernels compute
+// them: m = m b1 + (1 - b1) g; v = v b2 + ((1 - b2) g) g; p = p + (-step_size m) / (sqrt(v) / sqrt(bc2) + eps)),
+// returning sum(g^2). Cloned for AVX-512 and AVX2 (+FMA) CPUs; the build's baseline ISA otherwise.
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+double AdamKernel(int64_t n, const float* __restrict g, float* __restrict m, float* __restrict v,
+                  float* __restrict p, float b1, float c1, float b2, float c2, float sqrt_bc2, float eps,
+                  float neg_step) {
+  constexpr int64_t kLanes = 16;
+  double acc[kLanes] = {};  // per-lane sums of g^2, so the loop vectorizes without reassociating one sum
+  auto element = [&](int64_t i) {
+    const float gi = g[i];
+    m[i] = m[i] * b1 + c1 * gi;
+    v[i] = v[i] * b2 + (c2 * gi) * gi;
+    p[i] = p[i] + (neg_step * m[i]) / (std::sqrt(v[i]) / sqrt_bc2 + eps);
+    return static_cast<double>(gi) * gi;
+  };
+  int64_t i = 0;
+  for (; i + kLanes <= n; i += kLanes)
+    for (int64_t j = 0; j < kLanes; ++j) acc[j] += element(i + j);
+  for (; i < n; ++i) acc[0] += element(i);
+  double sq = 0;
+  for (double a : acc) sq += a;
+  return sq;
+}
+
+}  // namespace
+
+double FlatAdam::Step() {
+  const at::Tensor& g = params_->grad();
+  if (!g.is_cpu()) return StepWithTorchOps();
+  ++step_;
+  const double bias_correction1 = 1 - std::pow(beta1_, static_cast<double>(step_));
+  const double bias_correction2 = 1 - std::pow(beta2_, static_cast<double>(step_));
+  const double sq = AdamKernel(g.numel(), g.data_ptr<float>(), exp_avg_.data_ptr<float>(),
+                               exp_avg_sq_.data_ptr<float>(), params_->data().data_ptr<float>(),
+                               static_cast<float>(beta1_), static_cast<float>(1 - beta1_), static_cast<float>(beta2_),
+                               static_cast<float>(1 - beta2_), static_cast<float>(std::sqrt(bias_correction2)),
+                               static_cast<float>(eps_), static_cast<float>(-lr_ / bias_correction1));
+  return std::sqrt(sq);
+}
+
+// The same step as torch::optim::Adam's sequence of whole-buffer kernels (any device).
+double FlatAdam::StepWithTorchOps() {
   torch::NoGradGuard no_grad;
   ++step_;
   const double bias_correction1 = 1 - std::pow(beta1_, static_cast<double>(step_));
   const double bias_correction2 = 1 - std::pow(beta2_, static_cast<double>(step_));
   const at::Tensor& g = params_->grad();
+  const double norm = g.norm().item<double>();
   exp_avg_.mul_(beta1_).add_(g, 1 - beta1_);
   exp_avg_sq_.mul_(beta2_).addcmul_(g, g, 1 - beta2_);
-  at::sqrt_out(denom_, exp_avg_sq_);
-  denom_.div_(std::sqrt(bias_correction2)).add_(eps_);
+  at::Tensor denom = exp_avg_sq_.sqrt();
+  denom.div_(std::sqrt(bias_correction2)).add_(eps_);
   at::Tensor p = params_->data();
-  p.addcdiv_(exp_avg_, denom_, -lr_ / bias_correction1);
+  p.addcdiv_(exp_avg_, denom, -lr_ / bias_correction1);
+  return norm;
+}
+
+namespace {
+// target = target (1 - tau) + tau src in one pass (the order of torch's mul_ then add_(src, tau)).
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+void PolyakKernel(int64_t n, const float* __restrict src, float* __restrict dst, float keep, float tau) {
+  for (int64_t i = 0; i < n; ++i) dst[i] = dst[i] * keep + tau * src[i];
+}
+}  // namespace
+
+void PolyakUpdate(const FlatParams& src, FlatParams* dst, double tau) {
+  const at::Tensor &s = src.data(), &d = dst->data();
+  if (!s.sizes().equals(d.sizes())) throw std::logic_error("PolyakUpdate: the two buffers differ in size");
+  if (s.is_cpu()) {
+    PolyakKernel(s.numel(), s.data_ptr<float>(), d.data_ptr<float>(), static_cast<float>(1.0 - tau),
+                 static_cast<float>(tau));
+    return;
+  }
+  torch::NoGradGuard no_grad;
+  at::Tensor t = d;
+  t.mul_(1.0 - tau).add_(s, tau);
 }
 
 namespace {

@@ -43,17 +43,19 @@ class FlatParams {
   at::Tensor data_, grad_;
 };
 
-// Adam over a FlatParams buffer, with torch::optim::Adam's update term by term (same element-wise kernels in the
-// same order: m = b1 m + (1 - b1) g; v = b2 v + (1 - b2) g^2; p -= lr / (1 - b1^t) * m / (sqrt(v) / sqrt(1 - b2^t)
-// + eps)), defaults b1 0.9, b2 0.999, eps 1e-8, no weight decay. m and v share the parameters' layout.
+// Adam over a FlatParams buffer with torch::optim::Adam's update term by term, in float as torch's float kernels
+// compute it (m = b1 m + (1 - b1) g; v = b2 v + (1 - b2) g^2; p -= lr / (1 - b1^t) * m / (sqrt(v) / sqrt(1 - b2^t)
+// + eps)), defaults b1 0.9, b2 0.999, eps 1e-8, no weight decay; results agree with torch's to float rounding.
+// m and v share the parameters' layout.
 class FlatAdam {
  public:
   FlatAdam(FlatParams* params, double lr);
   FlatAdam(const FlatAdam&) = delete;
   FlatAdam& operator=(const FlatAdam&) = delete;
 
-  // One step from params->grad().
-  void Step();
+  // One step from params->grad(); returns that gradient's L2 norm (computed in the same pass). On the CPU one
+  // fused loop; elsewhere torch's kernels.
+  double Step();
   int64_t steps() const { return step_; }
 
   // Checkpoints keep torch::optim::Adam's format: `opt` is an Adam over the same parameter tensors (in its own
@@ -64,10 +66,15 @@ class FlatAdam {
   void ImportState(const torch::optim::Adam& opt);
 
  private:
+  double StepWithTorchOps();  // any device
+
   FlatParams* params_;
   double lr_, beta1_ = 0.9, beta2_ = 0.999, eps_ = 1e-8;
   int64_t step_ = 0;
-  at::Tensor exp_avg_, exp_avg_sq_, denom_;  // [numel] each
+  at::Tensor exp_avg_, exp_avg_sq_;  // [numel] each
 };
+
+// Polyak averaging dst <- (1 - tau) dst + tau src over two FlatParams of the same layout (the target critic).
+void PolyakUpdate(const FlatParams& src, FlatParams* dst, double tau);
 
 }  // namespace methods::rl
