@@ -209,10 +209,10 @@ nlohmann::json PeerCompare(const LearnBenchOptions& o, const rl::ObsSpec& spec, 
 }
 
 void PrintPeerText(const nlohmann::json& r) {
-  fmt::print("bench learn --peer: DrQ-v2 update, psl-harness (C++) vs PyTorch ({}), hidden {}, {} thread(s), "
-             "{} alternating rounds each, OPENBLAS_CORETYPE={}\n",
-             r["peer_script"].get<std::string>(), r["hidden_dim"].get<int>(), r["threads"].get<int>(),
-             r["rounds"].get<int>(), r["openblas_coretype"].get<std::string>());
+  fmt::print("bench learn --peer: DrQ-v2 update, psl-harness (C++, MLP GEMM {}) vs PyTorch ({}), hidden {}, "
+             "{} thread(s), {} alternating rounds each, OPENBLAS_CORETYPE={}\n",
+             r["gemm"].get<std::string>(), r["peer_script"].get<std::string>(), r["hidden_dim"].get<int>(),
+             r["threads"].get<int>(), r["rounds"].get<int>(), r["openblas_coretype"].get<std::string>());
   fmt::print("{:<28} {:>6} {:>6} {:>12} {:>12} {:>7}\n", "variant", "batch", "round", "ours upd/s", "torch upd/s",
              "ratio");
   for (const auto& v : r["peer"]) {
@@ -238,7 +238,8 @@ void RunPeer(const LearnBenchOptions& o) {
   nlohmann::json r = {{"hidden_dim", o.hidden}, {"threads", o.threads}, {"action_dim", o.action_dim},
                       {"rounds", o.peer_rounds}, {"seconds_per_round", o.peer_seconds},
                       {"peer_script", "methods/rl/bench/drqv2_peer.py"},
-                      {"openblas_coretype", coretype ? coretype : "(unset)"}, {"peer", nlohmann::json::array()}};
+                      {"openblas_coretype", coretype ? coretype : "(unset)"}, {"gemm", rl::DrQV2::GemmBackend()},
+                      {"peer", nlohmann::json::array()}};
   std::vector<rl::ObsSpec> specs = {rl::ObsSpec{o.state_dim, 0, 0, 0, 1}};
   if (!o.skip_pixel) specs.push_back(rl::ObsSpec{0, o.image, o.image, 3, 3});
   for (const rl::ObsSpec& spec : specs)
@@ -248,8 +249,8 @@ void RunPeer(const LearnBenchOptions& o) {
 }
 
 void PrintText(const nlohmann::json& r) {
-  fmt::print("bench learn: DrQ-v2, hidden {}, {} thread(s), action dim {}\n", r["hidden_dim"].get<int>(),
-             r["threads"].get<int>(), r["action_dim"].get<int>());
+  fmt::print("bench learn: DrQ-v2, hidden {}, {} thread(s), action dim {}, MLP GEMM {}\n", r["hidden_dim"].get<int>(),
+             r["threads"].get<int>(), r["action_dim"].get<int>(), r["gemm"].get<std::string>());
   fmt::print("{:<28} {:>6} {:>10} {:>9} {:>10} {:>9} {:>9} {:>8} {:>10}\n", "variant", "batch", "updates/s", "ms/upd",
              "sample+aug", "prep", "network", "outside", "act/s");
   for (const auto& v : r["variants"])
@@ -284,7 +285,7 @@ void AddBenchLearnCommand(CLI::App& bench) {
   cmd->callback([opt] {
     if (opt->peer) return RunPeer(*opt);
     nlohmann::json r = {{"hidden_dim", opt->hidden}, {"threads", opt->threads}, {"action_dim", opt->action_dim},
-                        {"variants", nlohmann::json::array()}};
+                        {"gemm", rl::DrQV2::GemmBackend()}, {"variants", nlohmann::json::array()}};
     r["variants"].push_back(BenchVariant(*opt, rl::ObsSpec{opt->state_dim, 0, 0, 0, 1}, opt->state_updates, 2000));
     if (!opt->skip_pixel)
       r["variants"].push_back(BenchVariant(*opt, rl::ObsSpec{0, opt->image, opt->image, 3, 3}, opt->pixel_updates, 50));

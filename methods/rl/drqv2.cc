@@ -393,6 +393,8 @@ double DrQV2::StddevAt(int64_t step) const { return impl_->stddev.At(step); }
 
 bool DrQV2::CudaAvailable() { return torch::cuda::is_available(); }
 
+std::string DrQV2::GemmBackend() { return MlpGemmBackend(); }
+
 std::vector<float> DrQV2::Act(const float* state, const uint8_t* pixels, int64_t step, bool eval) {
   Impl& m = *impl_;
   std::vector<float> a(m.action_dim);

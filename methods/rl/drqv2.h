@@ -46,6 +46,8 @@ class DrQV2 {
   double StddevAt(int64_t step) const;
   // True when the linked libtorch sees a CUDA device (what rl.device=auto picks).
   static bool CudaAvailable();
+  // The GEMM behind the update's MLPs on the CPU: "onednn" or "torch" (methods/rl/README.md, "The update").
+  static std::string GemmBackend();
   int64_t parameter_count() const;
   const std::string& device_name() const;
   const DrQV2Config& config() const { return cfg_; }

@@ -6,7 +6,9 @@
 #include <oneapi/dnnl/dnnl.h>
 #endif
 
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 namespace methods::rl {
 namespace {
@@ -27,6 +29,27 @@ bool BlasLayout(const at::Tensor& t, char* trans, int64_t* ld) {
   return false;
 }
 
+// True unless the environment sets PSL_RL_GEMM=torch (an A/B switch for benchmarks: the same update on torch's
+// BLAS). Read once.
+bool UseDnnl() {
+  static const bool use = [] {
+    const char* v = std::getenv("PSL_RL_GEMM");
+    return !(v && std::string(v) == "torch");
+  }();
+  return use;
+}
+
+}  // namespace
+
+const char* MlpGemmBackend() {
+#ifdef PSL_HAVE_DNNL
+  if (UseDnnl()) return "onednn";
+#endif
+  return "torch";
+}
+
+namespace {
+
 // c = beta * c + a @ b for [M, K] x [K, N] float views (beta 0 or 1). With oneDNN (PSL_HAVE_DNNL) on the CPU this
 // is dnnl_sgemm, whose JIT kernels use the widest vector ISA the CPU has whatever OPENBLAS_CORETYPE says
 // (methods/rl/README.md, "The update"); otherwise torch's mm/addmm (OpenBLAS).
@@ -34,7 +57,7 @@ void Gemm(at::Tensor c, const at::Tensor& a, const at::Tensor& b, float beta) {
 #ifdef PSL_HAVE_DNNL
   char ta = 0, tb = 0;
   int64_t lda = 0, ldb = 0;
-  if (c.is_cpu() && c.stride(1) == 1 && BlasLayout(a, &ta, &lda) && BlasLayout(b, &tb, &ldb)) {
+  if (UseDnnl() && c.is_cpu() && c.stride(1) == 1 && BlasLayout(a, &ta, &lda) && BlasLayout(b, &tb, &ldb)) {
     const dnnl_status_t st = dnnl_sgemm(ta, tb, c.size(0), c.size(1), a.size(1), 1.0f, a.data_ptr<float>(), lda,
                                         b.data_ptr<float>(), ldb, beta, c.data_ptr<float>(), c.stride(0));
     if (st != dnnl_success) throw std::runtime_error("dnnl_sgemm failed with status " + std::to_string(st));

@@ -11,6 +11,9 @@
 
 namespace methods::rl {
 
+// Which GEMM the blocks use: "onednn" (dnnl_sgemm) or "torch" (torch's BLAS; also with PSL_RL_GEMM=torch).
+const char* MlpGemmBackend();
+
 // Linear(S -> F) -> LayerNorm(F) -> tanh (the actor's and the critic's trunk).
 struct TrunkParams {
   at::Tensor w, b;        // [F, S], [F]
