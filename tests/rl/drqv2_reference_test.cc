@@ -164,8 +164,8 @@ class Reference {
     return out;
   }
 
-  // DrQ-v2's update as the official code writes it (methods.md §1.5): the actor loss also puts gradients on the
-  // critic, which the critic's zero_grad discards before its next step.
+  // DrQ-v2's update as the official code writes it (methods/rl/README.md, "The update"): the actor loss also
+  // puts gradients on the critic, which the critic's zero_grad discards before its next step.
   Metrics Update(const Batch& b, int64_t step) {
     const int64_t n = b.size;
     Tensor obs = Input(b.obs_state, b.obs_pixels, n), next = Input(b.next_state, b.next_pixels, n);
