@@ -254,7 +254,7 @@ DrQV2Config TestConfig() {
   DrQV2Config c;
   c.hidden_dim = 32;
   c.num_expl_steps = 0;
-  c.device = "cpu";
+  c.device = Device::kCpu;
   c.stddev_schedule = "linear(1.0,0.1,100)";
   return c;
 }
