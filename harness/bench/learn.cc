@@ -34,6 +34,8 @@ struct LearnBenchOptions {
   int state_updates = 200;
   int pixel_updates = 2;
   bool skip_pixel = false;
+  bool skip_state = false;
+  bool critic_layernorm = false;  // rl.critic_layernorm (both sides with --peer)
   std::string batches = "256,128";
   bool peer = false;         // alternate rounds with the PyTorch peer
   int peer_rounds = 3;       // rounds per side
@@ -116,6 +118,7 @@ rl::DrQV2Config BenchConfig(const LearnBenchOptions& o) {
   cfg.hidden_dim = o.hidden;
   cfg.threads = o.threads;
   cfg.num_expl_steps = 0;
+  cfg.critic_layernorm = o.critic_layernorm;
   return cfg;
 }
 
@@ -157,6 +160,7 @@ nlohmann::json PeerRound(const LearnBenchOptions& o, const rl::ObsSpec& spec, in
                                    "--threads", std::to_string(o.threads), "--seconds", fmt::format("{}", seconds),
                                    "--action-dim", std::to_string(o.action_dim), "--min-updates",
                                    spec.pixels() ? "2" : "3"};
+  if (o.critic_layernorm) argv.push_back("--critic-layernorm");
   if (spec.pixels()) {
     for (const auto& [k, v] : {std::pair{"--image", spec.height}, {"--channels", spec.channels},
                                {"--frame-stack", spec.frame_stack}}) {
@@ -209,10 +213,11 @@ nlohmann::json PeerCompare(const LearnBenchOptions& o, const rl::ObsSpec& spec, 
 }
 
 void PrintPeerText(const nlohmann::json& r) {
-  fmt::print("bench learn --peer: DrQ-v2 update, psl-harness (C++, MLP GEMM {}) vs PyTorch ({}), hidden {}, "
+  fmt::print("bench learn --peer: DrQ-v2 update, psl-harness (C++, MLP GEMM {}) vs PyTorch ({}), hidden {}{}, "
              "{} thread(s), {} alternating rounds each, OPENBLAS_CORETYPE={}\n",
              r["gemm"].get<std::string>(), r["peer_script"].get<std::string>(), r["hidden_dim"].get<int>(),
-             r["threads"].get<int>(), r["rounds"].get<int>(), r["openblas_coretype"].get<std::string>());
+             r["critic_layernorm"].get<bool>() ? ", LayerNorm Q heads" : "", r["threads"].get<int>(),
+             r["rounds"].get<int>(), r["openblas_coretype"].get<std::string>());
   fmt::print("{:<28} {:>6} {:>6} {:>12} {:>12} {:>7}\n", "variant", "batch", "round", "ours upd/s", "torch upd/s",
              "ratio");
   for (const auto& v : r["peer"]) {
@@ -236,11 +241,12 @@ void RunPeer(const LearnBenchOptions& o) {
   CheckPeerAvailable();
   const char* coretype = std::getenv("OPENBLAS_CORETYPE");
   nlohmann::json r = {{"hidden_dim", o.hidden}, {"threads", o.threads}, {"action_dim", o.action_dim},
-                      {"rounds", o.peer_rounds}, {"seconds_per_round", o.peer_seconds},
+                      {"critic_layernorm", o.critic_layernorm}, {"rounds", o.peer_rounds}, {"seconds_per_round", o.peer_seconds},
                       {"peer_script", "methods/rl/bench/drqv2_peer.py"},
                       {"openblas_coretype", coretype ? coretype : "(unset)"}, {"gemm", rl::DrQV2::GemmBackend()},
                       {"peer", nlohmann::json::array()}};
-  std::vector<rl::ObsSpec> specs = {rl::ObsSpec{o.state_dim, 0, 0, 0, 1}};
+  std::vector<rl::ObsSpec> specs;
+  if (!o.skip_state) specs.push_back(rl::ObsSpec{o.state_dim, 0, 0, 0, 1});
   if (!o.skip_pixel) specs.push_back(rl::ObsSpec{0, o.image, o.image, 3, 3});
   for (const rl::ObsSpec& spec : specs)
     for (int batch : ParseBatches(o.batches)) r["peer"].push_back(PeerCompare(o, spec, batch));
@@ -276,6 +282,9 @@ void AddBenchLearnCommand(CLI::App& bench) {
   cmd->add_option("--pixel-updates", opt->pixel_updates, "timed updates per pixel batch size")->check(CLI::Range(1, 10000));
   cmd->add_option("--batches", opt->batches, "comma-separated batch sizes");
   cmd->add_flag("--no-pixel", opt->skip_pixel, "skip the pixel variant (about 10 s per batch size at 256)");
+  cmd->add_flag("--no-state", opt->skip_state, "skip the state variant");
+  cmd->add_flag("--critic-layernorm", opt->critic_layernorm,
+                "LayerNorm after each hidden layer of the Q heads (rl.critic_layernorm; the PyTorch peer too)");
   cmd->add_flag("--peer", opt->peer,
                 "alternate rounds with the PyTorch update (methods/rl/bench/drqv2_peer.py, /usr/bin/python3 with "
                 "python3-torch) and print both rates and their ratio");
@@ -286,7 +295,8 @@ void AddBenchLearnCommand(CLI::App& bench) {
     if (opt->peer) return RunPeer(*opt);
     nlohmann::json r = {{"hidden_dim", opt->hidden}, {"threads", opt->threads}, {"action_dim", opt->action_dim},
                         {"gemm", rl::DrQV2::GemmBackend()}, {"variants", nlohmann::json::array()}};
-    r["variants"].push_back(BenchVariant(*opt, rl::ObsSpec{opt->state_dim, 0, 0, 0, 1}, opt->state_updates, 2000));
+    if (!opt->skip_state)
+      r["variants"].push_back(BenchVariant(*opt, rl::ObsSpec{opt->state_dim, 0, 0, 0, 1}, opt->state_updates, 2000));
     if (!opt->skip_pixel)
       r["variants"].push_back(BenchVariant(*opt, rl::ObsSpec{0, opt->image, opt->image, 3, 3}, opt->pixel_updates, 50));
     if (opt->json) fmt::print("{}\n", r.dump(1));

@@ -93,6 +93,13 @@ nn::Sequential Mlp(int64_t in, int hidden, int64_t out) {
   return nn::Sequential(nn::Linear(in, hidden), nn::ReLU(), nn::Linear(hidden, hidden), nn::ReLU(),
                         nn::Linear(hidden, out));
 }
+// The critic head with LayerNorm after each hidden Linear (rl.critic_layernorm): bounds the features the last
+// layer sees, a known stabilizer of TD learning with growing value targets.
+nn::Sequential NormMlp(int64_t in, int hidden, int64_t out) {
+  auto ln = [hidden] { return nn::LayerNorm(nn::LayerNormOptions({hidden})); };
+  return nn::Sequential(nn::Linear(in, hidden), ln(), nn::ReLU(), nn::Linear(hidden, hidden), ln(), nn::ReLU(),
+                        nn::Linear(hidden, out));
+}
 
 struct ActorImpl : nn::Module {
   nn::Sequential trunk, policy;
@@ -108,8 +115,9 @@ struct CriticImpl : nn::Module {
   nn::Sequential trunk, q1, q2;
   CriticImpl(int64_t repr_dim, int action_dim, const DrQV2Config& c) {
     trunk = register_module("trunk", Trunk(repr_dim, c.feature_dim));
-    q1 = register_module("q1", Mlp(c.feature_dim + action_dim, c.hidden_dim, 1));
-    q2 = register_module("q2", Mlp(c.feature_dim + action_dim, c.hidden_dim, 1));
+    auto head = c.critic_layernorm ? NormMlp : Mlp;
+    q1 = register_module("q1", head(c.feature_dim + action_dim, c.hidden_dim, 1));
+    q2 = register_module("q2", head(c.feature_dim + action_dim, c.hidden_dim, 1));
   }
   std::pair<Tensor, Tensor> forward(const Tensor& z, const Tensor& action) {
     Tensor ha = torch::cat({trunk->forward(z), action}, 1);
@@ -140,23 +148,36 @@ std::vector<Tensor> Layout(const nn::Sequential& trunk, const std::vector<nn::Se
   return out;
 }
 
-// The blocks of a trunk + K heads network (Actor or Critic) as views of `buf`, a buffer in Layout() order.
+// The blocks of a trunk + K heads network (Actor or Critic) as views of `buf`, a buffer in Layout() order. Each
+// head's parameters in Sequential order: w1 b1 w2 b2 w3 b3, or with LayerNorm (NormMlp) w1 b1 ln1_w ln1_b w2 b2
+// ln2_w ln2_b w3 b3; the trunk's four come first.
 struct NetView {
   TrunkParams trunk;
   HeadsParams heads;
 };
 NetView MakeNetView(const FlatParams& f, const Tensor& buf, int64_t k, int64_t in, int64_t hidden, int64_t out,
-                    double ln_eps) {
+                    bool layernorm, double ln_eps) {
   NetView v;
   v.trunk = {f.View(buf, 0), f.View(buf, 1), f.View(buf, 2), f.View(buf, 3), ln_eps};
   HeadsParams& h = v.heads;
   h.k = k;
-  h.w1 = f.Span(buf, 4 + 0 * k, k, {k * hidden, in});
-  h.b1 = f.Span(buf, 4 + 1 * k, k, {k * hidden});
-  h.w2 = f.Span(buf, 4 + 2 * k, k, {k, hidden, hidden});
-  h.b2 = f.Span(buf, 4 + 3 * k, k, {k, hidden});
-  h.w3 = f.Span(buf, 4 + 4 * k, k, {k, out, hidden});
-  h.b3 = f.Span(buf, 4 + 5 * k, k, {k, out});
+  int64_t i = 0;  // position of the next parameter within a head
+  auto next = [&](std::vector<int64_t> sizes) { return f.Span(buf, 4 + k * i++, k, sizes); };
+  h.w1 = next({k * hidden, in});
+  h.b1 = next({k * hidden});
+  if (layernorm) {
+    h.ln1_w = next({k, hidden});
+    h.ln1_b = next({k, hidden});
+  }
+  h.w2 = next({k, hidden, hidden});
+  h.b2 = next({k, hidden});
+  if (layernorm) {
+    h.ln2_w = next({k, hidden});
+    h.ln2_b = next({k, hidden});
+  }
+  h.w3 = next({k, out, hidden});
+  h.b3 = next({k, out});
+  h.ln_eps = ln_eps;
   return v;
 }
 
@@ -177,6 +198,10 @@ struct Workspace {
   Tensor da;               // dLoss/d(policy action) [B, A]
   Tensor dz;               // dLoss/d(encoder output) [B, repr_dim], pixels only
 };
+
+// Share of action components whose tanh output is within 0.01 of a bound: a saturated tanh has almost no
+// gradient, so a policy stuck there learns slowly (one of the collapse candidates).
+constexpr double kSaturated = 0.99;
 
 }  // namespace
 
@@ -217,12 +242,12 @@ struct DrQV2::Impl {
   }
 
   void Flatten(const DrQV2Config& cfg);
-  void EnsureWorkspace(int64_t batch, int feature_dim);
+  void EnsureWorkspace(int64_t batch, const DrQV2Config& cfg);
   void ActorMean(const Tensor& z);
   void CriticQ(const NetView& p, const Tensor& z, const Tensor& action);
   Tensor Target(const Tensor& next, const Tensor& reward, const Tensor& discount, double std_now, double clip);
   void UpdateCritic(const Tensor& z, const Tensor& action, const Tensor& target, Metrics* out);
-  void UpdateActor(const Tensor& zd, double std_now, double clip, Metrics* out);
+  void UpdateActor(const Tensor& zd, double std_now, const DrQV2Config& cfg, Metrics* out);
 };
 
 // Moves the actor's, critic's and target critic's parameters into flat buffers and builds the block views.
@@ -232,29 +257,31 @@ void DrQV2::Impl::Flatten(const DrQV2Config& cfg) {
   critic_flat = std::make_unique<FlatParams>(Layout(critic->trunk, {critic->q1, critic->q2}));
   target_flat = std::make_unique<FlatParams>(Layout(critic_target->trunk, {critic_target->q1, critic_target->q2}));
   const int64_t f = cfg.feature_dim, h = cfg.hidden_dim;
-  actor_p = MakeNetView(*actor_flat, actor_flat->data(), 1, f, h, action_dim, eps);
-  actor_g = MakeNetView(*actor_flat, actor_flat->grad(), 1, f, h, action_dim, eps);
-  critic_p = MakeNetView(*critic_flat, critic_flat->data(), 2, f + action_dim, h, 1, eps);
-  critic_g = MakeNetView(*critic_flat, critic_flat->grad(), 2, f + action_dim, h, 1, eps);
-  target_p = MakeNetView(*target_flat, target_flat->data(), 2, f + action_dim, h, 1, eps);
+  const bool ln = cfg.critic_layernorm;
+  actor_p = MakeNetView(*actor_flat, actor_flat->data(), 1, f, h, action_dim, false, eps);
+  actor_g = MakeNetView(*actor_flat, actor_flat->grad(), 1, f, h, action_dim, false, eps);
+  critic_p = MakeNetView(*critic_flat, critic_flat->data(), 2, f + action_dim, h, 1, ln, eps);
+  critic_g = MakeNetView(*critic_flat, critic_flat->grad(), 2, f + action_dim, h, 1, ln, eps);
+  target_p = MakeNetView(*target_flat, target_flat->data(), 2, f + action_dim, h, 1, ln, eps);
   actor_adam = std::make_unique<FlatAdam>(actor_flat.get(), cfg.lr);
   critic_adam = std::make_unique<FlatAdam>(critic_flat.get(), cfg.lr);
 }
 
-void DrQV2::Impl::EnsureWorkspace(int64_t b, int f) {
+void DrQV2::Impl::EnsureWorkspace(int64_t b, const DrQV2Config& cfg) {
   if (ws.batch == b) return;
+  const int64_t f = cfg.feature_dim;
   const auto opt = torch::TensorOptions().dtype(torch::kFloat).device(device);
   const int64_t h = actor_p.heads.w2.size(1), a = action_dim;
   ws = Workspace{};
   ws.batch = b;
   ws.actor_trunk = MakeTrunkActs(b, f, opt, torch::empty({b, f}, opt));
-  ws.actor_heads = MakeHeadsActs(b, 1, h, a, opt);
+  ws.actor_heads = MakeHeadsActs(b, 1, h, a, false, opt);
   for (Tensor* t : {&ws.mu, &ws.action, &ws.scratch, &ws.dmu, &ws.da}) *t = torch::empty({b, a}, opt);
   ws.noise_cpu = torch::empty({b, a}, torch::kFloat);
   ws.noise = device.is_cpu() ? ws.noise_cpu : torch::empty({b, a}, opt);
   ws.critic_x = torch::empty({b, f + a}, opt);
   ws.critic_trunk = MakeTrunkActs(b, f, opt, ws.critic_x.narrow(1, 0, f));
-  ws.critic_heads = MakeHeadsActs(b, 2, h, 1, opt);
+  ws.critic_heads = MakeHeadsActs(b, 2, h, 1, cfg.critic_layernorm, opt);
   ws.dq = torch::empty({b, 2}, opt);
   ws.dt = torch::empty({b, f}, opt);
   if (spec.pixels()) ws.dz = torch::empty({b, repr_dim}, opt);
@@ -303,6 +330,7 @@ void DrQV2::Impl::UpdateCritic(const Tensor& z, const Tensor& action, const Tens
   (*out)["rl.critic_loss"] = loss.item<double>();
   (*out)["rl.critic_q"] = q1.mean().item<double>();
   (*out)["rl.critic_target"] = target.mean().item<double>();
+  (*out)["rl.critic_target_max"] = target.max().item<double>();
   (*out)["rl.td_error"] = (q1 - target).abs().mean().item<double>();
   (*out)["rl.critic_grad_norm"] = critic_adam->Step();
   if (spec.pixels()) {
@@ -318,16 +346,22 @@ void DrQV2::Impl::UpdateCritic(const Tensor& z, const Tensor& action, const Tens
   }
 }
 
-// Actor step on detached features: L = -mean(min(Q1, Q2)(zd, a~)) with the just-updated critic, a~ = the clipped
-// noisy policy action. Only dL/da~ is taken through the critic (its weights are not trained by this loss).
-void DrQV2::Impl::UpdateActor(const Tensor& zd, double std_now, double clip, Metrics* out) {
+// Actor step on detached features: L = -mean(min(Q1, Q2)(zd, a~)) + reg * mean(sum_i u_i^2) with the just-updated
+// critic, a~ = the clipped noisy policy action, u the pre-tanh mean, reg = rl.actor_preact_reg (methods/rl/README.md
+// "Diagnostics": a saturated tanh passes almost no gradient). Only dL/da~ is taken through the critic (its
+// weights are not trained by this loss).
+void DrQV2::Impl::UpdateActor(const Tensor& zd, double std_now, const DrQV2Config& cfg, Metrics* out) {
   ActorMean(zd);
   DrawNoise();
-  ClippedSampleInto(ws.mu, std_now, clip, ws.noise, ws.scratch, ws.action);
+  ClippedSampleInto(ws.mu, std_now, cfg.stddev_clip, ws.noise, ws.scratch, ws.action);
   CriticQ(critic_p, zd, ws.action);
   const Tensor& q = ws.critic_heads.y;
   const Tensor q1 = q.narrow(1, 0, 1), q2 = q.narrow(1, 1, 1);
-  (*out)["rl.actor_loss"] = (-torch::min(q1, q2).mean()).item<double>();
+  const Tensor& u = ws.actor_heads.y;
+  Tensor loss = -torch::min(q1, q2).mean();
+  if (cfg.actor_preact_reg > 0) loss = loss + cfg.actor_preact_reg * u.pow(2).sum(1).mean();
+  (*out)["rl.actor_loss"] = loss.item<double>();
+  (*out)["rl.actor_saturation"] = (ws.mu.abs() > kSaturated).to(torch::kFloat).mean().item<double>();
   // Gradient of -mean(min(Q1, Q2)): -1/B to the smaller head, split in halves on ties (as torch's min backward).
   const Tensor w1 = (q1 < q2).to(torch::kFloat) + 0.5 * (q1 == q2).to(torch::kFloat);
   const double g = -1.0 / static_cast<double>(q.size(0));
@@ -337,6 +371,7 @@ void DrQV2::Impl::UpdateActor(const Tensor& zd, double std_now, double clip, Met
   HeadsBackward(critic_p.heads, ws.critic_x, ws.dq, &ws.critic_heads, nullptr, ws.da, f);
   // Straight-through sample: dL/dmu = dL/da~; then through the actor's tanh, heads and trunk.
   at::tanh_backward_out(ws.dmu, ws.da, ws.mu);
+  if (cfg.actor_preact_reg > 0) ws.dmu.add_(u, 2.0 * cfg.actor_preact_reg / static_cast<double>(q.size(0)));
   HeadsBackward(actor_p.heads, ws.actor_trunk.t, ws.dmu, &ws.actor_heads, &actor_g.heads, ws.dt, 0);
   TrunkBackward(actor_p.trunk, zd, ws.dt, &ws.actor_trunk, &actor_g.trunk, Tensor());
   (*out)["rl.actor_grad_norm"] = actor_adam->Step();
@@ -349,7 +384,7 @@ DrQV2::DrQV2(const DrQV2Config& cfg, const ObsSpec& spec, int action_dim, uint64
   Impl& m = *impl_;
   m.spec = spec;
   m.action_dim = action_dim;
-  m.stddev = ParseSchedule(cfg.stddev_schedule);
+  m.stddev = ParseSchedule(cfg.stddev_schedule, cfg.planned_agent_steps);
   m.rng.seed(seed);
   at::set_num_threads(cfg.threads);
   const bool cuda = torch::cuda::is_available();
@@ -423,7 +458,7 @@ Metrics DrQV2::Update(const Batch& b, int64_t step) {
   Tensor reward = torch::from_blob(const_cast<float*>(b.reward.data()), {n, 1}).to(m.device);
   Tensor discount = torch::from_blob(const_cast<float*>(b.discount.data()), {n, 1}).to(m.device);
   const double std_now = StddevAt(step);
-  m.EnsureWorkspace(n, cfg_.feature_dim);
+  m.EnsureWorkspace(n, cfg_);
   const auto t1 = std::chrono::steady_clock::now();
 
   Metrics out;
@@ -431,13 +466,27 @@ Metrics DrQV2::Update(const Batch& b, int64_t step) {
   torch::NoGradGuard no_grad;
   const Tensor target = m.Target(next, reward, discount, std_now, cfg_.stddev_clip);
   m.UpdateCritic(z, action, target, &out);
-  m.UpdateActor(z.detach(), std_now, cfg_.stddev_clip, &out);
+  // With rl.actor_update_every k > 1 the actor steps on every k-th update only (TD3's delayed policy updates); the
+  // update's index follows from the agent step (one update every update_every_steps), so a resumed cell keeps the
+  // phase.
+  if ((step / cfg_.update_every_steps) % cfg_.actor_update_every == 0)
+    m.UpdateActor(z.detach(), std_now, cfg_, &out);
   PolyakUpdate(*m.critic_flat, m.target_flat.get(), cfg_.critic_tau);
   const auto t2 = std::chrono::steady_clock::now();
   out["rl.stddev"] = std_now;
   out["time.update_prep_s"] = Seconds(t0, t1);
   out["time.update_nn_s"] = Seconds(t1, t2);
   return out;
+}
+
+double DrQV2::Value(const float* state, const uint8_t* pixels, const std::vector<float>& action) {
+  Impl& m = *impl_;
+  if (static_cast<int>(action.size()) != m.action_dim)
+    throw std::invalid_argument(fmt::format("DrQV2::Value: action has {} values, expected {}", action.size(), m.action_dim));
+  torch::NoGradGuard no_grad;
+  Tensor a = torch::from_blob(const_cast<float*>(action.data()), {1, m.action_dim}).to(m.device);
+  auto [q1, q2] = m.critic->forward(m.Encode(m.Input(state, pixels, 1)), a);
+  return torch::min(q1, q2).item<double>();
 }
 
 namespace {

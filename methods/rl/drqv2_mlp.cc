@@ -6,6 +6,7 @@
 #include <oneapi/dnnl/dnnl.h>
 #endif
 
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,104 @@ void Linear(at::Tensor out, const at::Tensor& x, const at::Tensor& w, const at::
 // Column block j (of width `w`) of a [B, K*w] activation buffer: head j's part, row stride K*w.
 at::Tensor Block(const at::Tensor& t, int64_t j, int64_t w) { return t.narrow(1, j * w, w); }
 
+// One head's LayerNorm + ReLU on one row of H pre-activations `v`, in place (nn::LayerNorm: biased variance,
+// rstd = 1 / sqrt(var + eps), y = (v - mean) * rstd * g + beta; then max(y, 0)); the normalised values go to `n`.
+// Moments in double, two passes. Returns rstd.
+float LayerNormReluRow(float* v, float* n, const float* g, const float* beta, int64_t h, double eps) {
+  double sum = 0;
+  for (int64_t i = 0; i < h; ++i) sum += v[i];
+  const double mean = sum / static_cast<double>(h);
+  double sq = 0;
+  for (int64_t i = 0; i < h; ++i) sq += (v[i] - mean) * (v[i] - mean);
+  const float rstd = static_cast<float>(1.0 / std::sqrt(sq / static_cast<double>(h) + eps));
+  const float m = static_cast<float>(mean);
+  for (int64_t i = 0; i < h; ++i) {
+    n[i] = (v[i] - m) * rstd;
+    const float y = n[i] * g[i] + beta[i];
+    v[i] = y > 0.0f ? y : 0.0f;
+  }
+  return rstd;
+}
+
+// Backward of LayerNormReluRow for one row: `d` holds dLoss/d(ReLU output) and receives dLoss/dv; `r` is the ReLU
+// output (its mask), `n` the normalised values. Adds this row's gain and shift gradients into dg and db when they
+// are not null.
+void LayerNormReluRowBackward(float* d, const float* r, const float* n, float rstd, const float* g, float* dg,
+                              float* db, int64_t h) {
+  double s1 = 0, s2 = 0;  // sums of dLoss/dn and of dLoss/dn * n
+  for (int64_t i = 0; i < h; ++i) {
+    const float dy = r[i] > 0.0f ? d[i] : 0.0f;
+    if (dg) {
+      dg[i] += dy * n[i];
+      db[i] += dy;
+    }
+    const float dn = dy * g[i];
+    d[i] = dn;
+    s1 += dn;
+    s2 += static_cast<double>(dn) * n[i];
+  }
+  const float m1 = static_cast<float>(s1 / static_cast<double>(h)), m2 = static_cast<float>(s2 / static_cast<double>(h));
+  for (int64_t i = 0; i < h; ++i) d[i] = rstd * (d[i] - m1 - n[i] * m2);
+}
+
+// Per head LayerNorm + ReLU of the [B, K*H] pre-activations `v`, in place; gains and shifts g, beta [K, H]; the
+// normalised values into n [B, K*H], rstd into [B, K]. The CPU runs the row loops; other devices torch's ops.
+void HeadsLayerNormRelu(at::Tensor v, const at::Tensor& g, const at::Tensor& beta, double eps, at::Tensor n,
+                        at::Tensor rstd) {
+  const int64_t rows = v.size(0), k = g.size(0), h = g.size(1);
+  if (!v.is_cpu()) {
+    const at::Tensor x = v.view({rows, k, h});
+    auto [var, mean] = at::var_mean(x, {2}, /*unbiased=*/false, /*keepdim=*/true);
+    const at::Tensor r = (var + eps).rsqrt_();
+    n.view({rows, k, h}).copy_((x - mean) * r);
+    rstd.copy_(r.view({rows, k}));
+    at::relu_out(v, (n.view({rows, k, h}) * g + beta).view({rows, k * h}));
+    return;
+  }
+  float *pv = v.data_ptr<float>(), *pn = n.data_ptr<float>(), *pr = rstd.data_ptr<float>();
+  const float *pg = g.data_ptr<float>(), *pb = beta.data_ptr<float>();
+  for (int64_t b = 0; b < rows; ++b)
+    for (int64_t j = 0; j < k; ++j) {
+      const int64_t o = (b * k + j) * h;
+      pr[b * k + j] = LayerNormReluRow(pv + o, pn + o, pg + j * h, pb + j * h, h, eps);
+    }
+}
+
+// Backward of HeadsLayerNormRelu: d [B, K*H] holds dLoss/d(ReLU output) and receives dLoss/dv; r is the ReLU
+// output. The gain and shift gradients [K, H] go into dg and db when they are defined.
+void HeadsLayerNormReluBackward(at::Tensor d, const at::Tensor& r, const at::Tensor& n, const at::Tensor& rstd,
+                                const at::Tensor& g, at::Tensor dg, at::Tensor db) {
+  const int64_t rows = d.size(0), k = g.size(0), h = g.size(1);
+  const bool params = dg.defined();
+  if (!d.is_cpu()) {
+    const at::Tensor dy = (d * (r > 0)).view({rows, k, h}), xn = n.view({rows, k, h});
+    if (params) {
+      at::sum_out(dg, dy * xn, {0});
+      at::sum_out(db, dy, {0});
+    }
+    const at::Tensor dn = dy * g;
+    const at::Tensor dv = rstd.view({rows, k, 1}) *
+                          (dn - dn.mean({2}, true) - xn * (dn * xn).mean({2}, true));
+    d.copy_(dv.view({rows, k * h}));
+    return;
+  }
+  if (params) {
+    dg.zero_();
+    db.zero_();
+  }
+  float* pd = d.data_ptr<float>();
+  const float *pr = r.data_ptr<float>(), *pn = n.data_ptr<float>(), *ps = rstd.data_ptr<float>(),
+              *pg = g.data_ptr<float>();
+  float* pdg = params ? dg.data_ptr<float>() : nullptr;
+  float* pdb = params ? db.data_ptr<float>() : nullptr;
+  for (int64_t b = 0; b < rows; ++b)
+    for (int64_t j = 0; j < k; ++j) {
+      const int64_t o = (b * k + j) * h;
+      LayerNormReluRowBackward(pd + o, pr + o, pn + o, ps[b * k + j], pg + j * h, params ? pdg + j * h : nullptr,
+                               params ? pdb + j * h : nullptr, h);
+    }
+}
+
 }  // namespace
 
 TrunkActs MakeTrunkActs(int64_t batch, int64_t features, const at::TensorOptions& opt, at::Tensor t) {
@@ -109,22 +208,28 @@ void TrunkBackward(const TrunkParams& p, const at::Tensor& x, const at::Tensor& 
   if (dx.defined()) Gemm(dx, du, p.w, 0.0f);
 }
 
-HeadsActs MakeHeadsActs(int64_t batch, int64_t k, int64_t hidden, int64_t out, const at::TensorOptions& opt) {
+HeadsActs MakeHeadsActs(int64_t batch, int64_t k, int64_t hidden, int64_t out, bool layernorm,
+                        const at::TensorOptions& opt) {
   HeadsActs a;
-  a.h1 = at::empty({batch, k * hidden}, opt);
-  a.h2 = at::empty({batch, k * hidden}, opt);
+  for (at::Tensor* t : {&a.h1, &a.h2, &a.dh1, &a.dh2}) *t = at::empty({batch, k * hidden}, opt);
   a.y = at::empty({batch, k * out}, opt);
-  a.dh1 = at::empty({batch, k * hidden}, opt);
-  a.dh2 = at::empty({batch, k * hidden}, opt);
+  if (layernorm) {
+    a.n1 = at::empty({batch, k * hidden}, opt);
+    a.n2 = at::empty({batch, k * hidden}, opt);
+    a.rstd1 = at::empty({batch, k}, opt);
+    a.rstd2 = at::empty({batch, k}, opt);
+  }
   return a;
 }
 
 void HeadsForward(const HeadsParams& p, const at::Tensor& x, HeadsActs* a) {
   const int64_t h = p.w2.size(1), o = p.w3.size(1);
   Linear(a->h1, x, p.w1, p.b1);
-  a->h1.relu_();
+  if (p.layernorm()) HeadsLayerNormRelu(a->h1, p.ln1_w, p.ln1_b, p.ln_eps, a->n1, a->rstd1);
+  else a->h1.relu_();
   for (int64_t j = 0; j < p.k; ++j) Linear(Block(a->h2, j, h), Block(a->h1, j, h), p.w2[j], p.b2[j]);
-  a->h2.relu_();
+  if (p.layernorm()) HeadsLayerNormRelu(a->h2, p.ln2_w, p.ln2_b, p.ln_eps, a->n2, a->rstd2);
+  else a->h2.relu_();
   for (int64_t j = 0; j < p.k; ++j) Linear(Block(a->y, j, o), Block(a->h2, j, h), p.w3[j], p.b3[j]);
 }
 
@@ -141,7 +246,10 @@ void HeadsBackward(const HeadsParams& p, const at::Tensor& x, const at::Tensor& 
     at::Tensor gb = g->b3.view({-1});
     at::sum_out(gb, dy, {0});
   }
-  at::threshold_backward_out(a->dh2, a->dh2, a->h2, 0);
+  if (p.layernorm())
+    HeadsLayerNormReluBackward(a->dh2, a->h2, a->n2, a->rstd2, p.ln2_w, g ? g->ln2_w : at::Tensor(),
+                               g ? g->ln2_b : at::Tensor());
+  else at::threshold_backward_out(a->dh2, a->dh2, a->h2, 0);
   // Layer 2, then the ReLU of layer 1.
   for (int64_t j = 0; j < p.k; ++j) {
     at::Tensor dh2_j = Block(a->dh2, j, h), dh1_j = Block(a->dh1, j, h);
@@ -152,7 +260,10 @@ void HeadsBackward(const HeadsParams& p, const at::Tensor& x, const at::Tensor& 
     at::Tensor gb = g->b2.view({-1});
     at::sum_out(gb, a->dh2, {0});
   }
-  at::threshold_backward_out(a->dh1, a->dh1, a->h1, 0);
+  if (p.layernorm())
+    HeadsLayerNormReluBackward(a->dh1, a->h1, a->n1, a->rstd1, p.ln1_w, g ? g->ln1_w : at::Tensor(),
+                               g ? g->ln1_b : at::Tensor());
+  else at::threshold_backward_out(a->dh1, a->dh1, a->h1, 0);
   // Layer 1: one GEMM over the stacked heads for the weights, and one for the input (summing the heads).
   if (g) {
     at::Tensor gb = g->b1;

@@ -36,22 +36,30 @@ void TrunkForward(const TrunkParams& p, const at::Tensor& x, TrunkActs* a);
 void TrunkBackward(const TrunkParams& p, const at::Tensor& x, const at::Tensor& dt, TrunkActs* a,
                    const TrunkParams* g, at::Tensor dx);
 
-// K parallel MLPs Linear(in -> H) -> ReLU -> Linear(H -> H) -> ReLU -> Linear(H -> O) on one shared input (the
-// actor: K = 1; the twin critic heads: K = 2). Layer 1 of all heads is one GEMM with their weights stacked
-// [K*H, in]; layers 2 and 3 are one GEMM per head, on column blocks of the [B, K*H] activations. Each head's
-// arithmetic is that of a separate nn::Linear chain.
+// K parallel MLPs Linear(in -> H) -> [LayerNorm(H)] -> ReLU -> Linear(H -> H) -> [LayerNorm(H)] -> ReLU ->
+// Linear(H -> O) on one shared input (the actor: K = 1; the twin critic heads: K = 2; the LayerNorms with
+// rl.critic_layernorm). Layer 1 of all heads is one GEMM with their weights stacked [K*H, in]; layers 2 and 3 are
+// one GEMM per head, on column blocks of the [B, K*H] activations; each head's LayerNorm normalises its own H
+// columns with its own gain and shift. Each head's arithmetic is that of a separate nn::Linear chain.
 struct HeadsParams {
   int64_t k = 1;
   at::Tensor w1, b1;  // [K*H, in], [K*H]
   at::Tensor w2, b2;  // [K, H, H], [K, H]
   at::Tensor w3, b3;  // [K, O, H], [K, O]
+  // LayerNorm gains and shifts after layers 1 and 2, [K, H] each; undefined: no LayerNorm.
+  at::Tensor ln1_w, ln1_b, ln2_w, ln2_b;
+  double ln_eps = 1e-5;
+  bool layernorm() const { return ln1_w.defined(); }
 };
 struct HeadsActs {
   at::Tensor h1, h2;    // ReLU outputs, [B, K*H]
   at::Tensor y;         // outputs, [B, K*O]: head j's in columns [j*O, (j+1)*O)
   at::Tensor dh1, dh2;  // workspace, [B, K*H]
+  // With LayerNorm: the normalised pre-activations (x - mean) * rstd, [B, K*H], and rstd per row and head, [B, K].
+  at::Tensor n1, n2, rstd1, rstd2;
 };
-HeadsActs MakeHeadsActs(int64_t batch, int64_t k, int64_t hidden, int64_t out, const at::TensorOptions& opt);
+HeadsActs MakeHeadsActs(int64_t batch, int64_t k, int64_t hidden, int64_t out, bool layernorm,
+                        const at::TensorOptions& opt);
 void HeadsForward(const HeadsParams& p, const at::Tensor& x, HeadsActs* a);
 // From dy = dLoss/dy [B, K*O]: parameter gradients into `g` when it is not null, and dLoss/dx for the input
 // columns [dx_col0, dx_col0 + dx.size(1)) into `dx` when it is defined (the sum over heads).

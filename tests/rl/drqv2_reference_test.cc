@@ -1,6 +1,7 @@
-// The learner's hand-written DrQ-v2 update against a plain libtorch one (autograd, nn::Linear, torch::optim::Adam,
-// per-parameter Polyak averaging) started from the same checkpoint, with the same batches and the same noise
-// draws: losses, metrics, parameters and Adam moments must agree after one and after several updates, and a
+// The learner's hand-written DrQ-v2 update against a plain libtorch one (autograd, nn::Linear, nn::LayerNorm,
+// torch::optim::Adam, per-parameter Polyak averaging) started from the same checkpoint, with the same batches and
+// the same noise draws: losses, metrics, parameters and Adam moments must agree after one and after several
+// updates, with each of the learner's options (pre-tanh penalty, delayed actor, LayerNorm critic heads), and a
 // checkpoint written by the plain version must load into the learner and continue the same way.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -47,6 +48,10 @@ nn::Sequential RefTrunk(int64_t in, int f) {
 nn::Sequential RefMlp(int64_t in, int h, int64_t out) {
   return nn::Sequential(nn::Linear(in, h), nn::ReLU(), nn::Linear(h, h), nn::ReLU(), nn::Linear(h, out));
 }
+nn::Sequential RefNormMlp(int64_t in, int h, int64_t out) {
+  return nn::Sequential(nn::Linear(in, h), nn::LayerNorm(nn::LayerNormOptions({h})), nn::ReLU(), nn::Linear(h, h),
+                        nn::LayerNorm(nn::LayerNormOptions({h})), nn::ReLU(), nn::Linear(h, out));
+}
 
 struct RefActorImpl : nn::Module {
   nn::Sequential trunk, policy;
@@ -54,7 +59,7 @@ struct RefActorImpl : nn::Module {
     trunk = register_module("trunk", RefTrunk(repr, c.feature_dim));
     policy = register_module("policy", RefMlp(c.feature_dim, c.hidden_dim, a));
   }
-  Tensor forward(const Tensor& z) { return torch::tanh(policy->forward(trunk->forward(z))); }
+  Tensor preactivation(const Tensor& z) { return policy->forward(trunk->forward(z)); }
 };
 TORCH_MODULE(RefActor);
 
@@ -62,8 +67,9 @@ struct RefCriticImpl : nn::Module {
   nn::Sequential trunk, q1, q2;
   RefCriticImpl(int64_t repr, int a, const DrQV2Config& c) {
     trunk = register_module("trunk", RefTrunk(repr, c.feature_dim));
-    q1 = register_module("q1", RefMlp(c.feature_dim + a, c.hidden_dim, 1));
-    q2 = register_module("q2", RefMlp(c.feature_dim + a, c.hidden_dim, 1));
+    auto head = c.critic_layernorm ? RefNormMlp : RefMlp;
+    q1 = register_module("q1", head(c.feature_dim + a, c.hidden_dim, 1));
+    q2 = register_module("q2", head(c.feature_dim + a, c.hidden_dim, 1));
   }
   std::pair<Tensor, Tensor> forward(const Tensor& z, const Tensor& a) {
     Tensor h = torch::cat({trunk->forward(z), a}, 1);
@@ -165,7 +171,9 @@ class Reference {
   }
 
   // DrQ-v2's update as the official code writes it (methods/rl/README.md, "The update"): the actor loss also
-  // puts gradients on the critic, which the critic's zero_grad discards before its next step.
+  // puts gradients on the critic, which the critic's zero_grad discards before its next step. The options as
+  // config.h describes them: the actor steps when (step / update_every_steps) % actor_update_every == 0 (and only
+  // then draws its noise), its loss adds actor_preact_reg * mean(sum u^2) of the pre-tanh mean u.
   Metrics Update(const Batch& b, int64_t step) {
     const int64_t n = b.size;
     Tensor obs = Input(b.obs_state, b.obs_pixels, n), next = Input(b.next_state, b.next_pixels, n);
@@ -178,7 +186,7 @@ class Reference {
     {
       torch::NoGradGuard g;
       Tensor nz = Encode(next);
-      auto [t1, t2] = target_->forward(nz, Sample(actor_->forward(nz), s, n));
+      auto [t1, t2] = target_->forward(nz, Sample(torch::tanh(actor_->preactivation(nz)), s, n));
       target = reward + discount * torch::min(t1, t2);
     }
     auto [q1, q2] = critic_->forward(z, action);
@@ -190,19 +198,25 @@ class Reference {
     if (encoder_) m["rl.encoder_grad_norm"] = GradNorm(*encoder_);
     critic_opt_->step();
     if (encoder_opt_) encoder_opt_->step();
-    Tensor zd = z.detach();
-    auto [p1, p2] = critic_->forward(zd, Sample(actor_->forward(zd), s, n));
-    Tensor la = -torch::min(p1, p2).mean();
-    actor_opt_->zero_grad();
-    la.backward();
-    m["rl.actor_grad_norm"] = GradNorm(*actor_);
-    actor_opt_->step();
+    if ((step / cfg_.update_every_steps) % cfg_.actor_update_every == 0) {
+      Tensor zd = z.detach();
+      Tensor u = actor_->preactivation(zd), mu = torch::tanh(u);
+      auto [p1, p2] = critic_->forward(zd, Sample(mu, s, n));
+      Tensor la = -torch::min(p1, p2).mean() + cfg_.actor_preact_reg * u.pow(2).sum(1).mean();
+      actor_opt_->zero_grad();
+      la.backward();
+      m["rl.actor_grad_norm"] = GradNorm(*actor_);
+      actor_opt_->step();
+      m["rl.actor_loss"] = la.item<double>();
+      m["rl.actor_saturation"] = (mu.detach().abs() > 0.99).to(torch::kFloat).mean().item<double>();
+    }
     Polyak(*target_, *critic_, cfg_.critic_tau);
     m["rl.critic_loss"] = lc.item<double>();
-    m["rl.actor_loss"] = la.item<double>();
     m["rl.critic_q"] = q1.mean().item<double>();
     m["rl.critic_target"] = target.mean().item<double>();
+    m["rl.critic_target_max"] = target.max().item<double>();
     m["rl.td_error"] = (q1 - target).abs().mean().item<double>();
+    m["rl.stddev"] = s;
     return m;
   }
 
@@ -291,11 +305,17 @@ void ExpectClose(const Tensor& got, const Tensor& want, const std::string& what)
   EXPECT_LE(err, kRelTol * std::max(scale, 1e-6)) << what << ": max |diff| " << err << ", max |want| " << scale;
 }
 
+// Every metric of the reference within tolerance, and no learner metric the reference lacks (timings aside): an
+// update without an actor step reports no actor metrics. The tolerance is relative to max(|value|, 0.1): means
+// such as rl.critic_target sum terms of either sign (rewards ~ N(0, 1)), so their float rounding scales with the
+// terms (0.1 to 1 here), not with the mean (seen: 2e-7 on a mean of -0.015 with LayerNorm heads).
 void ExpectMetricsClose(const Metrics& got, const Metrics& want, int update) {
   for (const auto& [k, v] : want) {
     ASSERT_TRUE(got.count(k)) << "update " << update << ": the learner reports no " << k;
-    EXPECT_NEAR(got.at(k), v, kRelTol * std::max(std::abs(v), 1e-3)) << "update " << update << ", " << k;
+    EXPECT_NEAR(got.at(k), v, kRelTol * std::max(std::abs(v), 0.1)) << "update " << update << ", " << k;
   }
+  for (const auto& [k, v] : got)
+    EXPECT_TRUE(want.count(k) || k.rfind("time.", 0) == 0) << "update " << update << ": unexpected metric " << k;
 }
 
 struct Case {
@@ -304,10 +324,10 @@ struct Case {
   int batch;
 };
 
-// Runs `updates` updates of the learner and the reference side by side from the learner's initial checkpoint,
-// comparing metrics every update and every tensor after the first and the last.
-void RunSideBySide(const Case& c, int updates) {
-  const DrQV2Config cfg = TestConfig();
+// Runs `updates` updates of the learner and the reference side by side from the learner's initial checkpoint, at
+// agent steps 40, 40 + update_every_steps, ... (as the trainer calls them), comparing metrics every update and
+// every tensor after the first and the last.
+void RunSideBySide(const Case& c, int updates, const DrQV2Config& cfg = TestConfig()) {
   DrQV2 agent(cfg, c.spec, c.action_dim, 17);
   const std::string p0 = TempPath("initial"), p1 = TempPath("agent");
   agent.Save(p0);
@@ -319,8 +339,9 @@ void RunSideBySide(const Case& c, int updates) {
   Batch b;
   for (int i = 0; i < updates; ++i) {
     rb.Sample(c.batch, 3, 0.99, c.spec.pixels() ? 2 : 0, &sample_rng, &b);
-    const Metrics want = ref.Update(b, 40 + i);
-    const Metrics got = agent.Update(b, 40 + i);
+    const int64_t step = 40 + static_cast<int64_t>(i) * cfg.update_every_steps;
+    const Metrics want = ref.Update(b, step);
+    const Metrics got = agent.Update(b, step);
     ExpectMetricsClose(got, want, i);
     if (i == 0 || i == updates - 1) {
       agent.Save(p1);
@@ -344,6 +365,39 @@ TEST(DrQV2Reference, StateUpdateMatchesPlainAutogradAfterOneAndSeveralUpdates) {
 
 TEST(DrQV2Reference, PixelUpdateMatchesPlainAutogradIncludingTheEncoder) {
   RunSideBySide({ObsSpec{0, 20, 20, 3, 2}, 2, 4}, 3);
+}
+
+// rl.actor_preact_reg: the penalty's gradient on the pre-tanh mean, in the actor's weights and its loss. A large
+// weight, so that the penalty moves the weights as much as the critic does.
+TEST(DrQV2Reference, PreTanhPenaltyMatchesPlainAutograd) {
+  DrQV2Config cfg = TestConfig();
+  cfg.actor_preact_reg = 0.5;
+  RunSideBySide({ObsSpec{9, 0, 0, 0, 1}, 3, 16}, 4, cfg);
+}
+
+// rl.actor_update_every 2: the actor (and its noise draw) on updates 0, 2, 4 only; the critic on every update.
+// Six updates: the last compared state follows an update without an actor step.
+TEST(DrQV2Reference, DelayedActorMatchesPlainAutograd) {
+  DrQV2Config cfg = TestConfig();
+  cfg.actor_update_every = 2;
+  RunSideBySide({ObsSpec{9, 0, 0, 0, 1}, 3, 16}, 6, cfg);
+}
+
+// rl.critic_layernorm: LayerNorm after each hidden Linear of both Q heads (gains and shifts trained, in the
+// target critic and the checkpoint), in the critic step and in the actor's gradient through the critic.
+TEST(DrQV2Reference, LayerNormCriticHeadsMatchPlainAutograd) {
+  DrQV2Config cfg = TestConfig();
+  cfg.critic_layernorm = true;
+  RunSideBySide({ObsSpec{9, 0, 0, 0, 1}, 3, 16}, 6, cfg);
+}
+
+// All three options at once, on pixels (the encoder learns through the LayerNorm heads).
+TEST(DrQV2Reference, AllOptionsTogetherOnPixelsMatchPlainAutograd) {
+  DrQV2Config cfg = TestConfig();
+  cfg.actor_preact_reg = 0.1;
+  cfg.actor_update_every = 2;
+  cfg.critic_layernorm = true;
+  RunSideBySide({ObsSpec{0, 20, 20, 3, 2}, 2, 4}, 3, cfg);
 }
 
 // A checkpoint in the plain optimizers' format (torch::optim::Adam states, as files written before the update

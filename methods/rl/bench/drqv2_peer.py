@@ -5,7 +5,8 @@ the clipped double-Q n-step target from the target critic, the encoder trained b
 step on detached features with the just-updated critic (whose weights receive gradients there that the next
 critic zero_grad discards, as in the official code), then the Polyak step of the target critic. Random-shift
 augmentation (replicate pad 4 + grid_sample) is part of a pixel update here, as in the official agent.
-Same networks as methods/rl/drqv2.cc: trunk Linear -> LayerNorm -> tanh (feature 50), ReLU MLP heads, twin Q.
+Same networks as methods/rl/drqv2.cc: trunk Linear -> LayerNorm -> tanh (feature 50), ReLU MLP heads, twin Q;
+with --critic-layernorm (rl.critic_layernorm) a LayerNorm after each hidden Linear of the Q heads.
 
 Run with Debian's interpreter and python3-torch (apt-get install python3-torch):
   /usr/bin/python3 methods/rl/bench/drqv2_peer.py --mode state --hidden 256 --batch 256 --threads 1 --seconds 5 --json
@@ -25,9 +26,11 @@ def trunk(n_in, feature):
     return nn.Sequential(nn.Linear(n_in, feature), nn.LayerNorm(feature), nn.Tanh())
 
 
-def relu_mlp(n_in, hidden, n_out):
-    return nn.Sequential(nn.Linear(n_in, hidden), nn.ReLU(inplace=True), nn.Linear(hidden, hidden),
-                         nn.ReLU(inplace=True), nn.Linear(hidden, n_out))
+def relu_mlp(n_in, hidden, n_out, layernorm=False):
+    def hidden_layer(n):
+        norm = [nn.LayerNorm(hidden)] if layernorm else []
+        return [nn.Linear(n, hidden)] + norm + [nn.ReLU(inplace=True)]
+    return nn.Sequential(*hidden_layer(n_in), *hidden_layer(hidden), nn.Linear(hidden, n_out))
 
 
 class ConvEncoder(nn.Module):
@@ -55,11 +58,11 @@ class Actor(nn.Module):
 
 
 class Critic(nn.Module):
-    def __init__(self, repr_dim, action_dim, feature, hidden):
+    def __init__(self, repr_dim, action_dim, feature, hidden, layernorm):
         super().__init__()
         self.trunk = trunk(repr_dim, feature)
-        self.q1 = relu_mlp(feature + action_dim, hidden, 1)
-        self.q2 = relu_mlp(feature + action_dim, hidden, 1)
+        self.q1 = relu_mlp(feature + action_dim, hidden, 1, layernorm)
+        self.q2 = relu_mlp(feature + action_dim, hidden, 1, layernorm)
 
     def forward(self, z, action):
         h = torch.cat([self.trunk(z), action], dim=-1)
@@ -99,8 +102,8 @@ class Learner:
         self.encoder = ConvEncoder(a.channels * a.frame_stack, a.image) if self.pixels else nn.Identity()
         repr_dim = self.encoder.repr_dim if self.pixels else a.state_dim
         self.actor = Actor(repr_dim, a.action_dim, a.feature, a.hidden)
-        self.critic = Critic(repr_dim, a.action_dim, a.feature, a.hidden)
-        self.critic_target = Critic(repr_dim, a.action_dim, a.feature, a.hidden)
+        self.critic = Critic(repr_dim, a.action_dim, a.feature, a.hidden, a.critic_layernorm)
+        self.critic_target = Critic(repr_dim, a.action_dim, a.feature, a.hidden, a.critic_layernorm)
         for m in (self.encoder, self.actor, self.critic):
             m.apply(weight_init)
         self.critic_target.load_state_dict(self.critic.state_dict())
@@ -165,6 +168,7 @@ def main():
     p.add_argument('--channels', type=int, default=3, help='channels per frame')
     p.add_argument('--frame-stack', type=int, default=3)
     p.add_argument('--lr', type=float, default=1e-4)
+    p.add_argument('--critic-layernorm', action='store_true', help='LayerNorm after each hidden layer of the Q heads')
     p.add_argument('--stddev', type=float, default=0.2, help='exploration std inside the update')
     p.add_argument('--seconds', type=float, default=5.0, help='time the updates for this long')
     p.add_argument('--min-updates', type=int, default=3, help='time at least this many updates')
@@ -180,6 +184,7 @@ def main():
         n += 1
     dt = time.perf_counter() - t0
     out = {'peer': 'pytorch', 'torch': torch.__version__, 'mode': a.mode, 'hidden': a.hidden, 'batch': a.batch,
+           'critic_layernorm': a.critic_layernorm,
            'threads': a.threads, 'updates': n, 'seconds': dt, 'updates_per_s': n / dt, 'ms_per_update': 1e3 * dt / n}
     if a.json:
         print(json.dumps(out))
