@@ -35,7 +35,7 @@ struct LearnBenchOptions {
   int pixel_updates = 2;
   bool skip_pixel = false;
   bool skip_state = false;
-  bool critic_layernorm = false;  // rl.critic_layernorm (both sides with --peer)
+  bool critic_layernorm = rl::DrQV2Config{}.critic_layernorm;  // rl.critic_layernorm (both sides with --peer)
   std::string batches = "256,128";
   bool peer = false;         // alternate rounds with the PyTorch peer
   int peer_rounds = 3;       // rounds per side
@@ -283,8 +283,10 @@ void AddBenchLearnCommand(CLI::App& bench) {
   cmd->add_option("--batches", opt->batches, "comma-separated batch sizes");
   cmd->add_flag("--no-pixel", opt->skip_pixel, "skip the pixel variant (about 10 s per batch size at 256)");
   cmd->add_flag("--no-state", opt->skip_state, "skip the state variant");
-  cmd->add_flag("--critic-layernorm", opt->critic_layernorm,
-                "LayerNorm after each hidden layer of the Q heads (rl.critic_layernorm; the PyTorch peer too)");
+  cmd->add_option("--critic-layernorm", opt->critic_layernorm,
+                  "true|false: LayerNorm after each hidden layer of the Q heads (rl.critic_layernorm, default as "
+                  "the learner's; the PyTorch peer too)")
+      ->capture_default_str();
   cmd->add_flag("--peer", opt->peer,
                 "alternate rounds with the PyTorch update (methods/rl/bench/drqv2_peer.py, /usr/bin/python3 with "
                 "python3-torch) and print both rates and their ratio");

@@ -270,6 +270,7 @@ DrQV2Config TestConfig() {
   c.num_expl_steps = 0;
   c.device = Device::kCpu;
   c.stddev_schedule = "linear(1.0,0.1,100)";
+  c.critic_layernorm = false;  // DrQ-v2's heads; the LayerNorm heads (the learner's default) have their own tests
   return c;
 }
 
