@@ -5,6 +5,7 @@
 // checkpoint written by the plain version must load into the learner and continue the same way.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <torch/torch.h>
 
 #include <filesystem>
@@ -295,8 +296,11 @@ void FillReplay(const ObsSpec& spec, int adim, ReplayBuffer* rb) {
   }
 }
 
+// Per test and process: ctest runs the cases of this file as parallel processes, which must not share files.
 std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("psl_rl_ref_" + name + ".pt")).string();
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return (std::filesystem::temp_directory_path() /
+          ("psl_rl_ref_" + test + "_" + std::to_string(::getpid()) + "_" + name + ".pt")).string();
 }
 
 void ExpectClose(const Tensor& got, const Tensor& want, const std::string& what) {
