@@ -141,13 +141,15 @@ checkpoint_past() { # TRAINER_JSON EPISODE: the learner's checkpoint is at EPISO
 }
 test_requeue() {
   local dir=$WORK/requeue grid=$WORK/requeue/grid.yaml job task id ckpt
-  # e2e.horizon 0: the task's own 25-step episodes keep this learner cell near a minute (500 steps: ~10x).
+  # e2e.horizon 0 (the task's own 25-step episodes): 480 episodes take ~45 s on an idle core, so the task still runs
+  # long after its first checkpoint (episode 24). With 24 episodes the fast learner finished within ~3 s, before
+  # the requeue could reach it (CI, 2026-12-18).
   write_grid "$grid" faults_requeue "  method: [e2e]\n  task: [RS-Lift]\n  seed: [0]" \
-    "  train_episodes: 24\n  eval_episodes: 1\n  rl.threads: 1\n  e2e.horizon: 0"
+    "  train_episodes: 480\n  eval_every: 24\n  eval_episodes: 1\n  rl.threads: 1\n  e2e.horizon: 0"
   job=$(submit "$grid" "$dir")
   id=$(q "$dir/psl.db" "SELECT cell_id FROM slurm_tasks WHERE job_id = '$job'")
   ckpt=$dir/results/checkpoints/$id/ckpt/trainer.json
-  ok "requeue: the learner reaches a checkpoint past episode 0" wait_for 300 checkpoint_past "$ckpt" 4
+  ok "requeue: the learner reaches a checkpoint past episode 0" wait_for 300 checkpoint_past "$ckpt" 24
   task=$(running_task "$job")
   ok "requeue: its task still runs" test -n "$task"
   scontrol requeue "$task"
