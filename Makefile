@@ -18,7 +18,7 @@ DEB_PACKAGES := \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps configure build test ctest smoke grids-check test-slurm bench bench-peer reproduce-table2 clean help
+.PHONY: deps configure build test ctest smoke grids-check test-slurm bench bench-peer peer-deps reproduce-table2 clean help
 
 help:
 	@echo "make deps | build | test | smoke | bench | reproduce-table2   (see README.md)"
@@ -65,15 +65,20 @@ test: deps ctest smoke
 test-slurm: build
 	BIN=$(BIN) tests/slurm/run_tests.sh
 
-bench: build
-	$(BIN) bench env --task RS-Lift
+# Every speed figure at once (`bench all`, harness/bench/all.cc): the DrQ-v2 update beside PyTorch's (state and
+# pixels), raw and env steps/s of RS-Lift / RS-Can / RS-NutAssembly, AIT* on RS-Can, vision pose errors; minutes.
+bench: build peer-deps
+	PSL_PYTHON=$(PYTHON) $(BIN) bench all
 
 # Our DrQ-v2 state update against the PyTorch one (methods/rl/bench/drqv2_peer.py), alternating rounds, same
-# machine and environment; installs Debian's python3-torch first when $(PYTHON) cannot import torch.
-bench-peer: build
-	@$(PYTHON) -c 'import torch' 2>/dev/null || { echo "make bench-peer: installing python3-torch"; \
-	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-torch; }
+# machine and environment.
+bench-peer: build peer-deps
 	PSL_PYTHON=$(PYTHON) $(BIN) bench learn --peer --no-pixel --batches 256
+
+# The PyTorch reference needs Debian's python3-torch; installed when $(PYTHON) cannot import torch.
+peer-deps:
+	@$(PYTHON) -c 'import torch' 2>/dev/null || { echo "make: installing python3-torch for the PyTorch reference"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-torch; }
 
 # Paper reproductions (owner: results). Each runs its grid at $(BUDGET) (quick by default; BUDGET=smoke for a
 # minute-long check, BUDGET=paper needs GPUs or a cluster), then writes the table results/<grid>.md (ours beside

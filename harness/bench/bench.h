@@ -11,4 +11,5 @@ void AddBenchEnvCommand(CLI::App& bench);    // bench env   (env.cc)
 void AddBenchPoseCommand(CLI::App& bench);   // bench pose  (pose.cc)
 void AddBenchPlanCommand(CLI::App& bench);   // bench plan  (plan.cc)
 void AddBenchLearnCommand(CLI::App& bench);  // bench learn (learn.cc)
+void AddBenchAllCommand(CLI::App& bench);    // bench all   (all.cc): the others as child processes
 }  // namespace harness::cli

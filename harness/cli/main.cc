@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   harness::cli::AddBenchPoseCommand(*bench);
   harness::cli::AddBenchPlanCommand(*bench);
   harness::cli::AddBenchLearnCommand(*bench);
+  harness::cli::AddBenchAllCommand(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
