@@ -4,10 +4,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +21,9 @@ typedef struct mjModel_ mjModel;
 typedef struct mjData_ mjData;
 
 namespace envs {
+
+// The random generator of every random draw in envs/ and of the IK's restarts (seeded by the caller).
+using Rng = std::mt19937_64;
 
 // One rendered camera image. Rows top-down, row-major.
 struct Frame {
@@ -58,6 +64,12 @@ struct RegionInfo {
   Eigen::Vector3d center_w = Eigen::Vector3d::Zero();     // world frame, m (for a handle: its site, at reset)
   Eigen::Vector3d half_extent = Eigen::Vector3d::Zero();  // axis-aligned half sizes, m
   int object_index = -1;            // TaskInfo object this region belongs to (peg, door), or -1
+  // Height of the surface an object placed here comes to rest on (a compartment's floor top, the table top
+  // around a peg), world z, m; NaN when the region has no support (a handle).
+  double support_z = std::numeric_limits<double>::quiet_NaN();
+  // An object counts as in the region only while its origin is below this height (a nut threaded onto a peg:
+  // robosuite's on-peg test), world z, m; +inf when the box above is the whole test.
+  double inside_below_z = std::numeric_limits<double>::infinity();
 };
 
 // One step of a language plan: (region label, stage termination condition), as in the paper's App. G.
@@ -72,20 +84,49 @@ struct TaskInfo {
   std::string suite;             // e.g. "robosuite"
   std::string description;       // the paper's task description (App. G)
   int horizon = 0;               // env steps per episode (PSL's path_length)
-  int action_dim = 0;            // e.g. 7 for OSC_POSE + gripper
+  int action_dim = 0;            // e.g. 7 for OSC_POSE + gripper (set by the robot's controller)
   std::vector<PlanStep> plan;    // the paper's plan for this task
   std::vector<ObjectInfo> objects;
   std::vector<RegionInfo> regions;
   std::vector<std::string> cameras;  // camera names this task can render
 };
 
+// The robot as methods see it (Env::robot()): static, resolved once per model. Ids index model(); every
+// vector of arm joints is ordered base to tip and has arm_dof() entries. Hinge joints are in rad, slides in m.
+struct RobotInfo {
+  std::string name;                      // robot description, e.g. "panda", "free_hand" (envs/core/robot.h)
+  std::string controller;                // Step()'s action space, e.g. "osc_pose", "mocap_pose"
+  std::vector<std::string> controllers;  // every controller it offers ("joint_target": StepJointTarget works)
+  std::vector<int> arm_qpos_adr;         // qpos addresses of the arm joints (those IK and planners move)
+  std::vector<int> arm_dof_adr;          // dof (qvel) addresses of the same joints
+  Eigen::VectorXd arm_lower;             // joint lower limits (jnt_range), arm_dof() entries
+  Eigen::VectorXd arm_upper;             // joint upper limits
+  int ee_site_id = -1;                   // end-effector (grip) site: Obs::ee_pos_w / ee_quat_w and IK's target
+  int root_body_id = -1;                 // every robot geom lies in this body's subtree (segmentation kSegRobot)
+  int hand_body_id = -1;                 // the palm; the fingers are bodies below it
+  std::vector<int> palm_geoms;           // collision geoms of the hand that are not on a finger
+  std::vector<int> left_pad_geoms;       // fingertip pad collision geoms (IsGrasped: both sides touch)
+  std::vector<int> right_pad_geoms;
+  int left_finger_qpos_adr = -1;         // finger slide joints: gripper_opening = left - right qpos
+  int right_finger_qpos_adr = -1;
+  double left_finger_open = 0;           // finger joint values when fully open, m (the Panda: +0.04, -0.04)
+  double right_finger_open = 0;
+  int mocap_body_id = -1;                // mocap body welded to the hand (the controller moves it), or -1
+  Eigen::Vector3d base_pos_w = Eigen::Vector3d::Zero();  // where the robot stands (the task's placement), m
+  std::string wrist_camera;              // camera on the hand, e.g. "eye_in_hand"
+  int arm_dof() const { return static_cast<int>(arm_qpos_adr.size()); }
+  bool offers(const std::string& controller_name) const {
+    return std::find(controllers.begin(), controllers.end(), controller_name) != controllers.end();
+  }
+};
+
 // Proprioception plus whatever frames were requested.
 struct Obs {
-  Eigen::Vector3d ee_pos_w = Eigen::Vector3d::Zero();   // grip site position, world, m
-  Eigen::Quaterniond ee_quat_w = Eigen::Quaterniond::Identity();  // grip site orientation, world
+  Eigen::Vector3d ee_pos_w = Eigen::Vector3d::Zero();   // end-effector site position, world, m
+  Eigen::Quaterniond ee_quat_w = Eigen::Quaterniond::Identity();  // end-effector site orientation, world
   double gripper_opening = 0;                           // distance between finger joints, m (0 closed, 0.08 open)
-  Eigen::VectorXd joint_pos;                            // arm joints, rad (7)
-  Eigen::VectorXd joint_vel;                            // arm joints, rad/s (7)
+  Eigen::VectorXd joint_pos;                            // arm joints, RobotInfo::arm_dof() entries, rad (m: slides)
+  Eigen::VectorXd joint_vel;                            // arm joints, rad/s (m/s: slides)
   std::map<std::string, Frame> frames;                  // requested cameras by name
 };
 
@@ -130,20 +171,23 @@ class Env {
   // Robot access for IK, planning and teleporting (privileged).
   virtual const mjModel* model() const = 0;
   virtual const mjData* data() const = 0;
-  virtual std::vector<int> arm_qpos_adr() const = 0;   // qpos addresses of the 7 arm joints
-  virtual std::vector<int> arm_dof_adr() const = 0;    // dof addresses of the 7 arm joints
-  virtual int ee_site_id() const = 0;                   // grip site
-  // Sets the arm joints (and zero velocity) and runs forward kinematics; a held object (index) moves with the hand.
+  virtual const RobotInfo& robot() const = 0;
+  std::vector<int> arm_qpos_adr() const { return robot().arm_qpos_adr; }  // shorthands for robot()'s fields
+  std::vector<int> arm_dof_adr() const { return robot().arm_dof_adr; }
+  int ee_site_id() const { return robot().ee_site_id; }
+  // Sets the arm joints (arm_dof() entries, zero velocity) and runs forward kinematics; a held object (index)
+  // moves with the hand; a mocap-driven robot's mocap body follows the hand. Throws std::invalid_argument on
+  // wrong size or non-finite values.
   virtual void TeleportArm(const Eigen::VectorXd& q, int held_object = -1) = 0;
   // True when both finger pads touch the object's geoms.
   virtual bool IsGrasped(int object_index) const = 0;
 
   // One control step (same substeps, reward, success and truncation as Step) that drives the arm toward the
-  // joint target q_target (7, rad) with joint-space PD + gravity compensation instead of the OSC (computed
-  // torque, kp 400, kd 40, clipped to the motor limits: small steps settle in about 4 env steps, 0.3 rad jumps
-  // in about 10). gripper_action as Step's last dim (+1 closes). For tracking planned joint paths: feed
-  // successive waypoints, one per step. Throws std::invalid_argument on wrong size or non-finite values.
-  // Envs without a joint controller throw std::logic_error.
+  // joint target q_target (arm_dof() entries) with the robot's "joint_target" controller instead of Step's
+  // (the Panda: computed torque, kp 400, kd 40, clipped to the motor limits: small steps settle in about 4 env
+  // steps, 0.3 rad jumps in about 10). gripper_action as Step's last dim (+1 closes). For tracking planned joint
+  // paths: feed successive waypoints, one per step. Throws std::invalid_argument on wrong size or non-finite
+  // values; a robot that does not offer "joint_target" throws std::logic_error.
   virtual StepResult StepJointTarget(const Eigen::VectorXd& q_target, double gripper_action) {
     throw std::logic_error("this Env has no joint-target controller");
   }

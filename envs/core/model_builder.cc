@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include "envs/core/panda.h"
 
 namespace envs {
 
@@ -17,10 +16,10 @@ const std::vector<FixedCamera>& DefaultFixedCameras() {
   return cameras;
 }
 
-std::vector<std::string> DefaultCameraNames() {
+std::vector<std::string> DefaultCameraNames(const RobotSpec& robot) {
   std::vector<std::string> names;
   for (const auto& cam : DefaultFixedCameras()) names.push_back(cam.name);
-  names.push_back(panda::kWristCamera);
+  names.push_back(robot.wrist_camera);
   return names;
 }
 
@@ -46,12 +45,11 @@ std::string LightsXml(const std::string& scene) {
 
 }  // namespace
 
-std::string AssembleMjcf(const Task& task, const std::string& model_name) {
+std::string AssembleMjcf(const Task& task, const Robot& robot, const std::string& model_name) {
   const std::string scene = task.SceneXml();
   const RobotPlacement placement = task.Placement();
-  if (placement.robot != "panda") {
-    throw std::invalid_argument(fmt::format("task '{}': unknown robot '{}' (known: panda)", model_name, placement.robot));
-  }
+  const std::string welds = robot.EqualityXml();
+  const std::string equality = welds.empty() ? "" : fmt::format("  <equality>\n{}  </equality>\n", welds);
   // Timestep 2 ms (robosuite macros). Observation rendering: no MSAA; shadows are switched off per render.
   return fmt::format(R"(<mujoco model="{name}">
   <compiler autolimits="true" angle="radian"/>
@@ -68,12 +66,13 @@ std::string AssembleMjcf(const Task& task, const std::string& model_name) {
 {cameras}  </worldbody>
   <actuator>
 {actuators}  </actuator>
-</mujoco>
+{equality}</mujoco>
 )",
-                     fmt::arg("name", model_name), fmt::arg("robot_defaults", panda::RobotDefaultXml()),
+                     fmt::arg("name", model_name), fmt::arg("robot_defaults", robot.DefaultXml()),
                      fmt::arg("assets", task.SceneAssetsXml()), fmt::arg("lights", LightsXml(scene)),
-                     fmt::arg("robot", panda::RobotBodyXml(placement.base_pos_w)), fmt::arg("scene", scene),
-                     fmt::arg("cameras", CamerasXml(scene)), fmt::arg("actuators", panda::RobotActuatorXml()));
+                     fmt::arg("robot", robot.BodyXml(placement.base_pos_w)), fmt::arg("scene", scene),
+                     fmt::arg("cameras", CamerasXml(scene)), fmt::arg("actuators", robot.ActuatorXml()),
+                     fmt::arg("equality", equality));
 }
 
 }  // namespace envs

@@ -1,10 +1,12 @@
 // Model assembly: one MJCF document per task = compiler/option/visual settings + robot defaults + the task's
-// assets + lights + the Panda (with mount, gripper and wrist camera) + the task scene + the fixed cameras.
+// assets + lights + the task's robot (robot.h: with its gripper and wrist camera) + the task scene + the fixed
+// cameras + the robot's actuators and welds.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "envs/core/robot.h"
 #include "envs/core/task.h"
 
 namespace envs {
@@ -18,12 +20,12 @@ struct FixedCamera {
 };
 // agentview, frontview, sideview, birdview.
 const std::vector<FixedCamera>& DefaultFixedCameras();
-// Every camera an assembled model has: the fixed ones plus "eye_in_hand".
-std::vector<std::string> DefaultCameraNames();
+// Every camera an assembled model has: the fixed ones plus the robot's wrist camera.
+std::vector<std::string> DefaultCameraNames(const RobotSpec& robot);
 
-// The complete MJCF text for `task`. A fixed camera whose name already appears in the task's SceneXml()
+// The complete MJCF text for `task` with `robot` placed at task.Placement().base_pos_w. A fixed camera whose name already appears in the task's SceneXml()
 // (as name="agentview" etc.) is not added, so a task can override any default pose. The scene gets a
 // default directional light only when it defines no <light> itself.
-std::string AssembleMjcf(const Task& task, const std::string& model_name);
+std::string AssembleMjcf(const Task& task, const Robot& robot, const std::string& model_name);
 
 }  // namespace envs

@@ -11,13 +11,11 @@
 #include "envs/core/controllers.h"
 #include "envs/core/model_builder.h"
 #include "envs/core/mujoco_util.h"
-#include "envs/core/panda.h"
 #include "envs/core/renderer.h"
+#include "envs/core/robot.h"
 
 namespace envs {
 namespace {
-
-constexpr int kActionDim = 7;
 
 void RequireFinite(const Eigen::VectorXd& v, int expected_size, const char* what, const std::string& task) {
   if (v.size() != expected_size) {
@@ -60,24 +58,97 @@ std::vector<int32_t> SegmentationOfGeoms(const mjModel* m, const TaskInfo& info,
   return seg;
 }
 
+bool Contains(const std::vector<int>& ids, int id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
+
+// The task's robot, checked against the registry so that the message names the task.
+std::unique_ptr<Robot> TaskRobot(const RobotPlacement& placement, const std::string& task) {
+  const std::vector<std::string> names = RobotNames();
+  if (std::find(names.begin(), names.end(), placement.robot) == names.end())
+    throw std::invalid_argument(fmt::format("task '{}': unknown robot '{}' (known: {})", task, placement.robot,
+                                            fmt::join(names, ", ")));
+  return MakeRobot(placement.robot);
+}
+
+// Step()'s controller: the placement's, or the robot's first.
+ControllerKind TaskController(const RobotPlacement& placement, const RobotSpec& robot, const std::string& task) {
+  std::vector<std::string> offered;
+  for (ControllerKind k : robot.controllers) {
+    if (k != ControllerKind::kJointTarget) offered.push_back(AsString(k));
+  }
+  if (offered.empty()) throw std::invalid_argument(fmt::format("robot '{}' offers no Step() controller", robot.name));
+  const std::string name = placement.controller.empty() ? offered.front() : placement.controller;
+  if (std::find(offered.begin(), offered.end(), name) == offered.end())
+    throw std::invalid_argument(fmt::format("task '{}': robot '{}' has no controller '{}' (offered: {})", task,
+                                            robot.name, name, fmt::join(offered, ", ")));
+  return ControllerFromString(name);
+}
+
+// Bodies of the fingers and everything below them.
+std::vector<bool> FingerBodies(const mjModel* m, const std::vector<int>& finger_joints) {
+  std::vector<bool> finger(m->nbody, false);
+  for (int b = 1; b < m->nbody; ++b) {
+    for (int j : finger_joints) finger[b] = finger[b] || IsDescendant(m, b, m->jnt_bodyid[j]);
+  }
+  return finger;
+}
+
+// The Env API's view of the robot, resolved in `m`.
+RobotInfo MakeRobotInfo(const mjModel* m, const RobotSpec& spec, const ArmIndex& arm, ControllerKind controller,
+                        const RobotPlacement& placement) {
+  RobotInfo r;
+  r.name = spec.name;
+  r.controller = AsString(controller);
+  for (ControllerKind k : spec.controllers) r.controllers.push_back(AsString(k));
+  r.arm_qpos_adr = arm.qpos_adr;
+  r.arm_dof_adr = arm.dof_adr;
+  r.arm_lower = arm.lower;
+  r.arm_upper = arm.upper;
+  r.ee_site_id = arm.site_id;
+  r.root_body_id = RequireId(m, mjOBJ_BODY, spec.root_body);
+  r.hand_body_id = arm.hand_body;
+  const int left = RequireId(m, mjOBJ_JOINT, spec.gripper.left_joint);
+  const int right = RequireId(m, mjOBJ_JOINT, spec.gripper.right_joint);
+  const std::vector<bool> finger = FingerBodies(m, {left, right});
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    if (IsDescendant(m, b, r.hand_body_id) && !finger[b]) r.palm_geoms.push_back(g);
+  }
+  r.left_pad_geoms = {RequireId(m, mjOBJ_GEOM, spec.gripper.left_pad)};
+  r.right_pad_geoms = {RequireId(m, mjOBJ_GEOM, spec.gripper.right_pad)};
+  r.left_finger_qpos_adr = m->jnt_qposadr[left];
+  r.right_finger_qpos_adr = m->jnt_qposadr[right];
+  r.left_finger_open = spec.gripper.left_open;
+  r.right_finger_open = spec.gripper.right_open;
+  if (!spec.mocap_body.empty()) r.mocap_body_id = RequireId(m, mjOBJ_BODY, spec.mocap_body);
+  r.base_pos_w = placement.base_pos_w;
+  r.wrist_camera = spec.wrist_camera;
+  return r;
+}
+
 class MujocoEnv final : public Env {
  public:
   explicit MujocoEnv(std::unique_ptr<Task> task) : task_(std::move(task)) {
     info_ = task_->Info();
-    model_ = CompileMjcf(AssembleMjcf(*task_, info_.name), fmt::format("task '{}'", info_.name));
+    const RobotPlacement placement = task_->Placement();
+    robot_ = TaskRobot(placement, info_.name);
+    const RobotSpec& spec = robot_->spec();
+    const ControllerKind controller = TaskController(placement, spec, info_.name);
+    model_ = CompileMjcf(AssembleMjcf(*task_, *robot_, info_.name), fmt::format("task '{}'", info_.name));
     task_->Bind(model_.get(), &info_);
-    info_.action_dim = kActionDim;
-    if (info_.cameras.empty()) info_.cameras = DefaultCameraNames();
+    if (info_.cameras.empty()) info_.cameras = DefaultCameraNames(spec);
     data_ = DataPtr(mj_makeData(model_.get()));
-    arm_ = ResolveArm(model_.get());
-    osc_.emplace(arm_);
-    gripper_.emplace(model_.get(), RequireId(model_.get(), mjOBJ_ACTUATOR, panda::kLeftFingerActuator),
-                     RequireId(model_.get(), mjOBJ_ACTUATOR, panda::kRightFingerActuator));
-    left_pad_ = RequireId(model_.get(), mjOBJ_GEOM, panda::kLeftPadGeom);
-    right_pad_ = RequireId(model_.get(), mjOBJ_GEOM, panda::kRightPadGeom);
-    left_finger_qpos_ = model_->jnt_qposadr[RequireId(model_.get(), mjOBJ_JOINT, panda::kLeftFingerJoint)];
-    right_finger_qpos_ = model_->jnt_qposadr[RequireId(model_.get(), mjOBJ_JOINT, panda::kRightFingerJoint)];
-    seg_of_geom_ = SegmentationOfGeoms(model_.get(), info_, RequireId(model_.get(), mjOBJ_BODY, panda::kRootBody));
+    arm_ = ResolveArm(model_.get(), spec);
+    if (static_cast<int>(spec.init_qpos.size()) != arm_.dof())
+      throw std::invalid_argument(fmt::format("robot '{}': {} reset joint values for {} arm joints", spec.name,
+                                              spec.init_qpos.size(), arm_.dof()));
+    controller_ = MakeArmController(controller, spec, arm_, placement.base_pos_w);
+    info_.action_dim = controller_->action_dim() + 1;  // + gripper
+    if (std::find(spec.controllers.begin(), spec.controllers.end(), ControllerKind::kJointTarget) != spec.controllers.end())
+      joint_target_ = MakeJointTargetController(arm_, spec.joint_target);
+    gripper_.emplace(model_.get(), RequireId(model_.get(), mjOBJ_ACTUATOR, spec.gripper.left_actuator),
+                     RequireId(model_.get(), mjOBJ_ACTUATOR, spec.gripper.right_actuator), spec.gripper.speed);
+    robot_info_ = MakeRobotInfo(model_.get(), spec, arm_, controller, placement);
+    seg_of_geom_ = SegmentationOfGeoms(model_.get(), info_, robot_info_.root_body_id);
     if (std::abs(model_->opt.timestep - kSimTimestep) > 1e-12) {
       throw std::invalid_argument(fmt::format("task '{}': timestep {} (must be {})", info_.name,
                                               model_->opt.timestep, kSimTimestep));
@@ -91,43 +162,56 @@ class MujocoEnv final : public Env {
     mjModel* m = model_.get();
     mjData* d = data_.get();
     mj_resetData(m, d);
-    std::normal_distribution<double> noise(0.0, panda::kInitNoiseSigma);
-    for (int i = 0; i < panda::kArmDof; ++i) d->qpos[arm_.qpos_adr[i]] = panda::kInitQpos[i] + noise(rng);
-    d->qpos[left_finger_qpos_] = panda::kFingerOpen;
-    d->qpos[right_finger_qpos_] = -panda::kFingerOpen;
+    const RobotSpec& spec = robot_->spec();
+    if (spec.init_noise_sigma > 0) {
+      std::normal_distribution<double> noise(0.0, spec.init_noise_sigma);
+      for (int i = 0; i < arm_.dof(); ++i) d->qpos[arm_.qpos_adr[i]] = spec.init_qpos[i] + noise(rng);
+    } else {
+      for (int i = 0; i < arm_.dof(); ++i) d->qpos[arm_.qpos_adr[i]] = spec.init_qpos[i];
+    }
+    d->qpos[robot_info_.left_finger_qpos_adr] = spec.gripper.left_open;
+    d->qpos[robot_info_.right_finger_qpos_adr] = spec.gripper.right_open;
+    if (arm_.mocap_id >= 0) {
+      mj_kinematics(m, d);
+      MocapToHand();
+    }
     gripper_->Reset();
     task_->InitializeEpisode(m, d, &rng);
     mj_forward(m, d);
-    q_init_ = ArmQpos(d, arm_);
+    controller_->Reset(d);
     steps_ = 0;
     fault_.clear();
     return MakeObs();
   }
 
   StepResult Step(const Eigen::VectorXd& action) override {
-    RequireFinite(action, kActionDim, "action", info_.name);
+    RequireFinite(action, info_.action_dim, "action", info_.name);
     if (!fault_.empty()) return FaultResult();
     const Eigen::VectorXd a = action.cwiseMax(-1.0).cwiseMin(1.0);
-    osc_->SetGoal(data_.get(), a.head<6>());
-    const double grip = a[6];
+    const int arm_dims = controller_->action_dim();
+    controller_->SetAction(model_.get(), data_.get(), a.head(arm_dims));
+    const double grip = a[arm_dims];
     RunSubsteps([&](const mjModel* m, mjData* d) {
       gripper_->ApplySubstep(d, grip);
-      osc_->ApplyTorques(m, d, q_init_);
+      controller_->ApplySubstep(m, d);
     });
     return FinishStep();
   }
 
   StepResult StepJointTarget(const Eigen::VectorXd& q_target, double gripper_action) override {
-    RequireFinite(q_target, panda::kArmDof, "joint target", info_.name);
+    if (!joint_target_)
+      throw std::logic_error(fmt::format("{}: robot '{}' has no joint-target controller (it offers: {})", info_.name,
+                                         robot_info_.name, fmt::join(robot_info_.controllers, ", ")));
+    RequireFinite(q_target, arm_.dof(), "joint target", info_.name);
     if (!std::isfinite(gripper_action)) {
       throw std::invalid_argument(fmt::format("{}: gripper action is not finite ({})", info_.name, gripper_action));
     }
     if (!fault_.empty()) return FaultResult();
-    const Vec7 target = q_target;
+    joint_target_->SetTarget(q_target);
     const double grip = std::clamp(gripper_action, -1.0, 1.0);
     RunSubsteps([&](const mjModel* m, mjData* d) {
       gripper_->ApplySubstep(d, grip);
-      ApplyJointTargetTorques(m, d, arm_, target);
+      joint_target_->ApplySubstep(m, d);
     });
     return FinishStep();
   }
@@ -166,15 +250,21 @@ class MujocoEnv final : public Env {
   int steps() const override { return steps_; }
   const mjModel* model() const override { return model_.get(); }
   const mjData* data() const override { return data_.get(); }
-  std::vector<int> arm_qpos_adr() const override { return {arm_.qpos_adr.begin(), arm_.qpos_adr.end()}; }
-  std::vector<int> arm_dof_adr() const override { return {arm_.dof_adr.begin(), arm_.dof_adr.end()}; }
-  int ee_site_id() const override { return arm_.site_id; }
+  const RobotInfo& robot() const override { return robot_info_; }
   int sim_warnings() const override { return WarningTotal(); }
 
   void TeleportArm(const Eigen::VectorXd& q, int held_object) override;
   bool IsGrasped(int object_index) const override;
 
  private:
+  // Puts the mocap body at the hand's pose (the weld's relative pose is the identity). Needs kinematics on data_.
+  void MocapToHand() {
+    mjData* d = data_.get();
+    const int hand = arm_.hand_body;
+    std::copy(d->xpos + 3 * hand, d->xpos + 3 * hand + 3, d->mocap_pos + 3 * arm_.mocap_id);
+    std::copy(d->xquat + 4 * hand, d->xquat + 4 * hand + 4, d->mocap_quat + 4 * arm_.mocap_id);
+  }
+
   // Runs the 25 substeps with `control` writing d->ctrl between mj_step2 / mj_step1 pairs; stops on a fault.
   template <typename Control>
   void RunSubsteps(Control control) {
@@ -240,32 +330,33 @@ class MujocoEnv final : public Env {
     obs.ee_pos_w = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * arm_.site_id);
     const Eigen::Matrix3d r = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * arm_.site_id);
     obs.ee_quat_w = Eigen::Quaterniond(r).normalized();
-    obs.gripper_opening = d->qpos[left_finger_qpos_] - d->qpos[right_finger_qpos_];
+    obs.gripper_opening = d->qpos[robot_info_.left_finger_qpos_adr] - d->qpos[robot_info_.right_finger_qpos_adr];
     obs.joint_pos = ArmQpos(d, arm_);
-    obs.joint_vel = ArmQvel(d, arm_);
+    obs.joint_vel.resize(arm_.dof());
+    ArmQvel(d, arm_, obs.joint_vel);
     for (const auto& req : obs_cameras_) obs.frames[req.camera] = Render(req);
     return obs;
   }
 
   std::unique_ptr<Task> task_;
+  std::unique_ptr<Robot> robot_;
   TaskInfo info_;
   ModelPtr model_;
   DataPtr data_;
   ArmIndex arm_;
-  std::optional<OscPoseController> osc_;
+  RobotInfo robot_info_;
+  std::unique_ptr<ArmController> controller_;             // Step()'s
+  std::unique_ptr<JointTargetController> joint_target_;   // StepJointTarget's, null when not offered
   std::optional<GripperController> gripper_;
   std::unique_ptr<Renderer> renderer_;
   std::vector<CameraRequest> obs_cameras_;
   std::vector<int32_t> seg_of_geom_;
-  Vec7 q_init_ = Vec7::Zero();
-  int left_pad_ = -1, right_pad_ = -1;
-  int left_finger_qpos_ = -1, right_finger_qpos_ = -1;
   int steps_ = 0;
   std::string fault_;  // non-empty once the episode hit a simulation fault
 };
 
 void MujocoEnv::TeleportArm(const Eigen::VectorXd& q, int held_object) {
-  RequireFinite(q, panda::kArmDof, "teleport joint vector", info_.name);
+  RequireFinite(q, arm_.dof(), "teleport joint vector", info_.name);
   mjModel* m = model_.get();
   mjData* d = data_.get();
   // The held object's pose in the grip-site frame, kept fixed across the teleport.
@@ -292,12 +383,13 @@ void MujocoEnv::TeleportArm(const Eigen::VectorXd& q, int held_object) {
     site_from_object = pose_of(d->site_xpos + 3 * arm_.site_id, d->site_xmat + 9 * arm_.site_id).inverse() *
                        pose_of(d->xpos + 3 * body, d->xmat + 9 * body);
   }
-  for (int i = 0; i < panda::kArmDof; ++i) {
+  for (int i = 0; i < arm_.dof(); ++i) {
     d->qpos[arm_.qpos_adr[i]] = q[i];
     d->qvel[arm_.dof_adr[i]] = 0.0;
   }
+  if (site_from_object || arm_.mocap_id >= 0) mj_kinematics(m, d);
+  if (arm_.mocap_id >= 0) MocapToHand();
   if (site_from_object) {
-    mj_kinematics(m, d);
     Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
     site.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * arm_.site_id);
     site.translation() = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * arm_.site_id);
@@ -322,8 +414,8 @@ bool MujocoEnv::IsGrasped(int object_index) const {
     const mjContact& c = data_->contact[i];
     for (auto [pad, other] : {std::pair{c.geom1, c.geom2}, std::pair{c.geom2, c.geom1}}) {
       if (seg_of_geom_[other] != object_index) continue;
-      left = left || pad == left_pad_;
-      right = right || pad == right_pad_;
+      left = left || Contains(robot_info_.left_pad_geoms, pad);
+      right = right || Contains(robot_info_.right_pad_geoms, pad);
     }
   }
   return left && right;

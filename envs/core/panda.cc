@@ -25,7 +25,8 @@ std::string RobotDefaultXml() {
 
 namespace {
 
-// Arm links 1..7: body offsets of robosuite's Panda (tasks.md §2.2) with capsule shells of the real link sizes.
+// Arm links 1..7: body offsets of robosuite's Panda (envs/robosuite/README.md) with capsule shells of the real
+// link sizes.
 constexpr const char* kArmXml = R"(
       <body name="robot0_link0" pos="0 0 0" childclass="panda">
         <inertial pos="-0.03 0 0.07" mass="4" diaginertia="0.4 0.4 0.4"/>
@@ -131,3 +132,48 @@ std::string RobotActuatorXml() {
 }
 
 }  // namespace envs::panda
+
+namespace envs {
+namespace {
+
+RobotSpec PandaSpec() {
+  RobotSpec s;
+  s.name = panda::kRobotName;
+  s.root_body = panda::kRootBody;
+  s.hand_body = panda::kHandBody;
+  s.ee_site = panda::kGripSite;
+  s.wrist_camera = panda::kWristCamera;
+  for (int i = 0; i < panda::kArmDof; ++i) {
+    s.arm_joints.push_back(panda::ArmJointName(i));
+    s.arm_motors.push_back(panda::ArmActuatorName(i));
+  }
+  s.init_qpos.assign(panda::kInitQpos.begin(), panda::kInitQpos.end());
+  s.init_noise_sigma = panda::kInitNoiseSigma;
+  s.gripper.left_joint = panda::kLeftFingerJoint;
+  s.gripper.right_joint = panda::kRightFingerJoint;
+  s.gripper.left_actuator = panda::kLeftFingerActuator;
+  s.gripper.right_actuator = panda::kRightFingerActuator;
+  s.gripper.left_pad = panda::kLeftPadGeom;
+  s.gripper.right_pad = panda::kRightPadGeom;
+  s.gripper.left_open = panda::kFingerOpen;
+  s.gripper.right_open = -panda::kFingerOpen;
+  s.controllers = {ControllerKind::kOscPose, ControllerKind::kJointTarget};
+  return s;
+}
+
+class PandaRobot final : public Robot {
+ public:
+  const RobotSpec& spec() const override { return spec_; }
+  std::string DefaultXml() const override { return panda::RobotDefaultXml(); }
+  std::string BodyXml(const Eigen::Vector3d& base_pos_w) const override { return panda::RobotBodyXml(base_pos_w); }
+  std::string ActuatorXml() const override { return panda::RobotActuatorXml(); }
+
+ private:
+  RobotSpec spec_ = PandaSpec();
+};
+
+}  // namespace
+
+std::unique_ptr<Robot> MakePandaRobot() { return std::make_unique<PandaRobot>(); }
+
+}  // namespace envs

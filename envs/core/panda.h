@@ -1,14 +1,27 @@
-// The Panda arm + parallel-jaw gripper as MJCF built from primitive geoms (tasks.md §2.2): body offsets, joint
-// ranges, damping, armature, frictionloss and inertials of robosuite's Panda, plus the Rethink mount.
+// The Panda arm + parallel-jaw gripper as MJCF built from primitive geoms (envs/robosuite/README.md, "The
+// Panda"): body offsets, joint ranges, damping, armature, frictionloss and inertials of robosuite's Panda, plus the
+// Rethink mount. Torque motors on the 7 joints: it offers OSC pose (the default) and joint target.
 // Robot geoms use contype 2 / conaffinity 1: they touch the scene (default 1/1) but never each other.
+// Internal to envs/ (and its tests): methods see the robot only through envs::RobotInfo.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
+
+#include "envs/core/robot.h"
+
+namespace envs {
+
+// The robot "panda" (robot.h).
+std::unique_ptr<Robot> MakePandaRobot();
+
+}  // namespace envs
 
 namespace envs::panda {
 
+inline constexpr const char* kRobotName = "panda";
 constexpr int kArmDof = 7;
 // Names of the parts other code looks up (MuJoCo names in the assembled model).
 inline constexpr const char* kRootBody = "robot0_base";  // mount + arm + gripper subtree (segmentation: robot)
@@ -26,7 +39,7 @@ inline constexpr const char* kWristCamera = "eye_in_hand";
 std::string ArmJointName(int i);
 std::string ArmActuatorName(int i);
 
-// Reset configuration q0 (tasks.md §2.1) and the per-joint Gaussian reset noise.
+// Reset configuration q0 (robosuite's init_qpos) and the per-joint Gaussian reset noise.
 inline const std::array<double, kArmDof> kInitQpos = {0.0, 0.19635, 0.0, -2.61799, 0.0, 2.94159, 0.78540};
 constexpr double kInitNoiseSigma = 0.02;  // rad
 constexpr double kFingerOpen = 0.04;       // finger slide travel, m (each finger; total opening 0.08)

@@ -1,6 +1,6 @@
 // Offscreen OSMesa renderer (the only GL backend in the binary; never link libEGL): RGB uint8, metric depth,
 // per-pixel segmentation mapped to TaskInfo object indices, pinhole intrinsics and the OpenCV-convention camera
-// pose of env.h. Observation settings: no shadows, reflections, skybox or MSAA (dependencies.md §2: 2-15x faster).
+// pose of env.h. Observation settings: no shadows, reflections, skybox or MSAA (2-15x faster: envs/README.md, "Renderer").
 // One Renderer per Env (per thread); its GL context is created on the first Render call.
 #pragma once
 
@@ -38,7 +38,7 @@ class Renderer {
 Eigen::Matrix3d IntrinsicsFromFovy(double fovy_deg, int width, int height);
 // World-from-camera pose in the OpenCV convention (x right, y down, z forward) of MuJoCo camera `cam_id`.
 Eigen::Isometry3d CameraPoseOpenCv(const mjData* data, int cam_id);
-// Metric z-depth from a [0,1] OpenGL depth-buffer value (dependencies.md §2).
+// Metric z-depth from a [0,1] OpenGL depth-buffer value (envs/README.md, "Renderer").
 double LinearizeDepth(double buffer_depth, double near_m, double far_m);
 
 }  // namespace envs

@@ -1,8 +1,10 @@
 #include "envs/core/table_cube_task.h"
 
+#include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "envs/core/mujoco_env.h"
 #include "envs/core/mujoco_util.h"
@@ -14,12 +16,16 @@ namespace {
 constexpr double kTableTopZ = 0.8;
 constexpr double kCubeHalf = 0.02;
 constexpr double kLiftHeight = 0.04;  // success when the cube centre is this far above its resting height
+// The free hand's base = its grip site at zero joints: where the Panda's grip site is at reset, m.
+const Eigen::Vector3d kFreeHandBase(-0.10, 0.0, 1.01);
 
 class TableCubeTask final : public Task {
  public:
+  explicit TableCubeTask(std::string robot) : robot_(std::move(robot)) {}
+
   TaskInfo Info() const override {
     TaskInfo info;
-    info.name = kTableCubeTaskName;
+    info.name = robot_ == "panda" ? kTableCubeTaskName : kTableCubeFreeHandTaskName;
     info.suite = "core";
     info.description = "lift the red cube";
     info.horizon = 25;
@@ -49,6 +55,13 @@ class TableCubeTask final : public Task {
 )";
   }
 
+  RobotPlacement Placement() const override {
+    RobotPlacement p;  // the Panda: robosuite's table-task base
+    p.robot = robot_;
+    if (robot_ == "free_hand") p.base_pos_w = kFreeHandBase;
+    return p;
+  }
+
   void Bind(const mjModel* model, TaskInfo* info) override {
     cube_body_ = RequireId(model, mjOBJ_BODY, "cube");
     info->objects[0].body_id = cube_body_;
@@ -72,16 +85,25 @@ class TableCubeTask final : public Task {
   }
 
  private:
+  std::string robot_;
   int cube_body_ = -1;
   int cube_qpos_ = -1;
 };
 
 }  // namespace
 
-std::unique_ptr<Task> MakeTableCubeTask() { return std::make_unique<TableCubeTask>(); }
+std::unique_ptr<Task> MakeTableCubeTask(const std::string& robot) {
+  if (robot != "panda" && robot != "free_hand")
+    throw std::invalid_argument(fmt::format("{}: no variant for robot '{}' (valid: panda, free_hand)",
+                                            kTableCubeTaskName, robot));
+  return std::make_unique<TableCubeTask>(robot);
+}
+
+std::vector<std::string> CoreTaskNames() { return {kTableCubeTaskName, kTableCubeFreeHandTaskName}; }
 
 std::unique_ptr<Env> MakeEnvOrCoreTask(const std::string& name) {
-  if (name == kTableCubeTaskName) return MakeMujocoEnv(MakeTableCubeTask());
+  if (name == kTableCubeTaskName) return MakeMujocoEnv(MakeTableCubeTask("panda"));
+  if (name == kTableCubeFreeHandTaskName) return MakeMujocoEnv(MakeTableCubeTask("free_hand"));
   return MakeEnv(name);
 }
 

@@ -1,8 +1,9 @@
 // The task interface (dm_control's Task, STYLE.md rule 5): a suite file defines the scene, the reward and the
-// success test; the robot, its controller and the renderer are separate parts supplied by envs/core and are
-// never built inside a task. Hooks run in this fixed order:
+// success test; the robot (robot.h), its controller and the renderer are separate parts supplied by envs/core and
+// are never built inside a task: the task only names them (Placement()). Hooks run in this fixed order:
 //   build:   SceneXml() -> (model compiled with robot + cameras) -> Bind(model)
-//   reset:   robot joints set to q0 + noise -> InitializeEpisode(model, data, rng) -> mj_forward
+//   reset:   robot joints set to q0 + noise, fingers open (a mocap body put at the hand) ->
+//            InitializeEpisode(model, data, rng) -> mj_forward
 //   step:    controller substeps -> AfterStep(model, data) -> Reward(), Success()
 #pragma once
 
@@ -16,13 +17,12 @@
 
 namespace envs {
 
-using Rng = std::mt19937_64;
-
-// Where the robot stands and which arm/controller it uses. Panda + OSC_POSE is the robosuite default.
+// Which robot the task uses, where it stands and how Step() drives it. Panda + OSC_POSE is the robosuite default.
 struct RobotPlacement {
-  Eigen::Vector3d base_pos_w{-0.56, 0.0, 0.912};  // link0 position, world, m (robot faces +x)
-  std::string robot = "panda";                     // robot model name (envs/core/robots)
-  std::string controller = "osc_pose";             // default action space
+  Eigen::Vector3d base_pos_w{-0.56, 0.0, 0.912};  // the robot's base (Panda: link0), world, m (robot faces +x)
+  std::string robot = "panda";                     // robot description: envs::RobotNames() (robot.h)
+  std::string controller;                          // Step()'s action space (ControllerFromString); empty: the
+                                                   // robot's default (its first controller)
 };
 
 class Task {

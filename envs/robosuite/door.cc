@@ -1,4 +1,4 @@
-// RS-Door (RS: door.py, door_lock.xml; tasks.md §2.4): a door on a frame, latched by a hook that catches the
+// RS-Door (RS: door.py, door_lock.xml): a door on a frame, latched by a hook that catches the
 // latch-side post until the handle is turned; success once the hinge is open past 0.3 rad. The door is fixed
 // to the world, so its root is a mocap body that InitializeEpisode places (robosuite moves the fixed body).
 #include <fmt/format.h>

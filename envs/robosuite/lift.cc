@@ -1,4 +1,4 @@
-// RS-Lift (RS: lift.py; tasks.md §2.3): a red cube on a table; success once it is 4 cm above the table.
+// RS-Lift (RS: lift.py): a red cube on a table; success once it is 4 cm above the table.
 #include <fmt/format.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The NutAssembly family (RS: nut_assembly.py, pegs_arena.xml, square-nut.xml, round-nut.xml; tasks.md §2.6):
+// The NutAssembly family (RS: nut_assembly.py, pegs_arena.xml, square-nut.xml, round-nut.xml; envs/robosuite/README.md):
 // nuts start on the left of the table and must be dropped over their pegs (square/gold nut on the square gold
 // peg, round/silver nut on the round silver peg) and released. Variants: RS-NutSquare, RS-NutRound,
 // RS-NutAssembly (robosuite_tasks.cc).
@@ -191,6 +191,8 @@ class NutAssemblyTask final : public Task {
       RegionInfo region{peg->peg, peg->peg_labels};
       region.center_w = {peg->peg_x, peg->peg_y, P::kPegZ};
       region.half_extent = {P::kOnPegXY, P::kOnPegXY, P::kPegHalfZ};
+      region.support_z = P::kTableTopZ;   // a nut off the peg rests on the table
+      region.inside_below_z = P::kOnPegZ;  // robosuite's on-peg height test
       region.object_index = static_cast<int>(info.objects.size()) - 1;
       info.regions.push_back(region);
     }

@@ -1,4 +1,4 @@
-// The PickPlace family (RS: pick_place.py, bins_arena.xml; tasks.md §2.5): objects start in the source bin and
+// The PickPlace family (RS: pick_place.py, bins_arena.xml): objects start in the source bin and
 // must end in their compartment of the target bin, released (gripper away). One class; the variants
 // (RS-Can, RS-Milk, RS-Cereal, RS-Bread, RS-CanBread, RS-CerealMilk) are rows of robosuite_tasks.cc.
 #include <fmt/format.h>
@@ -85,7 +85,7 @@ std::vector<std::string> ObjectLabels(const PickObjectSpec& spec) {
 }
 
 // Resting origin height: robosuite's 0.80 - bottom_site_z, raised where the primitive would start inside
-// the bin floor (the milk: 7 mm; see README).
+// the bin floor (the milk: 7 mm; envs/robosuite/README.md, "Where we chose").
 double InitZ(const PickObjectSpec& spec) {
   return std::max(B::kBinZ - spec.bottom_z, B::kFloorTopZ + spec.half[2] + 0.001);
 }
@@ -127,6 +127,7 @@ class PickPlaceTask final : public Task {
       RegionInfo region = NamedRegion(name, labels);
       region.center_w = CompartmentCenter(id);
       region.half_extent = {B::kHoverHalfX, B::kHoverHalfY, (B::kInBinZHi - B::kInBinZLo) / 2};
+      region.support_z = B::kFloorTopZ;
       region.object_index = static_cast<int>(info.objects.size()) - 1;
       info.regions.push_back(region);
     }

@@ -1,6 +1,7 @@
-// The registration table of the 11 robosuite tasks PSL evaluates. Horizons and reward scales from tasks.md §1-2;
-// descriptions and plans verbatim from the paper's App. G. The PickPlace compartments carry per-task labels
-// that make App. G's bin numbers name the success compartments (README, robosuite section).
+// The registration table of the 11 robosuite tasks PSL evaluates. Horizons and reward scales: envs/robosuite/
+// README.md ("Episodes"); descriptions and plans verbatim from the paper's App. G. The PickPlace compartments
+// carry per-task labels that make App. G's bin numbers name the success compartments (envs/robosuite/README.md,
+// "Where we chose").
 #include "envs/robosuite/robosuite_tasks.h"
 
 #include <fmt/format.h>

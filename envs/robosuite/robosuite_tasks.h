@@ -1,4 +1,4 @@
-// The robosuite suite (tasks.md §2): one Task class per family (lift.cc, door.cc, pick_place.cc,
+// The robosuite suite (numbers: envs/robosuite/README.md): one Task class per family (lift.cc, door.cc, pick_place.cc,
 // nut_assembly.cc) and the registration table of the 11 PSL tasks (robosuite_tasks.cc).
 //
 // MJCF names a test or an oracle may rely on:
@@ -39,7 +39,7 @@ struct PickPlaceSpec {
   std::string description;             // App. G, verbatim
   std::vector<PlanStep> plan;          // App. G
   // Language label of compartment id 0..3 in this task, chosen so that App. G's text names the success
-  // compartment (App. G's bin numbers are not one fixed layout; README, robosuite section).
+  // compartment (App. G's bin numbers are not one fixed layout; envs/robosuite/README.md, "Where we chose").
   std::array<std::string, 4> bin_labels;
 };
 std::unique_ptr<Task> MakePickPlaceTask(const PickPlaceSpec& spec);

@@ -1,4 +1,4 @@
-// Shared pieces of the robosuite suite (tasks.md §2): the robot handles a task needs (grip site, finger pads),
+// Shared pieces of the robosuite suite (envs/robosuite/README.md): the robot handles a task needs (grip site, finger pads),
 // robosuite's grasp test, staged-reward helpers, free-joint pose setters and small MJCF builders.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Geometry, masses, frictions, reset ranges and thresholds of the robosuite tasks PSL uses, as named
-// constants (numbers from ../shared/reference/tasks.md §2.3-2.6; world frame, z up, metres, radians).
+// constants (numbers: envs/robosuite/README.md; world frame, z up, metres, radians).
 #pragma once
 
 namespace envs::robosuite {
@@ -10,7 +10,7 @@ struct LiftGeometry {
   static constexpr double kTableSize = 0.80;        // full x and y size, m
   static constexpr double kTableThickness = 0.05;   // m
   // robosuite draws each half-extent from U[0.020, 0.022] once per model build; our model build has no
-  // seed, so the cube uses the midpoint (see README).
+  // seed, so the cube uses the midpoint (envs/robosuite/README.md, RS-Lift).
   static constexpr double kCubeHalf = 0.021;        // m
   static constexpr double kCubeDensity = 1000;      // kg/m^3
   static constexpr double kInitXYRange = 0.03;      // xy = table center + U[-r, r]^2, m

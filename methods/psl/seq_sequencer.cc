@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "methods/psl/seq_ik.h"
 #include "methods/vision/pose_noise.h"
 
 namespace methods::psl {
@@ -31,7 +30,33 @@ double FirstJointReading(const envs::Env& env) {
   return state.joints.empty() ? 0.0 : state.joints.begin()->second;
 }
 
+// The IK's restarts of stage `stage`, raise step `raise_step`: a pure function of the episode seed, so that a cell
+// stays a pure function of its config and seed.
+envs::Rng IkRng(uint64_t episode_seed, int stage, int raise_step) {
+  std::seed_seq seq{static_cast<uint32_t>(episode_seed), static_cast<uint32_t>(episode_seed >> 32),
+                    static_cast<uint32_t>(stage), static_cast<uint32_t>(raise_step), 0x5e91cu};
+  return envs::Rng(seq);
+}
+
 }  // namespace
+
+envs::IkOptions SeqIkOptions() {
+  envs::IkOptions o;
+  o.max_iterations = 150;
+  o.restarts = 8;
+  // 2 mm / 0.03 rad: a pre-pose for the learned policy to start from; tighter only costs restarts.
+  o.pos_tolerance = 0.002;
+  o.rot_tolerance = 0.03;
+  // Orientation rows unweighted (1 m per rad), as the official code's DLS.
+  o.rot_weight = 1.0;
+  // Restarts near the seed (the reset configuration, as the official code starts from): solutions keep the
+  // reset posture's elbow and wrist, which the planner and the learned stages expect.
+  o.restart = envs::IkRestart::kGaussian;
+  o.restart_sigma = 0.5;
+  // A pose out of reach gets its position (the official PyBullet IK returns its best effort, with no test).
+  o.position_fallback = true;
+  return o;
+}
 
 std::vector<SeqStep> GroundPlanExact(const envs::TaskInfo& task) {
   std::vector<SeqStep> steps;
@@ -60,6 +85,7 @@ Sequencer::Sequencer(envs::Env* env, std::vector<SeqStep> plan, SeqConfig config
   if (config_.pose != "oracle" && config_.pose != "vision")
     throw std::invalid_argument(fmt::format("seq.pose = '{}' (valid: oracle, vision)", config_.pose));
   motion_ = std::make_unique<ArmMotion>(env_, config_, 1);
+  ik_ = std::make_unique<envs::IkSolver>(*env_);
   condition_views_.width = condition_views_.height = 128;
 }
 
@@ -69,6 +95,7 @@ envs::Obs Sequencer::Reset(uint64_t seed) {
   envs::StepResult fold;
   fold.obs = env_->Reset(seed);
   rng_.seed(seed ^ 0x5e9a11ce5eedULL);
+  episode_seed_ = seed;
   stage_ = 0;
   last_stage_ended_ = false;
   last_grasped_ = -1;
@@ -164,22 +191,27 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   context.cloud = &snap.cloud;
   const std::unique_ptr<planning::CollisionChecker> checker =
       config_.use_planner ? motion_->MakeChecker(context) : nullptr;
-  const IkArm arm{env_->model(), env_->arm_qpos_adr(), env_->arm_dof_adr(), env_->ee_site_id()};
   const auto collision_free = [&](const Eigen::VectorXd& q) { return !checker || checker->IsValid(q); };
-  IkResult ik = SolveIk(arm, env_->data(), target_.pos_w, target_.quat_w, reset_q_, IkConfig{}, collision_free);
+  const envs::IkOptions ik_options = SeqIkOptions();
+  envs::Rng ik_rng = IkRng(episode_seed_, stage_, 0);
+  envs::IkResult ik = ik_->Solve({target_.pos_w, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
+                                 collision_free);
   // A held object that hangs far below the hand (a tall box grasped by its top) can put the fixed place pre-pose
   // into the bin floor: raise the pre-pose until a collision-free goal exists (the official pose is kept
   // whenever it is collision-free, so learners that grasp near the centre see no change).
-  for (double raise = kPlaceRaiseStep; !ik.ok && context.held_object >= 0 && raise <= kPlaceRaiseMax + 1e-9;
+  int raise_step = 0;
+  for (double raise = kPlaceRaiseStep; !ik && context.held_object >= 0 && raise <= kPlaceRaiseMax + 1e-9;
        raise += kPlaceRaiseStep) {
     const Eigen::Vector3d raised = target_.pos_w + Eigen::Vector3d(0, 0, raise);
-    IkResult again = SolveIk(arm, env_->data(), raised, target_.quat_w, reset_q_, IkConfig{}, collision_free);
-    if (!again.ok) continue;
+    ik_rng = IkRng(episode_seed_, stage_, ++raise_step);
+    envs::IkResult again = ik_->Solve({raised, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
+                                      collision_free);
+    if (!again) continue;
     ik = std::move(again);
     target_.pos_w = raised;  // only a raise that worked moves the target (a failure reports the planned pose)
     st.target_raise_m = raise;
   }
-  if (!ik.ok) {
+  if (!ik) {
     st.ik_failures = 1;
     st.failure = planning::AsString(planning::PlanStatus::kNoIk);
   } else {

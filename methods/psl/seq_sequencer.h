@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "envs/core/ik.h"
 #include "envs/env.h"
 #include "methods/psl/seq_motion.h"
 #include "methods/psl/seq_params.h"
@@ -60,6 +61,9 @@ enum class StageEndMode {
   kConditionOrTimeout,  // the paper's default: condition OR Timeout(H_l)
   kTimeoutOnly,         // the Sec. 5.2 ablation: Timeout(H_l) alone
 };
+
+// The IK options Seq solves its targets with (why each: seq_sequencer.cc).
+envs::IkOptions SeqIkOptions();
 
 class Sequencer {
  public:
@@ -112,7 +116,9 @@ class Sequencer {
   VisionViews views_;            // stage transitions: targets and the planner's cloud
   VisionViews condition_views_;  // every env step's condition check (vision): same cameras, 128 x 128
   std::unique_ptr<ArmMotion> motion_;
+  std::unique_ptr<envs::IkSolver> ik_;
   std::mt19937_64 rng_;
+  uint64_t episode_seed_ = 0;                      // Reset's seed: with the stage, it seeds the IK's restarts
   int stage_ = 0;
   int stage_steps_ = 0;
   bool last_stage_ended_ = false;

@@ -18,12 +18,6 @@ constexpr double kLiftReached = 0.01; // lift done this close to its height, m
 constexpr int kLiftMaxSteps = 20;     // lift done after this many steps at the latest
 constexpr double kTouch = 1e-3;       // a contact with penetration distance below this counts as touching, m
 
-int BodyId(const mjModel* m, const char* name) {
-  const int id = mj_name2id(m, mjOBJ_BODY, name);
-  if (id < 0) throw std::logic_error(fmt::format("saycan: the model has no body '{}'", name));
-  return id;
-}
-
 bool Contains(const std::vector<int>& geoms, int g) {
   for (int x : geoms)
     if (x == g) return true;
@@ -59,16 +53,11 @@ const harness::ParamTable<SkillConfig>& SkillParamTable() {
 
 ContactProbe::ContactProbe(const envs::Env& env) {
   const mjModel* m = env.model();
-  const int hand = BodyId(m, "robot0_right_hand");
-  const int gripper = BodyId(m, "gripper0_right_gripper");
-  const int root = m->body_rootid[hand];
+  const int root = m->body_rootid[env.robot().hand_body_id];
   hand_.assign(m->ngeom, 0);
   robot_.assign(m->ngeom, 0);
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int b = m->geom_bodyid[g];
-    hand_[g] = b == hand || b == gripper;
-    robot_[g] = m->body_rootid[b] == root && root != 0;
-  }
+  for (int g : env.robot().palm_geoms) hand_[g] = 1;
+  for (int g = 0; g < m->ngeom; ++g) robot_[g] = m->body_rootid[m->geom_bodyid[g]] == root && root != 0;
 }
 
 bool ContactProbe::HandTouches(const envs::Env& env, const std::vector<int>& geoms) const {

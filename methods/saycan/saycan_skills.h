@@ -42,7 +42,7 @@ const harness::ParamTable<SkillConfig>& SkillParamTable();
 class ContactProbe {
  public:
   explicit ContactProbe(const envs::Env& env);
-  // A hand geom (robot0_right_hand / gripper base body, not the fingers) touches one of `geoms`.
+  // A palm geom (RobotInfo::palm_geoms: the hand, not the fingers) touches one of `geoms`.
   bool HandTouches(const envs::Env& env, const std::vector<int>& geoms) const;
   // One of `geoms` touches a geom that is neither the robot's nor in `geoms` (table, bin, peg, other objects).
   bool TouchesSurface(const envs::Env& env, const std::vector<int>& geoms) const;

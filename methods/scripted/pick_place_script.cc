@@ -7,7 +7,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "envs/core/panda.h"
 #include "methods/manipulation/arm_state.h"
 #include "methods/manipulation/pose_control.h"
 
@@ -63,18 +62,12 @@ int FindRegion(const std::vector<envs::RegionInfo>& regions, const std::string& 
   return -1;
 }
 
-Eigen::Vector3d BodyPosition(const envs::Env& env, const char* body) {
-  const int id = mj_name2id(env.model(), mjOBJ_BODY, body);
-  if (id < 0) throw std::logic_error(fmt::format("scripted: the model has no body '{}'", body));
-  return Eigen::Map<const Eigen::Vector3d>(env.data()->xpos + 3 * id);
-}
-
 // Where an object's origin should go in a region: a peg's center, or the point of a compartment nearest to
 // the robot base (keeps far compartments within the arm's reach) kept off the walls.
 Eigen::Vector2d PlacePoint(const envs::Env& env, const envs::RegionInfo& region, double footprint) {
   const Eigen::Vector2d c = region.center_w.head<2>();
   if (region.name.rfind("compartment", 0) != 0) return c;
-  const Eigen::Vector2d base = BodyPosition(env, envs::panda::kBaseBody).head<2>();
+  const Eigen::Vector2d base = env.robot().base_pos_w.head<2>();
   const Eigen::Vector2d inner = region.half_extent.head<2>().array() - footprint - kWallMargin;
   return base.cwiseMax(c - inner).cwiseMin(c + inner);
 }
@@ -108,12 +101,12 @@ PickPlaceScript::PickPlaceScript(const envs::Env& env, const envs::Obs& reset_ob
   // The grip site's z axis points from the hand to the fingertips.
   const Eigen::Vector3d approach = reset_rot_.col(2);
   vertical_rot_ = Eigen::Quaterniond::FromTwoVectors(approach, -Eigen::Vector3d::UnitZ()).toRotationMatrix() * reset_rot_;
-  const Eigen::Vector2d reset_out = (reset_obs.ee_pos_w.head<2>() - BodyPosition(env, envs::panda::kBaseBody).head<2>()).normalized();
+  const Eigen::Vector2d reset_out = (reset_obs.ee_pos_w.head<2>() - env.robot().base_pos_w.head<2>()).normalized();
   reset_tilt_ = std::acos(std::clamp(-approach.z(), -1.0, 1.0)) * (approach.head<2>().dot(reset_out) >= 0 ? 1.0 : -1.0);
   const Eigen::Vector3d closing = ClosingAxis(env);
   reset_closing_yaw_ = std::atan2(closing.y(), closing.x());
   closing_yaw_prev_ = reset_closing_yaw_;
-  base_xy_ = BodyPosition(env, envs::panda::kBaseBody).head<2>();
+  base_xy_ = env.robot().base_pos_w.head<2>();
 }
 
 // Candidate carry turns of an object with handle yaw `yaw` whose handle should point along `toward`: the

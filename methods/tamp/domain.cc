@@ -8,7 +8,6 @@
 #include <map>
 #include <stdexcept>
 
-#include "envs/robosuite/rs_geometry.h"
 #include "methods/tamp/scene.h"
 
 namespace methods::tamp {
@@ -174,7 +173,7 @@ bool InRegion(const envs::TaskInfo& task, const envs::State& state, int object, 
   const Eigen::Vector3d p = state.objects.at(object).pos_w;
   const Eigen::Vector3d d = (p - r.center_w).cwiseAbs();
   if (IsCompartment(r.name)) return (d.array() < r.half_extent.array()).all();
-  return d.x() < r.half_extent.x() && d.y() < r.half_extent.y() && p.z() < envs::robosuite::PegsGeometry::kOnPegZ;
+  return d.x() < r.half_extent.x() && d.y() < r.half_extent.y() && p.z() < r.inside_below_z;
 }
 
 std::vector<std::string> TaskProblemNames() {

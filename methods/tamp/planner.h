@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "envs/core/task.h"
 #include "envs/env.h"
 #include "methods/tamp/domain.h"
 #include "methods/tamp/tamp_config.h"

@@ -7,7 +7,6 @@
 #include <random>
 
 #include "envs/core/mujoco_util.h"
-#include "envs/robosuite/rs_geometry.h"
 #include "methods/manipulation/grasp_spec.h"
 #include "methods/manipulation/pose_control.h"
 
@@ -164,10 +163,9 @@ std::vector<Placement> SamplePlacements(const TampScene& scene, const Grasp& gra
     p.hand_pos = p.obj_pos + turn * (grasp.hand_pos - grasp.obj_pos);
     p.hand_rot = turn * grasp.hand_rot;
     p.raise_m = std::max(0.02, spec.carry_z - spec.release_z);
-    // Objects are centred primitives (top = half height): they rest on the bin floor, nuts on the table.
-    const double support = IsCompartment(r.name) ? envs::robosuite::BinsGeometry::kFloorTopZ
-                                                 : envs::robosuite::PegsGeometry::kTableTopZ;
-    p.rest_pos = Eigen::Vector3d(xy.x(), xy.y(), std::min(spec.release_z, support + spec.top));
+    // Objects are centred primitives (top = half height): they rest on the region's support (the bin floor;
+    // the table around a peg).
+    p.rest_pos = Eigen::Vector3d(xy.x(), xy.y(), std::min(spec.release_z, r.support_z + spec.top));
     out.push_back(p);
   }
   return out;

@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "envs/core/panda.h"
 #include "methods/manipulation/arm_state.h"
 
 namespace methods::tamp {
@@ -30,8 +29,7 @@ TampScene::TampScene(const envs::Env& e)
     for (int k = 0; k < 3; ++k) site_rot(r, k) = d->site_xmat[9 * env_.ee_site_id() + 3 * r + k];
   down_rot_ = site_rot;
   closing_local_ = site_rot.transpose() * manipulation::ClosingAxis(env_);
-  const int base = mj_name2id(env_.model(), mjOBJ_BODY, envs::panda::kBaseBody);
-  base_xy_ = Eigen::Vector2d(env_.data()->xpos[3 * base], env_.data()->xpos[3 * base + 1]);
+  base_xy_ = env_.robot().base_pos_w.head<2>();
 }
 
 double TampScene::ResetClosingYaw() const {
@@ -73,11 +71,11 @@ std::unique_ptr<planning::SimChecker> TampScene::Checker(const Qpos& qpos, int h
                                                          double margin) const {
   Load(qpos);
   if (finger_half >= 0) {
-    const mjModel* m = env_.model();
-    const double f = std::min(envs::panda::kFingerOpen, finger_half);
-    world_->qpos[m->jnt_qposadr[envs::RequireId(m, mjOBJ_JOINT, envs::panda::kLeftFingerJoint)]] = f;
-    world_->qpos[m->jnt_qposadr[envs::RequireId(m, mjOBJ_JOINT, envs::panda::kRightFingerJoint)]] = -f;
-    mj_kinematics(m, world_.get());
+    const envs::RobotInfo& r = env_.robot();
+    const double f = std::min(std::abs(r.left_finger_open), finger_half);
+    world_->qpos[r.left_finger_qpos_adr] = std::copysign(f, r.left_finger_open);
+    world_->qpos[r.right_finger_qpos_adr] = std::copysign(f, r.right_finger_open);
+    mj_kinematics(env_.model(), world_.get());
   }
   planning::SimCheckerConfig c;
   c.margin_m = margin;

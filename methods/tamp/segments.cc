@@ -17,20 +17,23 @@ constexpr double kIkRotTol = 0.02;
 constexpr int kIkTries = 3;             // IK calls (each with its own restarts) per key pose
 constexpr double kUnreachableM = 0.01;  // an IK call (9 starts) whose best miss is larger: pose out of reach, m
 
-// IK settings: 2 mm / 0.02 rad (a grasp tolerates that; near the reach limit DLS converges slowly to 1 mm).
+// IK settings: 2 mm / 0.02 rad (a grasp tolerates that; near the reach limit DLS converges slowly to 1 mm);
+// restarts uniform over the joint limits (a key pose may need an arm posture far from the seed), orientation
+// rows weighted 0.3 m/rad (the solver's default), no position-only fallback (a grasp needs its orientation).
 envs::IkOptions IkOptions(int restarts) {
   envs::IkOptions o;
   o.restarts = restarts;
   o.max_iterations = 300;
   o.pos_tolerance = kIkPosTol;
   o.rot_tolerance = kIkRotTol;
+  o.restart = envs::IkRestart::kUniform;
   return o;
 }
 
 }  // namespace
 
 SegmentBuilder::SegmentBuilder(const TampScene& scene, const TampConfig& config, uint64_t seed, envs::Rng* rng)
-    : scene_(scene), config_(config), seed_(seed), rng_(rng), ik_(scene.env().model()) {}
+    : scene_(scene), config_(config), seed_(seed), rng_(rng), ik_(scene.env()) {}
 
 bool SegmentBuilder::SolvePose(const Eigen::Vector3d& pos, const Eigen::Matrix3d& rot, const Eigen::VectorXd& seed_q,
                                const planning::CollisionChecker& checker, const Qpos& qpos, Eigen::VectorXd* out) {

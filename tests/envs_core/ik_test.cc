@@ -16,7 +16,7 @@ class IkTest : public ::testing::Test {
   void SetUp() override {
     env_ = MakeMujocoEnv(MakeTableCubeTask());
     env_->Reset(0);
-    solver_ = std::make_unique<IkSolver>(env_->model());
+    solver_ = std::make_unique<IkSolver>(*env_);
   }
   // A random configuration near q0 (a realistic, collision-free workspace pose).
   Eigen::VectorXd RandomNearHome(Rng* rng, double spread) {

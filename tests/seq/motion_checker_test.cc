@@ -3,11 +3,12 @@
 
 #include <mujoco/mujoco.h>
 
+#include "envs/core/ik.h"
 #include "envs/registry.h"
 #include "methods/planning/sim_checker.h"
-#include "methods/psl/seq_ik.h"
 #include "methods/psl/seq_motion.h"
 #include "methods/psl/seq_pose_source.h"
+#include "methods/psl/seq_sequencer.h"
 
 namespace {
 
@@ -20,9 +21,11 @@ methods::psl::SeqConfig VisionConfig() {
 
 // Arm joints that put the grip site at p with the reset orientation (position only if need be).
 Eigen::VectorXd ArmAt(const envs::Env& env, const envs::Obs& reset, const Eigen::Vector3d& p) {
-  const methods::psl::IkArm arm{env.model(), env.arm_qpos_adr(), env.arm_dof_adr(), env.ee_site_id()};
-  const methods::psl::IkResult ik = methods::psl::SolveIk(arm, env.data(), p, reset.ee_quat_w, reset.joint_pos);
-  EXPECT_LT(ik.pos_err_m, 0.01);
+  envs::IkSolver solver(env);
+  envs::Rng rng(7);
+  const envs::IkResult ik = solver.Solve({p, reset.ee_quat_w}, reset.joint_pos, env.data(), &rng,
+                                         methods::psl::SeqIkOptions());
+  EXPECT_LT(ik.pos_error, 0.01);
   return ik.q;
 }
 

@@ -5,8 +5,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "envs/core/ik.h"
 #include "envs/registry.h"
-#include "methods/psl/seq_ik.h"
 #include "methods/psl/seq_motion.h"
 #include "methods/psl/seq_pose_source.h"
 
@@ -102,10 +102,12 @@ TEST(VisionSnapshot, DoorHandleTargetIsWithinOneCentimetreOfTheTrueHandleSite) {
 TEST(SeqIk, ReachesAPoseInFrontOfTheRobot) {
   const auto env = envs::MakeEnv("RS-Lift");
   const envs::Obs obs = env->Reset(3);
-  const methods::psl::IkArm arm{env->model(), env->arm_qpos_adr(), env->arm_dof_adr(), env->ee_site_id()};
+  envs::IkSolver solver(*env);
+  envs::Rng rng(3);
   const Eigen::Vector3d target = obs.ee_pos_w + Eigen::Vector3d(0.05, -0.08, -0.1);
-  const methods::psl::IkResult ik = methods::psl::SolveIk(arm, env->data(), target, obs.ee_quat_w, obs.joint_pos);
-  ASSERT_TRUE(ik.ok);
+  const envs::IkResult ik =
+      solver.Solve({target, obs.ee_quat_w}, obs.joint_pos, env->data(), &rng, methods::psl::SeqIkOptions());
+  ASSERT_EQ(ik.status, envs::IkStatus::kSuccess);
   env->TeleportArm(ik.q);
   const Eigen::Vector3d site = Eigen::Map<const Eigen::Vector3d>(env->data()->site_xpos + 3 * env->ee_site_id());
   EXPECT_LT((site - target).norm(), 0.003);
