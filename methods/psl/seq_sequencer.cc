@@ -47,9 +47,9 @@ envs::IkOptions SeqIkOptions() {
   // 2 mm / 0.03 rad: a pre-pose for the learned policy to start from; tighter only costs restarts.
   o.pos_tolerance = 0.002;
   o.rot_tolerance = 0.03;
-  // Orientation rows unweighted (1 m per rad), as the official code's DLS.
+  // Orientation rows unweighted (1 m per rad), as the DLS the official code runs for Kitchen and Meta-World.
   o.rot_weight = 1.0;
-  // Restarts near the seed (the reset configuration, as the official code starts from): solutions keep the
+  // Restarts near the seed (the reset configuration, where the official IK always starts): solutions keep the
   // reset posture's elbow and wrist, which the planner and the learned stages expect.
   o.restart = envs::IkRestart::kGaussian;
   o.restart_sigma = 0.5;

@@ -21,6 +21,7 @@ struct RobotCase {
   int arm_dof;
   const char* controller;
 };
+void PrintTo(const RobotCase& c, std::ostream* os) { *os << c.robot; }
 
 class RobotsTest : public ::testing::TestWithParam<RobotCase> {
  protected:
@@ -58,10 +59,10 @@ TEST_P(RobotsTest, RobotInfoDescribesTheArmTheGripperAndTheCameras) {
   EXPECT_FALSE(r.palm_geoms.empty());
   EXPECT_EQ(std::count(env_->task().cameras.begin(), env_->task().cameras.end(), r.wrist_camera), 1);
   EXPECT_EQ(r.mocap_body_id >= 0, std::string(GetParam().controller).rfind("mocap", 0) == 0);
-  // Both start with the grip site about where robosuite's Panda has it, pointing down.
+  // Both start with the grip site about where robosuite's Panda has it, pointing down (the Panda leans ~10 deg).
   EXPECT_NEAR(reset_.ee_pos_w.x(), -0.10, 0.03);
   EXPECT_NEAR(reset_.ee_pos_w.z(), 1.01, 0.03);
-  EXPECT_LT((reset_.ee_quat_w.toRotationMatrix().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 0.1);
+  EXPECT_LT((reset_.ee_quat_w.toRotationMatrix().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 0.25);
   EXPECT_NEAR(r.base_pos_w.z(), GetParam().arm_dof == 7 ? 0.912 : 1.01, 1e-12);
 }
 
@@ -119,7 +120,9 @@ TEST_P(RobotsTest, ScriptedReachGraspsAndLiftsTheCube) {
   bool success = false;
   for (const Leg& leg : legs) {
     for (int t = 0; t < leg.steps; ++t) success = ReachStep(leg.target, leg.gripper).success || success;
-    if (leg.gripper < 0) EXPECT_LT((Site() - leg.target).norm(), 0.01) << "reach to " << leg.target.transpose();
+    if (leg.gripper < 0) {
+      EXPECT_LT((Site() - leg.target).norm(), 0.01) << "reach to " << leg.target.transpose();
+    }
   }
   EXPECT_TRUE(env_->IsGrasped(0));
   EXPECT_TRUE(success);
