@@ -43,7 +43,10 @@ envs::Rng IkRng(uint64_t episode_seed, int stage, int raise_step) {
 envs::IkOptions SeqIkOptions() {
   envs::IkOptions o;
   o.max_iterations = 150;
-  o.restarts = 8;
+  // 24 restarts: with restarts drawn per episode and stage, 8 left RS-Can without a collision-free goal in 7 of
+  // 100 stages, 16 in 1, 24 in none (bench plan --sequencer, 50 seeds, oracle, teleport, pointcloud;
+  // 2026-12-18). They cost only when the seed fails: the slowest RS-Can stage took 16 ms with 8, 40 ms with 24.
+  o.restarts = 24;
   // 2 mm / 0.03 rad: a pre-pose for the learned policy to start from; tighter only costs restarts.
   o.pos_tolerance = 0.002;
   o.rot_tolerance = 0.03;
