@@ -38,7 +38,8 @@ ArmIndex ResolveArm(const mjModel* m, const RobotSpec& robot) {
   if (!robot.mocap_body.empty()) {
     arm.mocap_id = m->body_mocapid[RequireId(m, mjOBJ_BODY, robot.mocap_body)];
     if (arm.mocap_id < 0)
-      throw std::invalid_argument(fmt::format("robot '{}': body '{}' is not a mocap body", robot.name, robot.mocap_body));
+      throw std::invalid_argument(
+          fmt::format("robot '{}': body '{}' is not a mocap body", robot.name, robot.mocap_body));
   }
   return arm;
 }

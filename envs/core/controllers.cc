@@ -32,7 +32,8 @@ Eigen::Matrix3d SiteRotation(const mjData* d, int site) {
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
 }
 
-void WriteClippedTorques(const mjModel* m, mjData* d, const ArmIndex& arm, const Eigen::Ref<const Eigen::VectorXd>& tau) {
+void WriteClippedTorques(const mjModel* m, mjData* d, const ArmIndex& arm,
+                         const Eigen::Ref<const Eigen::VectorXd>& tau) {
   for (int i = 0; i < arm.dof(); ++i) {
     const int a = arm.motor_id[i];
     d->ctrl[a] = std::clamp(tau[i], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
@@ -122,7 +123,8 @@ class JointTarget final : public JointTargetController {
   using VecN = Eigen::Matrix<double, N, 1>;
   using MatN = Eigen::Matrix<double, N, N>;
 
-  JointTarget(const ArmIndex& arm, const JointTargetConfig& config) : arm_(arm), config_(config), n_(arm.dof()), target_(n_) {
+  JointTarget(const ArmIndex& arm, const JointTargetConfig& config)
+      : arm_(arm), config_(config), n_(arm.dof()), target_(n_) {
     target_.setZero();
   }
   void SetTarget(const Eigen::Ref<const Eigen::VectorXd>& q_target) override { target_ = q_target; }
@@ -168,7 +170,8 @@ class Mocap final : public ArmController {
     if (config_.from_hand) {
       // The end-effector site's goal, then the hand pose that puts the site there (site fixed in the hand).
       const Eigen::Vector3d hand_pos = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * arm_.hand_body);
-      const Eigen::Matrix3d hand_rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * arm_.hand_body);
+      const Eigen::Matrix3d hand_rot =
+          Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * arm_.hand_body);
       const Eigen::Vector3d site_pos = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * arm_.site_id);
       const Eigen::Vector3d site_in_hand = hand_rot.transpose() * (site_pos - hand_pos);
       rot = orientation_ ? Eigen::Matrix3d(turn * hand_rot) : mocap_rot.toRotationMatrix();

@@ -7,7 +7,8 @@ namespace {
 
 using namespace free_hand;
 
-constexpr const char* kJointNames[kArmDof] = {"hand0_x", "hand0_y", "hand0_z", "hand0_yaw", "hand0_pitch", "hand0_roll"};
+constexpr const char* kJointNames[kArmDof] = {"hand0_x",   "hand0_y",     "hand0_z",
+                                              "hand0_yaw", "hand0_pitch", "hand0_roll"};
 
 // The hand (frame: z from the palm to the fingertips, origin at the grip site): a palm, the wrist camera, two
 // sliding fingers with pads whose inner faces sit at the finger joint values. Finger and pad geometry copy the

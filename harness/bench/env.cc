@@ -229,7 +229,8 @@ void RunEnvBench(const EnvBenchOptions& o) {
 void AddBenchEnvCommand(CLI::App& bench) {
   auto opts = std::make_shared<EnvBenchOptions>();
   CLI::App* cmd = bench.add_subcommand("env", "env steps/s vs raw mj_step/s, and render frames/s");
-  cmd->add_option("--task", opts->task, "task name (psl-harness list tasks, or Core-TableCube, Core-TableCube-FreeHand)")->required();
+  cmd->add_option("--task", opts->task, "task name (psl-harness list tasks, or Core-TableCube, Core-TableCube-FreeHand)")
+      ->required();
   cmd->add_option("--steps", opts->steps, "env steps to time")->check(CLI::PositiveNumber);
   cmd->add_option("--frames", opts->frames, "frames per render benchmark")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opts->seed, "seed for resets and random actions");

@@ -99,7 +99,8 @@ void RunRender(const RenderOptions& o) {
 void AddRenderCommand(CLI::App& app) {
   auto opts = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "render RGB, depth and segmentation images of a task's camera");
-  cmd->add_option("--task", opts->task, "task name (psl-harness list tasks, or Core-TableCube, Core-TableCube-FreeHand)")->required();
+  cmd->add_option("--task", opts->task, "task name (psl-harness list tasks, or Core-TableCube, Core-TableCube-FreeHand)")
+      ->required();
   cmd->add_option("--camera", opts->camera, "camera name, or 'all'");
   cmd->add_option("--seed", opts->seed, "reset seed");
   cmd->add_option("--width", opts->width, "image width, px")->check(CLI::Range(1, 2048));
