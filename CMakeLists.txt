@@ -58,7 +58,11 @@ add_subdirectory(harness)
 
 enable_testing()
 include(GoogleTest)
-# Test discovery runs each test binary with --gtest_list_tests when ctest starts; on a loaded 2-core machine the
-# default 5 s limit is not enough (binaries link MuJoCo, torch and OMPL), and ctest then aborts the whole run.
-set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_TIMEOUT 120)
+# Every test binary registers through psl_discover_tests(TARGET [gtest_discover_tests options...]): discovery runs
+# the binary with --gtest_list_tests when ctest starts, and on a loaded 2-core machine CMake's default 5 s limit
+# is not enough (binaries link MuJoCo, torch and OMPL; ctest then aborts the whole run). CMake 3.25 has no
+# variable for that limit, hence the function.
+function(psl_discover_tests target)
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120 ${ARGN})
+endfunction()
 psl_add_modules(tests)

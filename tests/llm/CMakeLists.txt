@@ -1,4 +1,4 @@
 file(GLOB SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(test_llm ${SRC})
 target_link_libraries(test_llm PRIVATE psl_plan psl_llm GTest::gtest_main)
-gtest_discover_tests(test_llm DISCOVERY_MODE PRE_TEST)
+psl_discover_tests(test_llm)

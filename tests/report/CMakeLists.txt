@@ -5,4 +5,4 @@ target_link_libraries(test_report PRIVATE psl_harness GTest::gtest_main SQLite::
 # results_cli_test.cc runs the real binary (export, import, table, status, plot).
 target_compile_definitions(test_report PRIVATE PSL_HARNESS_BIN="$<TARGET_FILE:psl-harness>")
 add_dependencies(test_report psl-harness)
-gtest_discover_tests(test_report DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+psl_discover_tests(test_report PROPERTIES TIMEOUT 600)

@@ -1,7 +1,7 @@
 file(GLOB SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(test_rl ${SRC})
 target_link_libraries(test_rl PRIVATE psl_rl psl_methods GTest::gtest_main)
-gtest_discover_tests(test_rl DISCOVERY_MODE PRE_TEST)
+psl_discover_tests(test_rl)
 # drqv2_reference_test.cc holds a plain libtorch DrQ-v2 update to check the learner against.
 target_link_libraries(test_rl PRIVATE ${TORCH_LIBRARIES})
 target_include_directories(test_rl PRIVATE ${TORCH_INCLUDE_DIRS})

@@ -1,4 +1,4 @@
 file(GLOB SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(test_seq ${SRC})
 target_link_libraries(test_seq PRIVATE psl_seq GTest::gtest_main)
-gtest_discover_tests(test_seq DISCOVERY_MODE PRE_TEST)
+psl_discover_tests(test_seq)
