@@ -1,6 +1,6 @@
-// Random-shift augmentation (DrQ-v2, methods.md §1.3) as an integer crop on uint8: pad by `pad` pixels with
-// replicated edges, then take the original-size window at offset (dx, dy) in [0, 2*pad]. DrQ-v2's bilinear
-// grid_sample lands on pixel centres, so this equals it exactly, at a fraction of the cost.
+// Random-shift augmentation (DrQ-v2; methods/rl/README.md, "DrQ-v2 as the official code writes it") as an integer crop
+// on uint8: pad by `pad` pixels with replicated edges, then take the original-size window at offset (dx, dy) in [0,
+// 2*pad]. DrQ-v2's bilinear grid_sample lands on pixel centres, so this equals it exactly, at a fraction of the cost.
 #pragma once
 
 #include <cstdint>

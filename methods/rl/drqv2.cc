@@ -78,7 +78,7 @@ struct EncoderImpl : nn::Module {
     if (oh <= 0 || ow <= 0) throw std::invalid_argument(fmt::format("image {}x{} is too small for the encoder", height, width));
     repr_dim = 32 * oh * ow;
   }
-  // NHWC uint8 viewed as NCHW with channels-last strides: 2x faster convolutions here (dependencies.md §4).
+  // NHWC uint8 viewed as NCHW with channels-last strides: 2x faster convolutions (methods/rl/README.md, detail 4).
   Tensor forward(const Tensor& nhwc_uint8) {
     Tensor x = nhwc_uint8.permute({0, 3, 1, 2}).to(torch::kFloat).div_(255.0).sub_(0.5);
     return convs->forward(x).reshape({x.size(0), -1});

@@ -1,6 +1,7 @@
-// DrQ-v2 (Yarats et al., ICLR 2022; methods.md §1.2-1.5): conv encoder (pixels) or identity (state), actor and
-// twin critics with Linear->LayerNorm->tanh trunks, clipped double Q with n-step targets, a Polyak target
-// critic, encoder trained by the critic loss only, DDPG-style actor loss, scheduled exploration std.
+// DrQ-v2 (Yarats et al., ICLR 2022; methods/rl/README.md, "DrQ-v2 as the official code writes it"): conv encoder
+// (pixels) or identity (state), actor and twin critics with Linear->LayerNorm->tanh trunks, clipped double Q with
+// n-step targets, a Polyak target critic, encoder trained by the critic loss only, DDPG-style actor loss, scheduled
+// exploration std.
 // Torch-free header (pimpl): <torch/torch.h> stays in drqv2.cc.
 #pragma once
 

@@ -1,7 +1,7 @@
-// The off-policy training loop shared by DrQ-v2 methods (DrQ-v2 train.py order, methods.md §1.7): per agent
-// step act -> update (past the seed phase, every update_every_steps) -> env step -> store; the shared
-// evaluation protocol (methods/evaluation.h) at 0, every eval_every episodes and at the end; a checkpoint
-// after every evaluation and when the harness asks to stop.
+// The off-policy training loop shared by DrQ-v2 methods (DrQ-v2 train.py order; methods/rl/README.md, "DrQ-v2 as the
+// official code writes it"): per agent step act -> update (past the seed phase, every update_every_steps) -> env step
+// -> store; the shared evaluation protocol (methods/evaluation.h) at 0, every eval_every episodes and at the end; a
+// checkpoint after every evaluation and when the harness asks to stop.
 //
 // Checkpoint (Recorder::CheckpointDir()/ckpt/): agent.pt (networks, three Adam states, agent RNG),
 // replay.bin (the stored steps: the replay is saved, not rebuilt, so a resumed cell continues exactly),
