@@ -1,6 +1,6 @@
 """Learner diagnostics against training episodes, one row of panels per task, one color per group: evaluation
 success, the share of saturated actions of the deterministic policy, the critic's overestimation at the first
-evaluation state, TD error and the critic's gradient norm (methods/rl/README.md "Diagnostics"). Thin lines are
+evaluation state, TD error and the critic's gradient norm (methods/rl/README.md "Logged metrics"). Thin lines are
 seeds, thick lines their mean. Written only for cells whose trainer recorded these metrics (DrQ-v2 learners).
 """
 

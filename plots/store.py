@@ -1,4 +1,4 @@
-"""Reads one experiment's results from the psl-harness SQLite store (schema: README "Results store").
+"""Reads one experiment's results from the psl-harness SQLite store (schema: harness/README.md, "Store").
 
 Only the public tables are used: experiment_cells (which cells belong to a grid), cells (method, task, seed,
 canonical config JSON, status) and curve (one row per evaluation point). The database is opened read-only.

@@ -1,4 +1,4 @@
-"""Writes a small psl-harness store (the public schema of the README) for the plot tests.
+"""Writes a small psl-harness store (the public schema of harness/README.md, "Store") for the plot tests.
 
 Test data, not results: two methods on two tasks, three seeds, a pose-noise axis; the learner has a
 four-point curve, the planner a single evaluation point.
