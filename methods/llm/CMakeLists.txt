@@ -11,7 +11,7 @@ add_library(psl_llm STATIC ${PSL_LLM_SRC})
 target_link_libraries(psl_llm PUBLIC psl_harness_api fmt::fmt yaml-cpp nlohmann_json::nlohmann_json PkgConfig::HTTPLIB
   OpenSSL::SSL OpenSSL::Crypto Threads::Threads)
 
-# psl-llm: print prompts, list recorded answers, ask a live endpoint and record its answers (README, llm section).
+# psl-llm: print prompts, list recorded answers, ask a live endpoint and record its answers (README.md here).
 add_executable(psl-llm tools/psl_llm_main.cc)
 target_link_libraries(psl-llm PRIVATE psl_llm psl_plan CLI11::CLI11)
 set_target_properties(psl-llm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -31,7 +31,7 @@ Completion RecordedBackend::Complete(const CompletionRequest& request) {
       "Record one against a live OpenAI-compatible endpoint with the parameters llm.backend=openai "
       "llm.record=true (plus llm.base_url, and the API key in the variable llm.api_key_env names), e.g. "
       "`psl-llm ask --task <task> --backend openai --record`, or pick a model/temperature/prompt that is "
-      "recorded (`psl-llm list`); see README, section llm, 'Recording new answers'",
+      "recorded (`psl-llm list`); see methods/llm/README.md, 'Recording new answers'",
       request.model, request.temperature, ResponseStore::Key(request), store_->dir().string(), store_->size());
   return out;
 }
