@@ -1,4 +1,4 @@
-// The LLM boundary: one pure-virtual call, Backend::Complete (STYLE.md rule 8). Backends: RecordedBackend
+// The LLM boundary: one pure-virtual call, Backend::Complete. Backends: RecordedBackend
 // (offline answers from prompts/recorded, the default), OpenAiBackend (any OpenAI-compatible
 // /v1/chat/completions endpoint), RecordingBackend (a live backend whose answers are written to the store).
 #pragma once

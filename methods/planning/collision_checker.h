@@ -1,4 +1,4 @@
-// The collision-checking plug-in point of the planners (STYLE.md rule 8, OMPL's StateValidityChecker): one pure
+// The collision-checking plug-in point of the planners (like OMPL's StateValidityChecker): one pure
 // virtual IsValid(q). Thread-safety contract: implementations here keep a scratch mjData, so one instance must be
 // used from one thread at a time (OMPL's AIT* and RRTConnect call it from the planning thread only).
 #pragma once

@@ -2,7 +2,7 @@
 // (Strub & Gammell, ICRA 2020, doi:10.1109/ICRA40945.2020.9197338) or RRTConnect in a RealVectorStateSpace over
 // the arm's joint limits, path-length objective, a wall-clock budget; the first exact solution ends the search.
 // The path is then shortcut (og::PathSimplifier), re-verified densely and resampled. Expected failures are
-// statuses (STYLE.md rule 10), never exceptions.
+// statuses, never exceptions.
 #pragma once
 
 #include <Eigen/Core>

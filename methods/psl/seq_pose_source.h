@@ -1,6 +1,6 @@
 // Where Seq's positions come from (seq.pose): `oracle` reads the simulator (body origins, sites, region boxes);
 // `vision` renders two fixed RGB-D views with segmentation and runs vision::EstimateScene (App. D.2). Both give
-// clean positions; the pose-noise layer is applied by the caller (STYLE.md rule 7).
+// clean positions; the pose-noise layer (vision/pose_noise.h) is applied by the caller.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,7 +13,7 @@
 
 namespace methods::psl {
 
-// The fixed views and the estimator. Defaults measured with `psl-harness bench pose` (README, seq section): the
+// The fixed views and the estimator. Defaults measured with `psl-harness bench pose` (methods/vision/README.md): the
 // official code pairs agentview with sideview or birdview; the union of the three and the bounding-box centre
 // keep the visible-surface bias of the paper's mean below 1 cm on the robosuite objects.
 struct VisionViews {

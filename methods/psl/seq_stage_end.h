@@ -1,5 +1,5 @@
-// Stage termination (paper Sec. 3.4 and App. D.3.1; official code §4) as values that combine, like OMPL's
-// PlannerTerminationCondition (STYLE.md rule 9): a StageEnd is a predicate over a StageView, the default is
+// Stage termination (paper Sec. 3.4 and App. D.3.1; the official code's: README.md here) as values that combine,
+// like OMPL's PlannerTerminationCondition: a StageEnd is a predicate over a StageView, the default is
 // Or(condition, Timeout(25)) and the timeout-only ablation is Timeout(25) alone. Pure functions of the view: the
 // view is filled from estimated poses (vision) or sim state (oracle) by the sequencer.
 #pragma once
@@ -29,7 +29,8 @@ struct StageView {
   double joint_start = 0;         // the same when the stage began
 };
 
-// Thresholds, each from the environments' success tests (tasks.md §2; official code §4).
+// Thresholds, each from the environments' success tests (envs/robosuite/README.md; the official stage ends:
+// methods/psl/README.md, "What the official code does").
 struct StageThresholds {
   double grasp_lift_m = 0.01;     // grasp: object risen more than this since the stage began (official: 0.01)
   double gripper_away_m = 0.0424; // place: grip site farther than this from the object (robosuite: 1 - tanh(10 d) < 0.6)

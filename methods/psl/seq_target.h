@@ -1,6 +1,7 @@
-// Target end-effector poses per stage (paper Sec. 3.4; the official per-task rules, psl_official_code.md §3.2):
-// an approach offset added to the target's position and an orientation rule (keep the reset orientation, a top
-// grasp aligned with the object's yaw, or a side grasp). Pure geometry: positions come in already estimated.
+// Target end-effector poses per stage (paper Sec. 3.4; the official per-task rules: methods/psl/README.md, "What the
+// official code does"): an approach offset added to the target's position and an orientation rule (keep the reset
+// orientation, a top grasp aligned with the object's yaw, or a side grasp). Pure geometry: positions come in already
+// estimated.
 #pragma once
 
 #include <Eigen/Core>

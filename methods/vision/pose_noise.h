@@ -1,4 +1,4 @@
-// The pose-noise layer of the noise ablation (paper Table 3; STYLE.md rule 7): isotropic Gaussian noise added to a
+// The pose-noise layer of the noise ablation (paper Table 3; a layer on the estimate): isotropic Gaussian noise added to a
 // clean position estimate, with the caller's generator. Estimators, IK and planners never see it.
 #pragma once
 
