@@ -12,7 +12,7 @@
 # under `methods: {tamp: {eval_episodes: 50}}`. Every budget value is part of the cell config, hence of the
 # cell id: changing a preset's numbers makes new cells, it never mixes results of two budgets.
 #
-# The grid file schema (full example and cell ids: README.md, section "Grids"):
+# The grid file schema (full example and cell ids: harness/README.md, section "Grids"):
 #   name: noise_ablation          # required; results are stored under it
 #   description: one line
 #   budget: quick                 # a preset below
@@ -42,9 +42,9 @@ smoke:
   cell_timeout_s: 300
 
 quick:
-  # Sized by the rl module (README section "rl"): a two-stage RS `psl` cell (RS-Can, 50 env steps per episode,
-  # state_local, hidden 256, batch 256, one update every 2 steps) costs about 0.29 s of one core per training
-  # episode, so 4000 episodes plus 21 evaluation points take about 20 minutes on one core.
+  # Sized by the rl module (methods/rl/README.md, "The CPU learner setting"): a two-stage RS `psl` cell (RS-Can,
+  # 50 env steps per episode, state_local, hidden 256, batch 256, one update every 2 steps) costs about 0.29 s of one
+  # core per training episode, so 4000 episodes plus 21 evaluation points take about 20 minutes on one core.
   doc: one 2-core machine, state observations; about 20 min per two-stage psl cell on one core
   train_episodes: 4000
   eval_every: 200

@@ -12,10 +12,11 @@ grid:
   task: [RS-Can]
   seed: budget
   psl.obs: [wrist, fixed, wrist+fixed, state_local, state_global]
-# The observation varies; everything else is the CPU learner setting of experiments/learn_rs.yaml (README
-# section "rl"): oracle target poses, teleport between stages and no motion planning (the official code's training
-# setup, psl_official_code.md §3.1), and DrQ-v2's "easy" exploration schedule (std 1.0 -> 0.1 over the first half
-# of the cell's agent steps, `50%`; methods/rl/README.md "Learning stability"). Measured at smoke: the full Seq pipeline (motion planning against the
+# The observation varies; everything else is the CPU learner setting of experiments/learn_rs.yaml
+# (methods/rl/README.md, "The CPU learner setting"): oracle target poses, teleport between stages and no motion
+# planning (the official code's training setup: methods/psl/README.md, "What the official code does"), and DrQ-v2's
+# "easy" exploration schedule (std 1.0 -> 0.1 over the first half of the cell's agent steps, `50%`;
+# methods/rl/README.md "Learning stability"). Measured at smoke: the full Seq pipeline (motion planning against the
 # point-cloud checker at every stage transition) adds ~1.8 s per 4-stage episode, ~1 h per 2000-episode cell.
 # For the paper budget on a GPU, use the paper's settings instead: delete these overrides and the `fixed:`
 # schedule (medium: linear(1.0,0.1,500000)).

@@ -1,6 +1,7 @@
 # Issue 3 check: the privileged-state scripted oracle (methods/scripted) on all 11 robosuite tasks, 50 evaluation
 # episodes (50 seeds, the shared protocol's held-out eval seeds) per task, at PSL's horizon (scale 1) and at 4x it
-# (robosuite itself allows 1000 steps). Target: >= 95% success at the scale the oracle needs (README, robosuite).
+# (robosuite itself allows 1000 steps). Target: >= 95% success at the scale the oracle needs (results:
+# methods/scripted/README.md).
 # Run: psl-harness run experiments/oracle.yaml --db results/oracle.db   (about 10 min on 2 cores)
 name: oracle
 description: "scripted oracle on the 11 RS tasks, 50 eval episodes each, horizon x1 and x4"

@@ -9,9 +9,9 @@ grid:
   task: [RS-Can]
   seed: budget
   psl.stage_termination: [condition, timeout]
-# The CPU learner setting of experiments/learn_rs.yaml (state_local, oracle poses, teleport, no motion planning,
-# the "easy" exploration schedule; README section "rl"), so the `condition` cells are the very cells of
-# learn_rs's psl RS-Can row: one run fills both grids.
+# The CPU learner setting of experiments/learn_rs.yaml (state_local, oracle poses, teleport, no motion planning, the
+# "easy" exploration schedule; methods/rl/README.md, "The CPU learner setting"), so the `condition` cells are the very
+# cells of learn_rs's psl RS-Can row: one run fills both grids.
 methods:
   psl: {psl.obs: state_local, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
 fixed:
