@@ -8,7 +8,7 @@ PYTHON    ?= /usr/bin/python3
 DB        ?= results/psl.db
 BIN       := $(BUILD_DIR)/psl-harness
 
-# The exact Debian 12 package list (see ../shared/reference/dependencies.md for why each one is here).
+# The exact Debian 12 package list (cmake/README.md says why each one is here).
 DEB_PACKAGES := \
   build-essential cmake pkg-config ccache git sqlite3 \
   libmujoco-dev libosmesa6-dev libompl-dev libpcl-dev libopencv-dev libtorch-dev libdnnl-dev \
