@@ -1,5 +1,6 @@
 # psl-harness: the commands a user types. CMake does the building; this file wraps it.
-# See README.md for what each target does and how long it takes on a 2-core machine.
+# See README.md for what each target does, experiments/README.md for how long the reproduce targets take on a
+# 2-core machine.
 
 BUILD_DIR ?= build
 BUDGET    ?= quick

@@ -5,7 +5,8 @@
 //       liveness heartbeat, no code version, no stage counts on curve points, no eval point on episodes.
 //   v2: a cell may belong to several grids (experiment_cells keeps every cell ever registered under an
 //       experiment name, e.g. at several budgets; registered_at tells the latest registration apart),
-//       heartbeat + code_version on cells, curve.stages_mean, episodes.at_episode; column order as in the README.
+//       heartbeat + code_version on cells, curve.stages_mean, episodes.at_episode; column order as in
+//       harness/README.md, "Store".
 //   v3: Slurm submissions (slurm_jobs: one row per sbatch array, with the results directory its shards go to;
 //       slurm_tasks: which cell each array task runs), for `collect`, `status` and the resume rule of
 //       `run --backend slurm`.

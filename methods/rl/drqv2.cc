@@ -348,7 +348,7 @@ void DrQV2::Impl::UpdateCritic(const Tensor& z, const Tensor& action, const Tens
 
 // Actor step on detached features: L = -mean(min(Q1, Q2)(zd, a~)) + reg * mean(sum_i u_i^2) with the just-updated
 // critic, a~ = the clipped noisy policy action, u the pre-tanh mean, reg = rl.actor_preact_reg (methods/rl/README.md
-// "Diagnostics": a saturated tanh passes almost no gradient). Only dL/da~ is taken through the critic (its
+// "Learning stability": a saturated tanh passes almost no gradient). Only dL/da~ is taken through the critic (its
 // weights are not trained by this loss).
 void DrQV2::Impl::UpdateActor(const Tensor& zd, double std_now, const DrQV2Config& cfg, Metrics* out) {
   ActorMean(zd);

@@ -34,7 +34,7 @@ class DrQV2 {
   // then mean + std(step) * N(0, 1) clamped to [-1, 1].
   std::vector<float> Act(const float* state, const uint8_t* pixels, int64_t step, bool eval);
   // One critic + encoder step, one actor step and the target update, on a sampled batch. Besides the losses,
-  // the metrics carry what the learning-stability study needs (methods/rl/README.md "Diagnostics"): TD error,
+  // the metrics carry what the learning-stability study needs (methods/rl/README.md "Logged metrics"): TD error,
   // gradient norms before the Adam steps, and the share of saturated actor outputs.
   Metrics Update(const Batch& batch, int64_t step);
   // min(Q1, Q2) of the online critic for one observation (as Act takes it) and action; no gradients, no RNG.

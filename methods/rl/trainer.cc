@@ -47,7 +47,7 @@ struct MetricMeans {
   double Mean(const std::string& k) const { return sum.at(k) / static_cast<double>(count.at(k)); }
 };
 
-// Critic and policy diagnostics over the evaluation episodes of one point (methods/rl/README.md "Diagnostics"):
+// Critic and policy diagnostics over the evaluation episodes of one point (methods/rl/README.md "Logged metrics"):
 // the critic's value of the deterministic policy against what the policy then earned.
 struct EvalDiagnostics {
   double q_first = 0;   // sum over episodes of min(Q1,Q2)(s_0, pi(s_0))
