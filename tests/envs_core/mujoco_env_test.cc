@@ -176,7 +176,7 @@ TEST(OscPose, FiveCentimetreStepSettlesWithin5mmIn10Steps) {
 
 // Rotations about world y and z (tool yaw). About world x the uncoupled law (robosuite's uncouple_pos_ori,
 // which ignores the position/orientation cross terms of Lambda) converges slowly with a translation swing
-// of several cm on this arm; that is the controller PSL trains with, so it is kept (see README).
+// of several cm on this arm; that is the controller PSL trains with, so it is kept (envs/README.md, "Controllers").
 TEST(OscPose, OrientationStepOf03RadSettlesIn10Steps) {
   for (int axis = 1; axis < 3; ++axis) {
     auto env = MakeEnv();

@@ -66,7 +66,7 @@ TEST_F(RenderTest, FixedCamerasMatchGoldenImages) {
     ASSERT_FALSE(golden.empty()) << "missing golden " << path << " (run with PSL_REGENERATE_GOLDEN=1)";
     cv::Mat diff;
     cv::absdiff(image, golden, diff);
-    // Bit-identical on one machine (dependencies.md §2); the slack only absorbs llvmpipe rounding on other
+    // Bit-identical on one machine (cmake/README.md, "Rendering"); the slack only absorbs llvmpipe rounding on other
     // CPUs: any scene or camera change moves far more pixels, by far more than 3 levels.
     double max_diff = 0;
     cv::minMaxLoc(diff.reshape(1), nullptr, &max_diff);

@@ -1,4 +1,4 @@
-// robosuite's staged dense rewards at hand-set states (tasks.md §2.3-2.6), recomputed here from the formulas.
+// robosuite's staged dense rewards at hand-set states (envs/robosuite/README.md), recomputed here from the formulas.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Success tests of every robosuite family at hand-set states (tasks.md §2.3-2.6): objects put by qpos into the
+// Success tests of every robosuite family at hand-set states (envs/robosuite/README.md): objects put by qpos into the
 // right compartment, a wrong one, on and beside the pegs, the door below and above its threshold.
 #include <gtest/gtest.h>
 
