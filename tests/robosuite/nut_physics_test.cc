@@ -95,7 +95,8 @@ TEST(NutPhysics, NutPressedOntoTheTableYieldsLittle) {
   // Fingers pressing a flat nut down, here 20 N at its origin or 5 N at its handle site: the table holds it about
   // as the earlier model did. Sink in mm, square / round, at the origin and at the handle: earlier model 1.77 /
   // 0.80 and 1.35 / 0.99; now 1.74 / 0.80 and 0.77 / 0.64; feet with the walls' own contact parameters 7.2 /
-  // 3.1 and 1.6 / 1.2, enough to tip the nut under the fingers and lose a grasp (envs/robosuite/README.md, "Physics cost").
+  // 3.1 and 1.6 / 1.2, enough to tip the nut under the fingers and lose a grasp (envs/robosuite/README.md,
+  // "Physics cost").
   for (const NutCase& c : {kSquare, kRound}) {
     TestScene s(c.task);
     const double at_origin = SinkUnderLoad(&s, c, 20.0, false), at_handle = SinkUnderLoad(&s, c, 5.0, true);
