@@ -3,7 +3,7 @@
 // (RobotInfo), on the solver's own scratch mjData, clamped to the joint limits, from the caller's seed and then
 // from restarts drawn from the caller's Rng. A converged solution may be vetoed by an accept callback (a collision
 // check: the next restart is tried); with position_fallback, a pose no restart reaches is solved for its position
-// alone. Expected failure is a status, not an exception (STYLE.md rule 10).
+// alone. Expected failure is a status, not an exception.
 // Thread-compatible: one IkSolver per thread. Solve reuses the solver's buffers: it allocates its result (and
 // its table of starts when a call asks for more restarts than any before).
 #pragma once

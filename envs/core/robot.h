@@ -1,4 +1,4 @@
-// A robot description, apart from the task (STYLE.md rule 5): what the robot is made of (arm joints, actuators,
+// A robot description, apart from the task (dm_control's split): what the robot is made of (arm joints, actuators,
 // gripper, the sites and camera a method may ask for), which controllers it offers with their gains, and the
 // MJCF that builds it. A task names its robot and controller in RobotPlacement (task.h); envs/core assembles the
 // model (model_builder.h), resolves the names (arm_dynamics.h) and drives it (controllers.h, mujoco_env.cc).

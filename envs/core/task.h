@@ -1,4 +1,4 @@
-// The task interface (dm_control's Task, STYLE.md rule 5): a suite file defines the scene, the reward and the
+// The task interface (dm_control's Task): a suite file defines the scene, the reward and the
 // success test; the robot (robot.h), its controller and the renderer are separate parts supplied by envs/core and
 // are never built inside a task: the task only names them (Placement()). Hooks run in this fixed order:
 //   build:   SceneXml() -> (model compiled with robot + cameras) -> Bind(model)
