@@ -1,5 +1,6 @@
 # psl-harness: the commands a user types. CMake does the building; this file wraps it.
-# See README.md for what each target does and how long it takes on a 2-core machine.
+# See README.md for what each target does, experiments/README.md for how long the reproduce targets take on a
+# 2-core machine.
 
 BUILD_DIR ?= build
 BUDGET    ?= quick
@@ -8,7 +9,7 @@ PYTHON    ?= /usr/bin/python3
 DB        ?= results/psl.db
 BIN       := $(BUILD_DIR)/psl-harness
 
-# The exact Debian 12 package list (see ../shared/reference/dependencies.md for why each one is here).
+# The exact Debian 12 package list (cmake/README.md says why each one is here).
 DEB_PACKAGES := \
   build-essential cmake pkg-config ccache git sqlite3 \
   libmujoco-dev libosmesa6-dev libompl-dev libpcl-dev libopencv-dev libtorch-dev libdnnl-dev \

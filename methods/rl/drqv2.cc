@@ -78,7 +78,7 @@ struct EncoderImpl : nn::Module {
     if (oh <= 0 || ow <= 0) throw std::invalid_argument(fmt::format("image {}x{} is too small for the encoder", height, width));
     repr_dim = 32 * oh * ow;
   }
-  // NHWC uint8 viewed as NCHW with channels-last strides: 2x faster convolutions here (dependencies.md §4).
+  // NHWC uint8 viewed as NCHW with channels-last strides: 2x faster convolutions (methods/rl/README.md, detail 4).
   Tensor forward(const Tensor& nhwc_uint8) {
     Tensor x = nhwc_uint8.permute({0, 3, 1, 2}).to(torch::kFloat).div_(255.0).sub_(0.5);
     return convs->forward(x).reshape({x.size(0), -1});
@@ -348,7 +348,7 @@ void DrQV2::Impl::UpdateCritic(const Tensor& z, const Tensor& action, const Tens
 
 // Actor step on detached features: L = -mean(min(Q1, Q2)(zd, a~)) + reg * mean(sum_i u_i^2) with the just-updated
 // critic, a~ = the clipped noisy policy action, u the pre-tanh mean, reg = rl.actor_preact_reg (methods/rl/README.md
-// "Diagnostics": a saturated tanh passes almost no gradient). Only dL/da~ is taken through the critic (its
+// "Learning stability": a saturated tanh passes almost no gradient). Only dL/da~ is taken through the critic (its
 // weights are not trained by this loss).
 void DrQV2::Impl::UpdateActor(const Tensor& zd, double std_now, const DrQV2Config& cfg, Metrics* out) {
   ActorMean(zd);

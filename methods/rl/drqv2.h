@@ -1,6 +1,7 @@
-// DrQ-v2 (Yarats et al., ICLR 2022; methods.md §1.2-1.5): conv encoder (pixels) or identity (state), actor and
-// twin critics with Linear->LayerNorm->tanh trunks, clipped double Q with n-step targets, a Polyak target
-// critic, encoder trained by the critic loss only, DDPG-style actor loss, scheduled exploration std.
+// DrQ-v2 (Yarats et al., ICLR 2022; methods/rl/README.md, "DrQ-v2 as the official code writes it"): conv encoder
+// (pixels) or identity (state), actor and twin critics with Linear->LayerNorm->tanh trunks, clipped double Q with
+// n-step targets, a Polyak target critic, encoder trained by the critic loss only, DDPG-style actor loss, scheduled
+// exploration std.
 // Torch-free header (pimpl): <torch/torch.h> stays in drqv2.cc.
 #pragma once
 
@@ -33,7 +34,7 @@ class DrQV2 {
   // then mean + std(step) * N(0, 1) clamped to [-1, 1].
   std::vector<float> Act(const float* state, const uint8_t* pixels, int64_t step, bool eval);
   // One critic + encoder step, one actor step and the target update, on a sampled batch. Besides the losses,
-  // the metrics carry what the learning-stability study needs (methods/rl/README.md "Diagnostics"): TD error,
+  // the metrics carry what the learning-stability study needs (methods/rl/README.md "Logged metrics"): TD error,
   // gradient norms before the Adam steps, and the share of saturated actor outputs.
   Metrics Update(const Batch& batch, int64_t step);
   // min(Q1, Q2) of the online critic for one observation (as Act takes it) and action; no gradients, no RNG.
