@@ -5,8 +5,9 @@ name: smoke
 description: every registered method on a few robosuite tasks at the smoke budget (CI)
 budget: smoke
 grid:
-  method: [e2e, psl, random, saycan, scripted, tamp]
+  method: [e2e, psl, random, raps, saycan, scripted, tamp]
   task: [RS-Lift, RS-Door, RS-Can]
   seed: [0]
 exclude:
   - {method: tamp, task: RS-Door}   # tamp has no door problem yet (methods/tamp/README.md)
+  - {method: raps, task: [RS-Door, RS-Can]}   # one robosuite task is enough for raps's pipeline

@@ -8,7 +8,7 @@ name: table1
 description: "Table 1: Robosuite two-stage tasks (PickPlace Bread/Can/Milk/Cereal, NutAssembly Round/Square)"
 budget: quick
 grid:
-  method: [e2e, psl, saycan, scripted, tamp]
+  method: [e2e, psl, raps, saycan, scripted, tamp]
   task: [RS-Bread, RS-Can, RS-Milk, RS-Cereal, RS-NutRound, RS-NutSquare]
   seed: budget
 # Learners run the CPU learner setting of experiments/learn_rs.yaml (methods/rl/README.md, "The CPU learner setting"):
@@ -20,6 +20,8 @@ grid:
 # For the paper budget on a GPU, use the paper's settings instead: delete these overrides and the `fixed:`
 # schedule (medium: linear(1.0,0.1,500000)) and set psl.obs: wrist.
 # TAMP is stochastic (samplers, planner): the paper averages it over 50 evaluations (App. E.3).
+# raps: RL over the RAPS robosuite primitives with DrQ-v2 on state_global (raps.learner drqv2), not the paper's
+# DreamerV2 on the fixed camera; horizon 5 primitives for one-stage tasks, 15 for multi-stage (methods/raps/README.md).
 methods:
   psl: {psl.obs: state_local, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
   tamp: {eval_episodes: 50}

@@ -23,7 +23,7 @@ file(GLOB PSL_METHODS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
 add_library(psl_methods STATIC ${PSL_METHODS_SOURCES})
 target_link_libraries(psl_methods PUBLIC psl_harness_api psl_envs)
 foreach(_lib psl_llm psl_vision psl_planning psl_rl psl_manipulation psl_plan psl_seq psl_learn
-             psl_random psl_scripted psl_e2e psl_saycan psl_tamp)
+             psl_random psl_scripted psl_e2e psl_raps psl_saycan psl_tamp)
   if(TARGET ${_lib})
     target_link_libraries(psl_methods PUBLIC ${_lib})
   endif()

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,12 +43,22 @@ class Method {
   virtual void Run(const CellContext& ctx, harness::Recorder& recorder) = 0;
 };
 
+// What is wrong with one cell's parameters when a value must fit the cell's task (e.g. primitive names against the
+// task suite's library), which the declarations alone cannot check.
+struct ParamProblem {
+  std::string key;      // the parameter at fault, e.g. "raps.primitives"
+  std::string message;  // what is wrong and what would be valid
+};
+
 struct MethodInfo {
   std::string name;                           // e.g. "psl"
   std::string doc;                            // one line
   std::vector<harness::ParamSpec> params;     // every key the method reads, with defaults
   std::function<std::unique_ptr<Method>()> make;
   bool learns = true;                         // false: evaluates once (eval_episodes), ignores train_episodes
+  // Optional: checks a resolved cell (its task and every parameter) when the grid loads; nothing when it fits.
+  // The grid loader reports a problem as a usage error at the key's line (exit 2).
+  std::function<std::optional<ParamProblem>(const std::string& task, const harness::ParamSet& params)> check_cell = {};
 };
 
 // All registered methods, sorted by name. Defined in methods/registry.cc, which lists every method explicitly.

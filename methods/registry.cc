@@ -7,6 +7,7 @@
 #include "methods/e2e/e2e_method.h"
 #include "methods/psl/method_psl.h"
 #include "methods/random/random_method.h"
+#include "methods/raps/raps_method.h"
 #include "methods/saycan/saycan_method.h"
 #include "methods/scripted/scripted_method.h"
 #include "methods/tamp/tamp_method.h"
@@ -19,6 +20,7 @@ const std::vector<MethodInfo>& Methods() {
         E2EMethod(),
         PslMethod(),
         RandomMethod(),
+        RapsMethod(),
         SayCanMethod(),
         ScriptedMethod(),
         TampMethod(),

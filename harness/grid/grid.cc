@@ -89,6 +89,7 @@ class GridBuilder {
   void Resolve(const Combination& c, const methods::MethodInfo& info, ParamSet* params, methods::Budget* budget) const;
   std::vector<uint64_t> SeedsFor(const Combination& c, const methods::Budget& budget) const;
   void AddCells(const std::vector<size_t>& combo, Grid* grid, std::set<std::string>* ids) const;
+  void CheckCell(const Combination& c, const methods::MethodInfo& info, const ParamSet& params) const;
   bool Excluded(const std::map<std::string, ParamValue>& values) const;
 
   ParamValue Canonical(const Entry& e, const YAML::Node& value) const;
@@ -377,12 +378,38 @@ std::vector<uint64_t> GridBuilder::SeedsFor(const Combination& c, const methods:
   return seeds;
 }
 
+// The method's own check of a resolved cell (MethodInfo::check_cell), reported at the line that set the key (the
+// axis value, the fixed: or per-method entry; else the method's line).
+void GridBuilder::CheckCell(const Combination& c, const methods::MethodInfo& info, const ParamSet& params) const {
+  if (!info.check_cell) return;
+  const std::optional<methods::ParamProblem> problem = info.check_cell(c.task, params);
+  if (!problem) return;
+  int key_line = 0, method_line = 1;  // later settings win, as in Resolve
+  std::string where = problem->key;
+  auto consider = [&](const Entry& e, const YAML::Node& v) {
+    if (e.key == problem->key) {
+      key_line = LineOf(v, e.key_node);
+      where = e.path;
+    } else if (e.key == "method") {
+      method_line = LineOf(v, e.key_node);
+    }
+  };
+  for (const Entry& e : spec_.fixed) consider(e, e.value);
+  for (const grid_spec::MethodOverrides& m : spec_.per_method)
+    if (m.method == c.method)
+      for (const Entry& e : m.entries) consider(e, e.value);
+  for (const auto& [e, v] : c.axis_settings) consider(*e, v);
+  Fail(file_, key_line > 0 ? key_line : method_line, where,
+       fmt::format("{} on task {}: {}", c.method, c.task, problem->message));
+}
+
 void GridBuilder::AddCells(const std::vector<size_t>& combo, Grid* grid, std::set<std::string>* ids) const {
   Combination c = At(combo);
   const methods::MethodInfo& info = *schema_.FindMethod(c.method);
   ParamSet params;
   methods::Budget budget;
   Resolve(c, info, &params, &budget);
+  CheckCell(c, info, params);
   for (uint64_t seed : SeedsFor(c, budget)) {
     c.values["seed"] = static_cast<int64_t>(seed);
     if (Excluded(c.values)) continue;

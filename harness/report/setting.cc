@@ -103,10 +103,18 @@ std::string LearnerChanges(const Json& c) {
   return out;
 }
 
+// "DrQ-v2", or for raps its raps.learner, said to differ from the paper's RAPS learner (DreamerV2).
+std::string LearnerName(const Json& c) {
+  const std::optional<std::string> raps = Param(c, "raps.learner");
+  if (!raps) return "DrQ-v2";
+  return fmt::format("{} over the flat RAPS action (raps.learner {}; the paper's RAPS learner is DreamerV2, not "
+                     "this)", *raps == "drqv2" ? "DrQ-v2" : *raps, *raps);
+}
+
 std::string Learner(const Json& c) {
   if (!Param(c, "rl.hidden_dim")) return fmt::format("{} (no learner)", kNone);
-  return fmt::format("DrQ-v2: hidden {}, batch {}, lr {}, 1 update per {} agent steps{}, action repeat {}, device {}",
-                     ParamOr(c, "rl.hidden_dim", "?"), ParamOr(c, "rl.batch_size", "?"), ParamOr(c, "rl.lr", "?"),
+  return fmt::format("{}: hidden {}, batch {}, lr {}, 1 update per {} agent steps{}, action repeat {}, device {}",
+                     LearnerName(c), ParamOr(c, "rl.hidden_dim", "?"), ParamOr(c, "rl.batch_size", "?"), ParamOr(c, "rl.lr", "?"),
                      ParamOr(c, "rl.update_every_steps", "?"), LearnerChanges(c), ActionRepeat(c),
                      ParamOr(c, "rl.device", "?"));
 }
@@ -124,8 +132,12 @@ std::string Budget(const Json& c, bool learns) {
 std::string Exploration(const Json& c) {
   const std::optional<std::string> schedule = Param(c, "rl.stddev_schedule");
   if (!schedule) return kNone;
-  return fmt::format("std {} over agent steps, after {} uniform-random steps", *schedule,
-                     ParamOr(c, "rl.num_expl_steps", "?"));
+  std::string out = fmt::format("std {} over agent steps, after {} uniform-random steps", *schedule,
+                                ParamOr(c, "rl.num_expl_steps", "?"));
+  if (const std::optional<std::string> p = Param(c, "raps.expl_prob"))
+    out += fmt::format("; RAPS: a uniformly random primitive with probability {}, args noise std {}", *p,
+                       ParamOr(c, "raps.expl_noise", "?"));
+  return out;
 }
 
 // The values of one field over a method's cells, each once, in order.

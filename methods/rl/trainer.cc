@@ -121,6 +121,7 @@ void Trainer::TrainEpisode() {
   rec.index = episode_;
   for (bool done = false; !done;) {
     std::vector<float> action = agent_.Act(stack_.state(), stack_.pixels(), agent_step_, /*eval=*/false);
+    if (opt_.explore) opt_.explore(&action, agent_step_);
     if (agent_step_ >= seed_steps_ && agent_step_ % cfg_.update_every_steps == 0 && replay_.transitions() > 0) {
       const auto t0 = Clock::now();
       replay_.Sample(cfg_.batch_size, cfg_.nstep, cfg_.discount, spec_.pixels() ? cfg_.augment_pad : 0, &replay_rng_,

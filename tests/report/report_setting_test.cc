@@ -70,6 +70,22 @@ TEST(Setting, TheFullSequencingModuleAndASweptValueListEachValueOnce) {
   EXPECT_EQ(s[0].seeds, "1 (0)");
 }
 
+// raps's legend says its learner is DrQ-v2 over the flat primitive action, not the paper's DreamerV2, and adds RAPS's
+// exploration.
+TEST(Setting, RapsSaysItsLearnerIsNotThePapers) {
+  const std::vector<MethodSetting> s =
+      DescribeSettings(Configs(LoadTestGrid("name: g\nbudget: quick\nfixed: {method: raps, task: RS-Lift, seed: 0}\n")));
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].observation, "state_global (state vector)");
+  EXPECT_EQ(s[0].learner.rfind("DrQ-v2 over the flat RAPS action (raps.learner drqv2; the paper's RAPS learner is "
+                               "DreamerV2, not this): hidden 256,", 0),
+            0u)
+      << s[0].learner;
+  EXPECT_NE(s[0].exploration.find("; RAPS: a uniformly random primitive with probability 0.3, args noise std 0.3"),
+            std::string::npos)
+      << s[0].exploration;
+}
+
 TEST(Setting, ThePapersSetting) {
   EXPECT_EQ(SettingLine(PaperSetting()),
             "setting of the paper (PSL): observation wrist (84x84 pixels, 3 frames); poses vision (SAM segmentation + "

@@ -1,0 +1,90 @@
+#include "methods/raps/executor.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "methods/manipulation/pose_control.h"
+
+namespace methods::raps {
+
+namespace mp = methods::manipulation;
+
+Executor::Executor(envs::Env& env, const Library& library, GotoExit exit)
+    : env_(env), library_(library), exit_(exit) {}
+
+void Executor::Reset(const envs::Obs& obs) {
+  obs_ = obs;
+  hold_rot_ = obs.ee_quat_w.toRotationMatrix();
+}
+
+bool Executor::StepOnce(const Eigen::VectorXd& action, PrimitiveResult* r) {
+  envs::StepResult s = env_.Step(action);
+  r->reward += s.reward;
+  r->success = r->success || s.success;
+  ++r->env_steps;
+  obs_ = std::move(s.obs);
+  if (s.terminated) {
+    r->terminated = true;
+    r->error = s.error;
+  }
+  return !s.terminated;
+}
+
+void Executor::Goto(Eigen::Vector3d target, double gripper, int cap, PrimitiveResult* r) {
+  const Workspace& ws = library_.workspace;
+  target = target.cwiseMax(ws.low).cwiseMin(ws.high);
+  int stalled = 0;
+  for (int k = 0; k < cap; ++k) {
+    const Eigen::Vector3d before = obs_.ee_pos_w;
+    if (!StepOnce(mp::PoseAction(before, obs_.ee_quat_w.toRotationMatrix(), target, hold_rot_, gripper), r)) return;
+    if (!exit_.enabled) continue;
+    const double moved = (obs_.ee_pos_w - before).norm();
+    if ((target - obs_.ee_pos_w).norm() < exit_.reached_m && moved < exit_.still_m) return;
+    stalled = k >= exit_.grace_steps && moved < exit_.stall_m ? stalled + 1 : 0;
+    if (stalled >= exit_.stall_steps) return;
+  }
+}
+
+void Executor::Gripper(double gripper, int steps, PrimitiveResult* r) {
+  const Eigen::Vector3d hold = obs_.ee_pos_w;
+  for (int k = 0; k < steps; ++k)
+    if (!StepOnce(mp::PoseAction(obs_.ee_pos_w, obs_.ee_quat_w.toRotationMatrix(), hold, hold_rot_, gripper), r))
+      return;
+}
+
+PrimitiveResult Executor::Run(int index, const Eigen::VectorXd& args) {
+  if (index < 0 || index >= library_.num_primitives())
+    throw std::invalid_argument(fmt::format("raps: primitive index {} outside [0, {})", index, library_.num_primitives()));
+  if (args.size() != library_.arg_dim)
+    throw std::invalid_argument(fmt::format("raps: {} args, the {} library has {}", args.size(), library_.suite,
+                                            library_.arg_dim));
+  const PrimitiveSpec& p = library_.primitives[index];
+  const StepCaps& caps = library_.caps;
+  PrimitiveResult r;
+  const Eigen::Vector3d ee = obs_.ee_pos_w;
+  switch (p.routine) {
+    case Routine::kMoveDelta:
+      Goto(ee + args.segment<3>(p.arg_offset), mp::kGripperClose, caps.goto_steps, &r);
+      break;
+    case Routine::kTopGrasp:
+      // The one distance RAPS takes as |z| rather than max(z, 0).
+      Goto(ee + std::abs(args[p.arg_offset]) * p.axis, mp::kGripperOpen, caps.goto_steps, &r);
+      if (!r.terminated) Gripper(mp::kGripperClose, caps.close_steps, &r);
+      break;
+    case Routine::kMoveAxis:
+      Goto(ee + std::max(args[p.arg_offset], 0.0) * p.axis, mp::kGripperClose, caps.goto_steps, &r);
+      break;
+    case Routine::kOpenGripper:
+      Gripper(mp::kGripperOpen, caps.open_steps, &r);
+      break;
+    case Routine::kCloseGripper:
+      Gripper(mp::kGripperClose, caps.close_steps, &r);
+      break;
+  }
+  r.obs = obs_;
+  return r;
+}
+
+}  // namespace methods::raps

@@ -1,0 +1,57 @@
+// Runs one RAPS primitive on an Env, closed loop on the end-effector pose and the gripper (Env::Step with
+// OSC_POSE delta actions from manipulation::PoseAction; no suite internals): reward summed and success OR-ed over
+// the low-level steps. The hand keeps the orientation it had at the episode's reset.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+
+#include "envs/env.h"
+#include "methods/raps/library.h"
+
+namespace methods::raps {
+
+// When a goto ends before its cap (RAPS always runs the cap; README "Departures"): within tolerance and
+// nearly still, or stalled against something.
+struct GotoExit {
+  bool enabled = true;
+  double reached_m = 0.004;   // position error below this ...
+  double still_m = 0.001;     // ... and the last step moved less than this: reached
+  double stall_m = 0.0005;    // a step moving less than this counts as stalled
+  int stall_steps = 4;        // stalled steps in a row that end the goto
+  int grace_steps = 3;        // first steps (accelerating from rest) never count as stalled
+};
+
+// What one primitive did.
+struct PrimitiveResult {
+  double reward = 0;        // env rewards summed over the low-level steps
+  bool success = false;     // the task's success test held at some low-level step
+  bool terminated = false;  // the env faulted (unstable simulation)
+  int env_steps = 0;
+  envs::Obs obs;            // after the last low-level step
+  std::string error;        // the env's fault message
+};
+
+class Executor {
+ public:
+  Executor(envs::Env& env, const Library& library, GotoExit exit = {});
+  // Call after every env.Reset: remembers the hand orientation to hold and the current observation.
+  void Reset(const envs::Obs& obs);
+  // Runs primitive `index` with its argument slice already scaled (`args`: the whole D-vector, m).
+  PrimitiveResult Run(int index, const Eigen::VectorXd& args);
+  const envs::Obs& obs() const { return obs_; }
+
+ private:
+  void Goto(Eigen::Vector3d target, double gripper, int cap, PrimitiveResult* r);
+  void Gripper(double gripper, int steps, PrimitiveResult* r);
+  bool StepOnce(const Eigen::VectorXd& action, PrimitiveResult* r);
+
+  envs::Env& env_;
+  const Library& library_;
+  GotoExit exit_;
+  envs::Obs obs_;
+  Eigen::Matrix3d hold_rot_ = Eigen::Matrix3d::Identity();
+};
+
+}  // namespace methods::raps
