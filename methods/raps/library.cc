@@ -101,6 +101,7 @@ PrimitiveSelection ParsePrimitiveSelection(const std::string& text, const Librar
   }
   for (int i = 0; i < library.num_primitives(); ++i)
     if (on[i]) sel.enabled.push_back(i);
+  if (sel.enabled.empty()) sel.error = "lists no primitive; valid: all, or a list of " + Names(library);
   return sel;
 }
 

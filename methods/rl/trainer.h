@@ -28,7 +28,7 @@ struct TrainerOptions {
   // Optional: a method's own exploration (e.g. RAPS's random primitive), applied to each training action after the
   // agent chose it; the changed action is what the env gets and the replay stores. Evaluation actions are left be.
   // Its draws must come from agent_step (and the cell seed) alone, so that a resumed cell explores the same.
-  std::function<void(std::vector<float>* action, int64_t agent_step)> explore;
+  std::function<void(std::vector<float>* action, int64_t agent_step)> explore = {};
 };
 
 // What a Train call did (for tests and logs).
