@@ -5,7 +5,7 @@ name: smoke
 description: every registered method on a few robosuite tasks at the smoke budget (CI)
 budget: smoke
 grid:
-  method: [e2e, psl, random, raps, saycan, scripted, tamp]
+  method: [e2e, psl, random, saycan, scripted, tamp, raps]
   task: [RS-Lift, RS-Door, RS-Can]
   seed: [0]
 exclude:

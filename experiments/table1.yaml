@@ -8,7 +8,7 @@ name: table1
 description: "Table 1: Robosuite two-stage tasks (PickPlace Bread/Can/Milk/Cereal, NutAssembly Round/Square)"
 budget: quick
 grid:
-  method: [e2e, psl, raps, saycan, scripted, tamp]
+  method: [e2e, psl, saycan, scripted, tamp, raps]
   task: [RS-Bread, RS-Can, RS-Milk, RS-Cereal, RS-NutRound, RS-NutSquare]
   seed: budget
 # Learners run the CPU learner setting of experiments/learn_rs.yaml (methods/rl/README.md, "The CPU learner setting"):

@@ -15,7 +15,7 @@ fixed:
   rl.stddev_schedule: "linear(1.0,0.1,50%)"
   train_episodes: 2000
 grid:
-  method: [e2e, psl, raps, saycan, scripted, tamp]
+  method: [e2e, psl, saycan, scripted, tamp, raps]
   task: [RS-CerealMilk, RS-CanBread, RS-NutAssembly]
   seed: budget
 # Learners run the CPU learner setting of experiments/learn_rs.yaml (methods/rl/README.md, "The CPU learner setting"):
