@@ -12,7 +12,12 @@ namespace methods::raps {
 namespace mp = methods::manipulation;
 
 Executor::Executor(envs::Env& env, const Library& library, GotoExit exit)
-    : env_(env), library_(library), exit_(exit) {}
+    : env_(env), library_(library), exit_(exit) {
+  if (env.robot().controller != library.controller)
+    throw std::invalid_argument(fmt::format("raps: the {} library drives a {} controller; {}'s robot {} has {}",
+                                            library.suite, library.controller, env.task().name, env.robot().name,
+                                            env.robot().controller));
+}
 
 void Executor::Reset(const envs::Obs& obs) {
   obs_ = obs;

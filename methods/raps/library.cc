@@ -42,6 +42,7 @@ const Library& RobosuiteLibrary() {
   static const Library lib = [] {
     Library l;
     l.suite = "robosuite";
+    l.controller = "osc_pose";
     l.primitives = {
         {"move_delta_ee_pose", 0, 3, Routine::kMoveDelta, Eigen::Vector3d::Zero()},
         {"top_grasp", 3, 1, Routine::kTopGrasp, -Eigen::Vector3d::UnitZ()},

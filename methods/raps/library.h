@@ -43,6 +43,7 @@ struct Workspace {
 
 struct Library {
   std::string suite;                     // TaskInfo::suite it serves, e.g. "robosuite"
+  std::string controller;                // RobotInfo::controller its routines drive, e.g. "osc_pose"
   std::vector<PrimitiveSpec> primitives; // K entries; index = score slot
   int arg_dim = 0;                       // D: the args part of the action (max slot used + 1)
   StepCaps caps;

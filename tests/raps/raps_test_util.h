@@ -36,9 +36,7 @@ class RecordingEnv final : public envs::Env {
   int steps() const override { return inner_->steps(); }
   const mjModel* model() const override { return inner_->model(); }
   const mjData* data() const override { return inner_->data(); }
-  std::vector<int> arm_qpos_adr() const override { return inner_->arm_qpos_adr(); }
-  std::vector<int> arm_dof_adr() const override { return inner_->arm_dof_adr(); }
-  int ee_site_id() const override { return inner_->ee_site_id(); }
+  const envs::RobotInfo& robot() const override { return inner_->robot(); }
   void TeleportArm(const Eigen::VectorXd& q, int held) override { inner_->TeleportArm(q, held); }
   bool IsGrasped(int object_index) const override { return inner_->IsGrasped(object_index); }
 
