@@ -27,7 +27,10 @@ std::string ReadFile(const fs::path& path) {
 class ResultsCli : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(testing::TempDir()) / "results_cli";
+    // Per test and process: ctest runs the cases of this file as parallel processes (and other checkouts may run
+    // them at the same time), which must not share a folder.
+    const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::path(testing::TempDir()) / ("results_cli_" + test + "_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     fs::copy_file(fs::path(PSL_SOURCE_DIR) / "experiments" / "budgets.yaml", dir_ / "budgets.yaml");
@@ -35,6 +38,11 @@ class ResultsCli : public testing::Test {
     std::ofstream(grid_) << "name: io\ndescription: export/import test\nbudget: smoke\ngrid:\n"
                             "  method: [random]\n  task: [RS-Lift]\n  seed: [0, 1]\n"
                             "  random.debug_fail: [none, throw]\n";
+  }
+
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
   }
 
   // Runs psl-harness; returns its exit code, stdout in out_, stderr in err_.
