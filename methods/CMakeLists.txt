@@ -1,17 +1,14 @@
-# methods: shared parts (llm, vision, planning, rl, manipulation, plan) and one folder per method, each defining
-# its own library.
+# methods: shared parts (llm, vision, planning, rl, manipulation, plan, seq) and one folder per method, each
+# defining its own library. A method includes shared parts only, never another method's folder.
 # Order matters only for if(TARGET ...) checks inside the subfolders: shared parts come first.
-foreach(_part llm vision planning rl manipulation plan)
+foreach(_part llm vision planning rl manipulation plan seq)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
     add_subdirectory(${_part})
   endif()
 endforeach()
 file(GLOB _children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _children)
-list(REMOVE_ITEM _children llm vision planning rl manipulation plan)
-# psl first among the methods, since baselines (saycan) reuse its stages.
-list(REMOVE_ITEM _children psl)
-list(PREPEND _children psl)
+list(REMOVE_ITEM _children llm vision planning rl manipulation plan seq)
 foreach(_child ${_children})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_child}/CMakeLists.txt)
     add_subdirectory(${_child})

@@ -21,9 +21,9 @@
 #include "harness/bench/bench.h"
 #include "methods/planning/joint_planner.h"
 #include "methods/planning/sim_checker.h"
-#include "methods/psl/seq_motion.h"
-#include "methods/psl/seq_pose_source.h"
-#include "methods/psl/seq_sequencer.h"
+#include "methods/seq/motion.h"
+#include "methods/seq/pose_source.h"
+#include "methods/seq/sequencer.h"
 
 namespace harness::cli {
 namespace {
@@ -61,13 +61,22 @@ Eigen::VectorXd SampleClear(const planning::JointLimits& limits, const planning:
   throw std::runtime_error("bench plan: found no collision-free configuration in 100000 draws");
 }
 
+// The seq.* config the flags name (the rest at their defaults).
+methods::seq::SeqConfig SeqConfigOf(const PlanBenchArgs& args) {
+  namespace seq = methods::seq;
+  seq::SeqConfig config;
+  config.pose = harness::ParseByName(seq::kPoseSourceNames, args.pose, "--pose");
+  config.exec = harness::ParseByName(seq::kExecNames, args.exec, "--exec");
+  config.planner = harness::ParseByName(planning::kPlannerNames, args.planner, "--planner");
+  config.collision = harness::ParseByName(seq::kCollisionNames, args.collision, "--collision");
+  config.plan_time = args.time_s;
+  return config;
+}
+
 nlohmann::json RunQueries(const PlanBenchArgs& args) {
   const std::unique_ptr<envs::Env> env = envs::MakeEnv(args.task);
-  methods::psl::SeqConfig config;
-  config.planner = args.planner;
-  config.collision = args.collision;
-  config.plan_time = args.time_s;
-  methods::psl::ArmMotion motion(env.get(), config, 1);
+  const methods::seq::SeqConfig config = SeqConfigOf(args);
+  methods::seq::ArmMotion motion(env.get(), config, 1);
   std::mt19937_64 rng(2024);
   std::map<std::string, int> status;
   std::vector<double> times;
@@ -80,13 +89,14 @@ nlohmann::json RunQueries(const PlanBenchArgs& args) {
     const Eigen::VectorXd start = SampleClear(motion.limits(), clear, &rng);
     const Eigen::VectorXd goal = SampleClear(motion.limits(), clear, &rng);
     env->TeleportArm(start);
-    methods::psl::SceneSnapshot snap;
-    if (args.collision == "pointcloud") snap = methods::psl::VisionSnapshot(*env, methods::psl::VisionViews{});
-    methods::psl::MotionContext context;
+    methods::seq::SceneSnapshot snap;
+    if (config.collision == methods::seq::Collision::kPointcloud)
+      snap = methods::seq::VisionSnapshot(*env, methods::seq::VisionViews{});
+    methods::seq::MotionContext context;
     context.cloud = &snap.cloud;
     const std::unique_ptr<planning::CollisionChecker> checker = motion.MakeChecker(context);
     planning::JointPlannerConfig pc;
-    pc.planner = harness::ParseByName(planning::kPlannerNames, args.planner, "--planner");
+    pc.planner = config.planner;
     pc.time_s = args.time_s;
     const planning::JointPath path = planning::PlanJointPath(*checker, motion.limits(), start, goal, pc);
     ++status[planning::AsString(path.status)];
@@ -107,13 +117,7 @@ nlohmann::json RunQueries(const PlanBenchArgs& args) {
 
 nlohmann::json RunSequencer(const PlanBenchArgs& args) {
   const std::unique_ptr<envs::Env> env = envs::MakeEnv(args.task);
-  methods::psl::SeqConfig config;
-  config.pose = args.pose;
-  config.exec = args.exec;
-  config.planner = args.planner;
-  config.collision = args.collision;
-  config.plan_time = args.time_s;
-  methods::psl::Sequencer seq(env.get(), methods::psl::GroundPlanExact(env->task()), config);
+  methods::seq::Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), SeqConfigOf(args));
   std::vector<int> reached(seq.num_stages(), 0);
   std::map<std::string, int> failures;
   std::vector<double> errors;
@@ -128,7 +132,7 @@ nlohmann::json RunSequencer(const PlanBenchArgs& args) {
     }
     bool every = true;
     for (int k = 0; k < seq.num_stages(); ++k) {
-      const methods::psl::StageStats& st = seq.stats()[k];
+      const methods::seq::StageStats& st = seq.stats()[k];
       reached[k] += st.reached;
       every = every && st.reached;
       if (!st.failure.empty()) ++failures[st.failure];

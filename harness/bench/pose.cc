@@ -1,5 +1,5 @@
 // `psl-harness bench pose --task T [--resets N] [--json]`: accuracy of Seq's `vision` position estimate
-// (methods/psl/seq_pose_source.h, App. D.2) against sim truth, per object, over N resets.
+// (methods/seq/pose_source.h, App. D.2) against sim truth, per object, over N resets.
 // Truth: a movable object's body origin (3-D error); a fixed object that owns a region (bin compartment, peg,
 // door handle) is compared in x, y with its region centre, since its body origin is not its visible centre.
 #include <CLI/CLI.hpp>
@@ -15,7 +15,7 @@
 #include "envs/registry.h"
 #include "harness/api/errors.h"
 #include "harness/bench/bench.h"
-#include "methods/psl/seq_pose_source.h"
+#include "methods/seq/pose_source.h"
 
 namespace harness::cli {
 namespace {
@@ -25,7 +25,7 @@ struct PoseBenchArgs {
   int resets = 50;
   int width = 256;
   int height = 256;
-  std::vector<std::string> cameras = methods::psl::VisionViews{}.cameras;
+  std::vector<std::string> cameras = methods::seq::VisionViews{}.cameras;
   std::string estimator = "box";
   bool no_model_offset = false;
   bool json = false;
@@ -51,7 +51,7 @@ void RunPoseBench(const PoseBenchArgs& args) {
   if (args.resets < 1) throw UsageError("bench pose: --resets must be >= 1");
   const std::unique_ptr<envs::Env> env = envs::MakeEnv(args.task);
   const envs::TaskInfo& task = env->task();
-  methods::psl::VisionViews views;
+  methods::seq::VisionViews views;
   views.width = args.width;
   views.height = args.height;
   views.cameras = args.cameras;
@@ -64,7 +64,7 @@ void RunPoseBench(const PoseBenchArgs& args) {
   for (int i = 0; i < args.resets; ++i) {
     env->Reset(static_cast<uint64_t>(i));
     const auto t0 = std::chrono::steady_clock::now();
-    const methods::psl::SceneSnapshot snap = methods::psl::VisionSnapshot(*env, views);
+    const methods::seq::SceneSnapshot snap = methods::seq::VisionSnapshot(*env, views);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (size_t o = 0; o < task.objects.size(); ++o) {
       if (!snap.object_pos_w[o]) {
@@ -74,8 +74,8 @@ void RunPoseBench(const PoseBenchArgs& args) {
       const int region = RegionOf(task, static_cast<int>(o));
       // Truth as the Sequencer uses the estimate: body origin for what moves (its target adds site - origin),
       // the region's centre (x, y) for fixed bins and pegs.
-      if (methods::psl::ObjectMoves(*env, static_cast<int>(o)) || region < 0) {
-        const Eigen::Vector3d e = *snap.object_pos_w[o] - methods::psl::BodyPosition(*env, static_cast<int>(o));
+      if (methods::seq::ObjectMoves(*env, static_cast<int>(o)) || region < 0) {
+        const Eigen::Vector3d e = *snap.object_pos_w[o] - methods::seq::BodyPosition(*env, static_cast<int>(o));
         errors[o].push_back(e.norm());
         bias[o] += e / args.resets;
       }
@@ -86,7 +86,7 @@ void RunPoseBench(const PoseBenchArgs& args) {
   nlohmann::json out = {{"task", task.name}, {"resets", args.resets}, {"width", args.width}, {"height", args.height},
                         {"estimator", args.estimator}, {"estimate_s_mean", wall / args.resets}, {"objects", nlohmann::json::array()}};
   for (size_t o = 0; o < task.objects.size(); ++o) {
-    const bool xy = !methods::psl::ObjectMoves(*env, static_cast<int>(o)) && RegionOf(task, static_cast<int>(o)) >= 0;
+    const bool xy = !methods::seq::ObjectMoves(*env, static_cast<int>(o)) && RegionOf(task, static_cast<int>(o)) >= 0;
     out["objects"].push_back({{"object", task.objects[o].name}, {"truth", xy ? "region_xy" : "body_origin"},
                               {"n", errors[o].size()}, {"unseen", unseen[o]}, {"median_m", Quantile(errors[o], 0.5)},
                               {"p95_m", Quantile(errors[o], 0.95)},

@@ -1,25 +1,5 @@
-# methods/psl holds two stages, each its own library so they build and test independently (the Plan stage is the
-# shared library methods/plan, psl_plan):
-#   psl_seq   (seq_*.cc: target poses, motion planning glue, stage termination, the sequencer)
-#   psl_learn (learn_*.cc + method_*.cc: the `psl` method: one DrQ-v2 policy across stages)
-file(GLOB PSL_SEQ_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seq_*.cc)
+# psl_learn: the `psl` method (learn_*.cc + method_*.cc): the plan (the shared Plan stage, psl_plan), the
+# Sequencing Module (the shared psl_seq, methods/seq) and one DrQ-v2 policy across stages (psl_rl).
 file(GLOB PSL_LEARN_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learn_*.cc ${CMAKE_CURRENT_SOURCE_DIR}/method_*.cc)
-
-if(PSL_SEQ_SRC)
-  add_library(psl_seq STATIC ${PSL_SEQ_SRC})
-  target_link_libraries(psl_seq PUBLIC psl_harness_api psl_envs)
-  foreach(_dep psl_plan psl_vision psl_planning psl_manipulation)
-    if(TARGET ${_dep})
-      target_link_libraries(psl_seq PUBLIC ${_dep})
-    endif()
-  endforeach()
-endif()
-if(PSL_LEARN_SRC)
-  add_library(psl_learn STATIC ${PSL_LEARN_SRC})
-  target_link_libraries(psl_learn PUBLIC psl_harness_api psl_envs)
-  foreach(_dep psl_seq psl_plan psl_rl)
-    if(TARGET ${_dep})
-      target_link_libraries(psl_learn PUBLIC ${_dep})
-    endif()
-  endforeach()
-endif()
+add_library(psl_learn STATIC ${PSL_LEARN_SRC})
+target_link_libraries(psl_learn PUBLIC psl_harness_api psl_envs psl_seq psl_plan psl_llm psl_rl fmt::fmt)

@@ -1,14 +1,12 @@
 #include "methods/psl/learn_env.h"
 
-#include <fmt/format.h>
-
 #include <stdexcept>
 
 #include "methods/rl/env_obs.h"
 
 namespace methods::psl {
 
-std::vector<float> LocalState(const TargetPose& target, const envs::Obs& obs) {
+std::vector<float> LocalState(const seq::TargetPose& target, const envs::Obs& obs) {
   const Eigen::Quaterniond q_ee = obs.ee_quat_w.normalized();
   const Eigen::Vector3d p_rel = q_ee.conjugate() * (target.pos_w - obs.ee_pos_w);
   const Eigen::Quaterniond q_rel = q_ee.conjugate() * target.quat_w.normalized();
@@ -19,29 +17,27 @@ std::vector<float> LocalState(const TargetPose& target, const envs::Obs& obs) {
   return out;
 }
 
-PslAgentEnv::PslAgentEnv(std::unique_ptr<envs::Env> env, std::vector<SeqStep> plan, const SeqConfig& seq,
-                         const PslEnvOptions& options)
+PslAgentEnv::PslAgentEnv(std::unique_ptr<envs::Env> env, std::vector<seq::SeqStep> plan,
+                         const seq::SeqConfig& seq_config, const PslEnvOptions& options)
     : env_(std::move(env)), options_(options) {
-  if (options.action_repeat < 1) throw std::invalid_argument("psl.action_repeat must be >= 1");
+  const PslConfig& psl = options.psl;
+  if (psl.action_repeat < 1) throw std::invalid_argument("psl.action_repeat must be >= 1");
   const envs::TaskInfo& task = env_->task();
-  if (options.obs == "state_local") {
+  if (psl.obs == PslObs::kStateLocal) {
     spec_.state_dim = kStateLocalDim;
-  } else if (options.obs == "state_global") {
+  } else if (psl.obs == PslObs::kStateGlobal) {
     spec_.state_dim = rl::GlobalStateDim(task, env_->GetState());
   } else {
-    cameras_ = rl::CamerasForObs(options.obs, task);
-    if (cameras_.empty())
-      throw std::invalid_argument(fmt::format(
-          "psl.obs '{}': valid values are wrist, fixed, wrist+fixed, state_local, state_global", options.obs));
+    cameras_ = rl::CamerasForObs(std::string(harness::NameOf(kPslObsNames, psl.obs)), task);
     spec_ = rl::PixelSpec(static_cast<int>(cameras_.size()), options.image_size, options.frame_stack);
   }
   rl::RequestCameras(env_.get(), cameras_, options.image_size);
-  seq_ = std::make_unique<Sequencer>(env_.get(), std::move(plan), seq, options.stage_end);
+  seq_ = std::make_unique<seq::Sequencer>(env_.get(), std::move(plan), seq_config, psl.stage_termination);
 }
 
 rl::Observation PslAgentEnv::Observe(const envs::Obs& obs) const {
   if (spec_.pixels()) return {{}, rl::CameraFrame(obs, cameras_, spec_)};
-  if (options_.obs == "state_local") return {LocalState(seq_->target(), obs), {}};
+  if (options_.psl.obs == PslObs::kStateLocal) return {LocalState(seq_->target(), obs), {}};
   return {rl::GlobalState(env_->GetState(), obs), {}};
 }
 
@@ -52,7 +48,7 @@ rl::AgentStep PslAgentEnv::Step(const std::vector<float>& action) {
   rl::AgentStep out;
   envs::StepResult r;
   const int before = env_->steps();
-  for (int k = 0; k < options_.action_repeat; ++k) {
+  for (int k = 0; k < options_.psl.action_repeat; ++k) {
     r = seq_->Step(a);
     out.reward += r.reward;
     out.success = out.success || r.success;

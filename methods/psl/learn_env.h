@@ -13,40 +13,39 @@
 #include <string>
 #include <vector>
 
-#include "methods/psl/seq_sequencer.h"
+#include "methods/psl/learn_config.h"
 #include "methods/rl/agent_env.h"
+#include "methods/seq/sequencer.h"
 
 namespace methods::psl {
 
 struct PslEnvOptions {
-  std::string obs = "state_local";
-  StageEndMode stage_end = StageEndMode::kConditionOrTimeout;
-  int action_repeat = 1;  // App. D.3.2: action repeat 1 is crucial for PSL
-  int image_size = 84;
-  int frame_stack = 3;
+  PslConfig psl;          // psl.obs, psl.stage_termination, psl.action_repeat (psl.plan is the caller's)
+  int image_size = 84;    // camera frames: pixels per side (rl.image_size)
+  int frame_stack = 3;    // camera frames stacked per observation (rl.frame_stack)
 };
 
 class PslAgentEnv final : public rl::AgentEnv {
  public:
-  PslAgentEnv(std::unique_ptr<envs::Env> env, std::vector<SeqStep> plan, const SeqConfig& seq,
+  PslAgentEnv(std::unique_ptr<envs::Env> env, std::vector<seq::SeqStep> plan, const seq::SeqConfig& seq_config,
               const PslEnvOptions& options);
   const rl::ObsSpec& spec() const override { return spec_; }
   int action_dim() const override { return env_->task().action_dim; }
   rl::Observation Reset(uint64_t seed) override;
   rl::AgentStep Step(const std::vector<float>& action) override;
   int64_t episode_agent_steps() const override {
-    return (env_->task().horizon + options_.action_repeat - 1) / options_.action_repeat;
+    return (env_->task().horizon + options_.psl.action_repeat - 1) / options_.psl.action_repeat;
   }
   int stages_completed() const override { return seq_->stages_completed(); }
   std::map<std::string, double> EpisodeMetrics() const override { return seq_->Metrics(); }
   envs::Env& env() override { return *env_; }
-  const Sequencer& sequencer() const { return *seq_; }
+  const seq::Sequencer& sequencer() const { return *seq_; }
 
  private:
   rl::Observation Observe(const envs::Obs& obs) const;
 
   std::unique_ptr<envs::Env> env_;
-  std::unique_ptr<Sequencer> seq_;
+  std::unique_ptr<seq::Sequencer> seq_;
   PslEnvOptions options_;
   std::vector<std::string> cameras_;
   rl::ObsSpec spec_;
@@ -54,6 +53,6 @@ class PslAgentEnv final : public rl::AgentEnv {
 
 // state_local: the target pose in the end-effector frame (7) followed by proprioception (22).
 constexpr int kStateLocalDim = 7 + 22;
-std::vector<float> LocalState(const TargetPose& target, const envs::Obs& obs);
+std::vector<float> LocalState(const seq::TargetPose& target, const envs::Obs& obs);
 
 }  // namespace methods::psl

@@ -10,9 +10,9 @@
 namespace methods::psl {
 namespace {
 
-SeqStep ToSeqStep(const envs::TaskInfo& task, const plan::GroundedStep& g) {
-  SeqStep s;
-  s.condition = ConditionFromString(g.step.condition);
+seq::SeqStep ToSeqStep(const envs::TaskInfo& task, const plan::GroundedStep& g) {
+  seq::SeqStep s;
+  s.condition = seq::ConditionFromString(g.step.condition);
   s.object = g.grounding.target.object_index;
   s.region = g.grounding.target.region_index;
   s.label = g.step.region;
@@ -22,11 +22,10 @@ SeqStep ToSeqStep(const envs::TaskInfo& task, const plan::GroundedStep& g) {
 
 }  // namespace
 
-LearnPlan PlanForLearning(const envs::TaskInfo& task, const harness::ParamSet& params) {
+LearnPlan PlanForLearning(const envs::TaskInfo& task, PlanSource source, const harness::ParamSet& params) {
   LearnPlan out;
-  const std::string source = params.GetString("psl.plan");
-  if (source == "task") {
-    out.steps = GroundPlanExact(task);
+  if (source == PlanSource::kTask) {
+    out.steps = seq::GroundPlanExact(task);
     return out;
   }
   const std::unique_ptr<llm::Backend> backend = llm::MakeBackend(llm::LlmConfigFromParams(params));

@@ -9,16 +9,18 @@
 
 #include "envs/env.h"
 #include "harness/api/params.h"
-#include "methods/psl/seq_sequencer.h"
+#include "methods/psl/learn_config.h"
+#include "methods/seq/sequencer.h"
 
 namespace methods::psl {
 
 struct LearnPlan {
-  std::vector<SeqStep> steps;
+  std::vector<seq::SeqStep> steps;
   std::map<std::string, double> metrics;  // plan.* numbers from the Plan module (empty for `task`)
 };
 
-// Throws std::runtime_error naming the task and the Plan module's status when no usable plan comes back.
-LearnPlan PlanForLearning(const envs::TaskInfo& task, const harness::ParamSet& params);
+// `params` gives the Plan module its llm.* and plan keys (PlanSource::kLlm). Throws std::runtime_error naming the
+// task and the Plan module's status when no usable plan comes back.
+LearnPlan PlanForLearning(const envs::TaskInfo& task, PlanSource source, const harness::ParamSet& params);
 
 }  // namespace methods::psl

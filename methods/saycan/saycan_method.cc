@@ -8,10 +8,10 @@
 
 #include "methods/evaluation.h"
 #include "methods/llm/llm_config.h"
-#include "methods/psl/seq_params.h"
-#include "methods/psl/seq_sequencer.h"
 #include "methods/saycan/saycan_plan.h"
 #include "methods/saycan/saycan_skills.h"
+#include "methods/seq/config.h"
+#include "methods/seq/sequencer.h"
 
 namespace methods {
 namespace {
@@ -20,16 +20,16 @@ class SayCanMethodImpl final : public Method {
  public:
   void Run(const CellContext& ctx, harness::Recorder& recorder) override {
     const auto start = std::chrono::steady_clock::now();
-    psl::SeqConfig seq = psl::SeqConfigFromParams(ctx.params);
+    seq::SeqConfig seq_config = seq::SeqParamTable().Read(ctx.params);
     // The primitives end their own stages (done, or failed): no stage timeout cuts a skill short.
-    seq.stage_timeout = std::numeric_limits<int>::max();
+    seq_config.stage_timeout = std::numeric_limits<int>::max();
     const saycan::SkillConfig skills = saycan::SkillParamTable().Read(ctx.params);
     std::unique_ptr<envs::Env> env = ctx.make_env();
     // Plan once per cell (temperature 0: the plan depends on the task description only).
     const saycan::SayCanPlan plan = saycan::MakeSayCanPlan(env->task(), ctx.params);
     for (const auto& [key, value] : plan.metrics) recorder.Metric(key, 0, value);
-    std::unique_ptr<psl::Sequencer> sequencer;
-    if (plan) sequencer = std::make_unique<psl::Sequencer>(env.get(), plan.steps, seq);
+    std::unique_ptr<seq::Sequencer> sequencer;
+    if (plan) sequencer = std::make_unique<seq::Sequencer>(env.get(), plan.steps, seq_config);
 
     int64_t index = 0;
     std::map<std::string, double> seq_totals;
@@ -68,7 +68,7 @@ MethodInfo SayCanMethod() {
     for (auto& p : more) params.push_back(std::move(p));
   };
   append(saycan::SkillParamTable().Specs());
-  append(psl::SeqParams());
+  append(seq::SeqParamTable().Specs());
   append(llm::LlmParams());
   MethodInfo info{"saycan",
           "SayCan baseline: LLM plan over the skill library, sequencer to each skill's target, scripted pick/place "

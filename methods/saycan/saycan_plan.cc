@@ -19,8 +19,8 @@ std::string AsString(PlanFailure failure) {
 
 std::optional<SkillStage> StageOfSkill(const plan::SkillCall& call) {
   const std::string& skill = call.skill;
-  if (skill.rfind("pick ", 0) == 0) return SkillStage{skill.substr(5), psl::Condition::kGrasp};
-  if (skill.rfind("put ", 0) == 0 && !call.argument.empty()) return SkillStage{call.argument, psl::Condition::kPlace};
+  if (skill.rfind("pick ", 0) == 0) return SkillStage{skill.substr(5), seq::Condition::kGrasp};
+  if (skill.rfind("put ", 0) == 0 && !call.argument.empty()) return SkillStage{call.argument, seq::Condition::kPlace};
   return std::nullopt;
 }
 
@@ -46,20 +46,20 @@ SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<plan::
       plan.steps.clear();
       return plan;
     }
-    psl::SeqStep s;
+    seq::SeqStep s;
     s.condition = stage->condition;
     s.object = g.target.object_index;
     s.region = g.target.region_index;
     s.label = stage->label;
     if (s.object < 0 && s.region >= 0) s.object = task.regions[s.region].object_index;
     // A pick needs a movable object; a put needs a region to land in.
-    if (s.condition == psl::Condition::kGrasp && (s.object < 0 || !task.objects[s.object].movable)) {
+    if (s.condition == seq::Condition::kGrasp && (s.object < 0 || !task.objects[s.object].movable)) {
       plan.failure = PlanFailure::kGrounding;
       plan.error = fmt::format("{}: pick target '{}' is not a movable object", task.name, stage->label);
       plan.steps.clear();
       return plan;
     }
-    if (s.condition == psl::Condition::kPlace && s.region < 0) {
+    if (s.condition == seq::Condition::kPlace && s.region < 0) {
       plan.failure = PlanFailure::kGrounding;
       plan.error = fmt::format("{}: put target '{}' is not a region (bin, peg)", task.name, stage->label);
       plan.steps.clear();

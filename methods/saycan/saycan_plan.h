@@ -14,7 +14,7 @@
 #include "harness/api/params.h"
 #include "methods/plan/ground.h"
 #include "methods/plan/skills.h"
-#include "methods/psl/seq_sequencer.h"
+#include "methods/seq/sequencer.h"
 
 namespace methods::saycan {
 
@@ -29,7 +29,7 @@ std::string AsString(PlanFailure failure);
 // What one library skill asks the Sequencer for: the label to ground and the stage's condition.
 struct SkillStage {
   std::string label;
-  psl::Condition condition = psl::Condition::kGrasp;
+  seq::Condition condition = seq::Condition::kGrasp;
 };
 // "pick <object>" -> (object, grasp); "put <held> on/in X" -> (X, place). Other skills (grasp/turn door
 // handle, the other suites' skills) have no SayCan primitive here: nullopt.
@@ -38,7 +38,7 @@ std::optional<SkillStage> StageOfSkill(const plan::SkillCall& call);
 struct SayCanPlan {
   PlanFailure failure = PlanFailure::kNone;
   std::string error;                  // why, when failure != kNone
-  std::vector<psl::SeqStep> steps;    // one per skill call (kNone only)
+  std::vector<seq::SeqStep> steps;    // one per skill call (kNone only)
   std::vector<plan::SkillCall> calls;  // the calls the steps came from
   // saycan.plan_ok, saycan.plan_calls, saycan.plan_dropped, saycan.llm_attempts, saycan.plan_grounded.
   std::map<std::string, double> metrics;

@@ -134,7 +134,7 @@ Eigen::VectorXd Primitive::Act(const envs::Env& env, const envs::Obs& obs, const
                               closed ? manipulation::kGripperClose : manipulation::kGripperOpen);
 }
 
-SayCanEpisode RunSayCanEpisode(psl::Sequencer& seq, uint64_t seed, const SkillConfig& config) {
+SayCanEpisode RunSayCanEpisode(seq::Sequencer& seq, uint64_t seed, const SkillConfig& config) {
   SayCanEpisode ep;
   envs::Env& env = seq.env();
   const ContactProbe probe(env);
@@ -153,11 +153,11 @@ SayCanEpisode RunSayCanEpisode(psl::Sequencer& seq, uint64_t seed, const SkillCo
     if (seq.stage() != stage) {
       finish_primitive();
       stage = seq.stage();
-      const psl::StageStats& st = seq.stats()[stage];
+      const seq::StageStats& st = seq.stats()[stage];
       if (st.ik_failures > 0) note("ik");
       else if (st.mp_failures > 0) note("motion_plan");
-      const psl::SeqStep& step = seq.plan()[stage];
-      if (step.condition == psl::Condition::kGrasp) {
+      const seq::SeqStep& step = seq.plan()[stage];
+      if (step.condition == seq::Condition::kGrasp) {
         held = step.object;
         prim = std::make_unique<Primitive>(Primitive::Kind::kPick, step.object, obs, config);
       } else {

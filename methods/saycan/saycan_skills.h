@@ -16,7 +16,7 @@
 #include "envs/env.h"
 #include "harness/api/param_table.h"
 #include "methods/evaluation.h"
-#include "methods/psl/seq_sequencer.h"
+#include "methods/seq/sequencer.h"
 
 namespace methods::saycan {
 
@@ -94,6 +94,6 @@ struct SayCanEpisode {
 
 // Reset(seed), then per stage the primitive its condition names, until success, the last skill has finished
 // (+ settle steps), a skill ended without its stage's condition (failed), or the skill-step horizon.
-SayCanEpisode RunSayCanEpisode(psl::Sequencer& seq, uint64_t seed, const SkillConfig& config);
+SayCanEpisode RunSayCanEpisode(seq::Sequencer& seq, uint64_t seed, const SkillConfig& config);
 
 }  // namespace methods::saycan

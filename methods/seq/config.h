@@ -1,29 +1,41 @@
-// The Sequencing Module's parameters (seq.*), declared for grids, and the resolved config struct.
+// The Sequencing Module's parameters (seq.*): one struct, described once by SeqParamTable(), which gives both the
+// ParamSpecs psl and saycan register and the reading of a cell's ParamSet (harness/README.md, "Declaring
+// parameters"). Modes are enums, parsed once when the config is read.
 #pragma once
 
-#include <string>
-#include <vector>
+#include "harness/api/param_table.h"
+#include "methods/planning/joint_planner.h"
 
-#include "harness/api/params.h"
+namespace methods::seq {
 
-namespace methods::psl {
+// Where target positions come from: sim state, or two RGB-D views + segmentation (App. D.2).
+enum class PoseSource { kOracle, kVision };
+inline constexpr harness::EnumName<PoseSource> kPoseSourceNames[] = {{PoseSource::kOracle, "oracle"},
+                                                                     {PoseSource::kVision, "vision"}};
 
-// Every seq.* key with default, range and doc (psl-harness params lists them).
-std::vector<harness::ParamSpec> SeqParams();
+// The planner's collision model: robot spheres against the scene cloud, or MuJoCo's collision (privileged).
+enum class Collision { kPointcloud, kSim };
+inline constexpr harness::EnumName<Collision> kCollisionNames[] = {{Collision::kPointcloud, "pointcloud"},
+                                                                   {Collision::kSim, "sim"}};
 
-// The resolved seq.* values of a cell.
+// How a path is followed: joints set along it (the official code), or the joint controller in simulation.
+enum class Exec { kTeleport, kTrack };
+inline constexpr harness::EnumName<Exec> kExecNames[] = {{Exec::kTeleport, "teleport"}, {Exec::kTrack, "track"}};
+
 struct SeqConfig {
-  std::string pose = "oracle";        // seq.pose: oracle (sim state) | vision (RGB-D + segmentation, App. D.2)
-  double pose_noise_sigma = 0.0;      // seq.pose_noise_sigma: N(0, sigma) added per axis to target positions, m
-  std::string planner = "aitstar";    // seq.planner: aitstar | rrtconnect
-  double plan_time = 1.0;             // seq.plan_time: planner budget per stage transition, s
-  std::string collision = "pointcloud";  // seq.collision: pointcloud | sim
-  std::string exec = "teleport";      // seq.exec: teleport (set joints along the path) | track (joint controller)
-  int stage_timeout = 25;             // seq.stage_timeout: H_l, env steps per stage before it times out
-  bool use_planner = true;            // seq.motion_plan: false = jump straight to the IK goal (official default)
+  PoseSource pose = PoseSource::kOracle;
+  double pose_noise_sigma = 0.0;   // N(0, sigma) added per axis to target positions, m
+  planning::Planner planner = planning::Planner::kAitStar;  // words in planning::kPlannerNames' order
+  double plan_time = 1.0;          // planner budget per stage transition, s
+  Collision collision = Collision::kPointcloud;
+  Exec exec = Exec::kTeleport;
+  int stage_timeout = 25;          // H_l: env steps per stage before it times out
+  bool motion_plan = true;         // false: jump straight to the IK goal (the official default)
+
+  bool operator==(const SeqConfig&) const = default;
 };
 
-// Reads every seq.* key; throws std::logic_error naming a missing or mistyped key.
-SeqConfig SeqConfigFromParams(const harness::ParamSet& params);
+// The one declaration of every seq.* key.
+const harness::ParamTable<SeqConfig>& SeqParamTable();
 
-}  // namespace methods::psl
+}  // namespace methods::seq

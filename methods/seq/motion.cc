@@ -1,16 +1,14 @@
-#include "methods/psl/seq_motion.h"
+#include "methods/seq/motion.h"
 
 #include <cmath>
 #include <mujoco/mujoco.h>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
 #include "methods/manipulation/arm_state.h"
 #include "methods/planning/pointcloud_checker.h"
 #include "methods/planning/sim_checker.h"
 
-namespace methods::psl {
+namespace methods::seq {
 namespace {
 
 using manipulation::ArmJoints;
@@ -48,15 +46,13 @@ ArmMotion::ArmMotion(envs::Env* env, SeqConfig config, uint64_t seed)
 
 std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionContext& c) const {
   const envs::TaskInfo& task = env_->task();
-  if (config_.collision == "sim") {
+  if (config_.collision == Collision::kSim) {
     planning::SimCheckerConfig sim;
     sim.margin_m = planning::kMotionMarginM;
     if (c.held_object >= 0) sim.held_body = task.objects.at(c.held_object).body_id;
     if (c.target_object >= 0) sim.ignored_bodies.push_back(task.objects.at(c.target_object).body_id);
     return std::make_unique<planning::SimChecker>(*robot_, env_->data(), sim);
   }
-  if (config_.collision != "pointcloud")
-    throw std::logic_error(fmt::format("seq.collision = '{}' (valid: pointcloud, sim)", config_.collision));
   if (!c.cloud) throw std::logic_error("seq.collision = pointcloud needs a scene cloud (vision snapshot)");
   // The held and the target object leave the scene; the held one travels with the hand. (-1 means "none" there
   // and is also kLabelScene: compare only real object indices, or the whole scene would be dropped.)
@@ -80,10 +76,10 @@ std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionC
 
 MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context) {
   const Eigen::VectorXd q_start = ArmJoints(*env_);
-  if (!config_.use_planner) return Execute({q_start, q_goal}, context.held_object);
+  if (!config_.motion_plan) return Execute({q_start, q_goal}, context.held_object);
   const std::unique_ptr<planning::CollisionChecker> checker = MakeChecker(context);
   planning::JointPlannerConfig pc;
-  pc.planner = harness::ParseByName(planning::kPlannerNames, config_.planner, "seq.planner");
+  pc.planner = config_.planner;
   pc.time_s = config_.plan_time;
   pc.seed = seed_;
   bool start_escaped = false;
@@ -106,13 +102,13 @@ MotionOutcome ArmMotion::Execute(const std::vector<Eigen::VectorXd>& path, int h
   out.status = planning::PlanStatus::kSolved;
   const double gripper = held_object >= 0 ? 1.0 : -1.0;  // keep holding, or keep the fingers open
   const Eigen::VectorXd& goal = path.back();
-  if (config_.exec == "teleport") {
+  if (config_.exec == Exec::kTeleport) {
     for (const Eigen::VectorXd& q : planning::Densify(path, 0.05)) env_->TeleportArm(q, held_object);
     // One settling step produces the observation (the official code also steps to let objects settle).
     Eigen::VectorXd hold = Eigen::VectorXd::Zero(env_->task().action_dim);
     hold[hold.size() - 1] = gripper;
     Accumulate(env_->Step(hold), &out);
-  } else if (config_.exec == "track") {
+  } else {
     const std::vector<Eigen::VectorXd> waypoints = ResampleInf(path, kTrackStepRad);
     for (size_t i = 1; i < waypoints.size() && !out.last.terminated; ++i)
       Accumulate(env_->StepJointTarget(waypoints[i], gripper), &out);
@@ -120,11 +116,9 @@ MotionOutcome ArmMotion::Execute(const std::vector<Eigen::VectorXd>& path, int h
       if (out.env_steps > 0 && (ArmJoints(*env_) - goal).cwiseAbs().maxCoeff() < kTrackSettledRad) break;
       Accumulate(env_->StepJointTarget(goal, gripper), &out);
     }
-  } else {
-    throw std::logic_error(fmt::format("seq.exec = '{}' (valid: teleport, track)", config_.exec));
   }
   out.goal_error_rad = (ArmJoints(*env_) - goal).cwiseAbs().maxCoeff();
   return out;
 }
 
-}  // namespace methods::psl
+}  // namespace methods::seq

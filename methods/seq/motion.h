@@ -12,10 +12,10 @@
 #include "methods/planning/collision_checker.h"
 #include "methods/planning/joint_planner.h"
 #include "methods/planning/robot_spheres.h"
-#include "methods/psl/seq_params.h"
+#include "methods/seq/config.h"
 #include "methods/vision/scene_estimate.h"
 
-namespace methods::psl {
+namespace methods::seq {
 
 // One motion's inputs besides the goal.
 struct MotionContext {
@@ -57,4 +57,4 @@ class ArmMotion {
   planning::JointLimits limits_;
 };
 
-}  // namespace methods::psl
+}  // namespace methods::seq

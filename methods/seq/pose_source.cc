@@ -1,4 +1,4 @@
-#include "methods/psl/seq_pose_source.h"
+#include "methods/seq/pose_source.h"
 
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "methods/psl/seq_target.h"
+#include "methods/seq/target.h"
 
-namespace methods::psl {
+namespace methods::seq {
 
 SceneSnapshot VisionSnapshot(envs::Env& env, const VisionViews& views) {
   std::vector<envs::Frame> frames;
@@ -82,4 +82,4 @@ double BodyYaw(const envs::Env& env, int object_index) {
   return YawOf(Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
 }
 
-}  // namespace methods::psl
+}  // namespace methods::seq

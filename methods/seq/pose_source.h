@@ -11,7 +11,7 @@
 #include "envs/env.h"
 #include "methods/vision/scene_estimate.h"
 
-namespace methods::psl {
+namespace methods::seq {
 
 // The fixed views and the estimator. Defaults measured with `psl-harness bench pose` (README, seq section): the
 // official code pairs agentview with sideview or birdview; the union of the three and the bounding-box centre
@@ -60,4 +60,4 @@ Eigen::Vector3d ShapeCenterOffset(const envs::Env& env, int object_index);
 // Yaw of a TaskInfo object's body about world z (from the simulator; both pose modes, as the official code).
 double BodyYaw(const envs::Env& env, int object_index);
 
-}  // namespace methods::psl
+}  // namespace methods::seq

@@ -1,4 +1,4 @@
-#include "methods/psl/seq_sequencer.h"
+#include "methods/seq/sequencer.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,7 +9,7 @@
 
 #include "methods/vision/pose_noise.h"
 
-namespace methods::psl {
+namespace methods::seq {
 namespace {
 
 std::string Lower(std::string s) {
@@ -84,9 +84,8 @@ std::vector<SeqStep> GroundPlanExact(const envs::TaskInfo& task) {
 Sequencer::Sequencer(envs::Env* env, std::vector<SeqStep> plan, SeqConfig config, StageEndMode mode,
                      StageThresholds thresholds)
     : env_(env), plan_(std::move(plan)), config_(std::move(config)), mode_(mode), thresholds_(thresholds) {
-  if (plan_.empty()) throw std::invalid_argument(fmt::format("task {}: the Sequencer needs a non-empty plan", env_->task().name));
-  if (config_.pose != "oracle" && config_.pose != "vision")
-    throw std::invalid_argument(fmt::format("seq.pose = '{}' (valid: oracle, vision)", config_.pose));
+  if (plan_.empty())
+    throw std::invalid_argument(fmt::format("task {}: the Sequencer needs a non-empty plan", env_->task().name));
   motion_ = std::make_unique<ArmMotion>(env_, config_, 1);
   ik_ = std::make_unique<envs::IkSolver>(*env_);
   condition_views_.width = condition_views_.height = 128;
@@ -140,6 +139,10 @@ int Sequencer::StageObject() const {
   return step.object;
 }
 
+SceneSnapshot Sequencer::Snapshot(const VisionViews& views) const {
+  return config_.pose == PoseSource::kVision ? VisionSnapshot(*env_, views) : OracleSnapshot(*env_);
+}
+
 std::optional<Eigen::Vector3d> Sequencer::ObjectPosition(const SceneSnapshot& snap, int object) {
   if (object < 0) return std::nullopt;
   if (snap.object_pos_w[object]) cached_pos_[object] = snap.object_pos_w[object];
@@ -153,7 +156,7 @@ Eigen::Vector3d Sequencer::StageTargetPosition(const SeqStep& step, const SceneS
     Eigen::Vector3d p = region.center_w;
     // Vision: the region's object (compartment floor, peg) gives x, y; the height stays the region box's
     // (the official code hard-codes bin centres).
-    if (config_.pose == "vision" && region.object_index >= 0)
+    if (config_.pose == PoseSource::kVision && region.object_index >= 0)
       if (auto est = ObjectPosition(snap, region.object_index)) p.head<2>() = est->head<2>();
     return p;
   }
@@ -161,7 +164,7 @@ Eigen::Vector3d Sequencer::StageTargetPosition(const SeqStep& step, const SceneS
   const int object = step.object;
   Eigen::Vector3d body = BodyPosition(*env_, object);
   Eigen::Vector3d p = body;
-  if (config_.pose == "vision")
+  if (config_.pose == PoseSource::kVision)
     if (auto est = ObjectPosition(snap, object)) p = *est;
   if (!rule.site_suffix.empty())
     if (auto site = SitePosition(*env_, task.objects[object].name + rule.site_suffix)) p += *site - body;
@@ -172,7 +175,8 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   const SeqStep& step = plan_[stage_];
   StageStats& st = stats_[stage_];
   stage_steps_ = 0;
-  const bool need_cloud = config_.pose == "vision" || (config_.use_planner && config_.collision == "pointcloud");
+  const bool need_cloud =
+      config_.pose == PoseSource::kVision || (config_.motion_plan && config_.collision == Collision::kPointcloud);
   SceneSnapshot snap = need_cloud ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
   // The table, bins and pegs don't move: the first cloud's scene points stay in the planner's scene, so that
   // what the arm hides later is still an obstacle.
@@ -193,7 +197,7 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   context.target_object = step.condition == Condition::kGrasp ? step.object : -1;
   context.cloud = &snap.cloud;
   const std::unique_ptr<planning::CollisionChecker> checker =
-      config_.use_planner ? motion_->MakeChecker(context) : nullptr;
+      config_.motion_plan ? motion_->MakeChecker(context) : nullptr;
   const auto collision_free = [&](const Eigen::VectorXd& q) { return !checker || checker->IsValid(q); };
   const envs::IkOptions ik_options = SeqIkOptions();
   envs::Rng ik_rng = IkRng(episode_seed_, stage_, 0);
@@ -237,7 +241,7 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   st.reached = st.failure.empty() && st.reach_error_m < kReachTolerance;
   // The stage's reference state for its condition.
   const int object = StageObject();
-  const SceneSnapshot now = config_.pose == "vision" ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
+  const SceneSnapshot now = Snapshot(views_);
   if (auto p = ObjectPosition(now, object)) object_start_w_ = *p;
   joint_start_ = FirstJointReading(*env_);
 }
@@ -248,7 +252,7 @@ StageView Sequencer::MakeView(const envs::Obs& obs) {
   v.grip_pos_w = obs.ee_pos_w;
   const int object = StageObject();
   if (object >= 0) {
-    const SceneSnapshot snap = config_.pose == "vision" ? VisionSnapshot(*env_, condition_views_) : OracleSnapshot(*env_);
+    const SceneSnapshot snap = Snapshot(condition_views_);
     if (auto p = ObjectPosition(snap, object)) v.object_pos_w = *p;
     v.object_caged = env_->IsGrasped(object);
   }
@@ -287,4 +291,4 @@ std::map<std::string, double> Sequencer::Metrics() const {
   return m;
 }
 
-}  // namespace methods::psl
+}  // namespace methods::seq

@@ -2,7 +2,7 @@
 // On Reset, and whenever the current stage's termination condition holds, it moves the robot to the next
 // stage's target (target position from seq.pose + noise layer -> approach rule -> IK -> OMPL path -> teleport
 // or track) before returning the observation. A learner steps it like an Env and reads stage(), stage_steps()
-// and the per-stage statistics. Header free of torch; the `psl` method (methods/psl/learn_*) builds on it.
+// and the per-stage statistics. Header free of torch; the `psl` method (methods/psl) and saycan build on it.
 //
 // Per env step: Env::Step(action) -> StageView from the pose source -> StageEnd (default Or(condition,
 // Timeout(seq.stage_timeout))) -> if it holds and this is not the last stage: stage + 1 and move. The last
@@ -21,13 +21,13 @@
 
 #include "envs/core/ik.h"
 #include "envs/env.h"
-#include "methods/psl/seq_motion.h"
-#include "methods/psl/seq_params.h"
-#include "methods/psl/seq_pose_source.h"
-#include "methods/psl/seq_stage_end.h"
-#include "methods/psl/seq_target.h"
+#include "methods/seq/motion.h"
+#include "methods/seq/config.h"
+#include "methods/seq/pose_source.h"
+#include "methods/seq/stage_end.h"
+#include "methods/seq/target.h"
 
-namespace methods::psl {
+namespace methods::seq {
 
 // One grounded plan step: what the stage acts on and how it ends.
 struct SeqStep {
@@ -62,7 +62,7 @@ enum class StageEndMode {
   kTimeoutOnly,         // the Sec. 5.2 ablation: Timeout(H_l) alone
 };
 
-// The IK options Seq solves its targets with (why each: seq_sequencer.cc).
+// The IK options Seq solves its targets with (why each: sequencer.cc).
 envs::IkOptions SeqIkOptions();
 
 class Sequencer {
@@ -103,6 +103,8 @@ class Sequencer {
 
  private:
   void BeginStage(envs::StepResult* fold);
+  // The scene as seq.pose sees it: sim state, or the given views (vision).
+  SceneSnapshot Snapshot(const VisionViews& views) const;
   std::optional<Eigen::Vector3d> ObjectPosition(const SceneSnapshot& snap, int object);
   Eigen::Vector3d StageTargetPosition(const SeqStep& step, const SceneSnapshot& snap);
   StageView MakeView(const envs::Obs& obs);
@@ -134,4 +136,4 @@ class Sequencer {
   std::vector<StageStats> stats_;
 };
 
-}  // namespace methods::psl
+}  // namespace methods::seq

@@ -1,10 +1,10 @@
-#include "methods/psl/seq_stage_end.h"
+#include "methods/seq/stage_end.h"
 
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
 
-namespace methods::psl {
+namespace methods::seq {
 
 std::string AsString(Condition c) {
   switch (c) {
@@ -75,4 +75,4 @@ StageEnd Never() {
   return StageEnd([](const StageView&) { return false; }, "never");
 }
 
-}  // namespace methods::psl
+}  // namespace methods::seq

@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-namespace methods::psl {
+namespace methods::seq {
 
 // The six conditions of the PSL prompt.
 enum class Condition { kGrasp, kPlace, kPush, kOpen, kClose, kTurn };
@@ -66,4 +66,4 @@ bool GraspHolds(const StageView& v, const StageThresholds& t);
 bool PlaceHolds(const StageView& v, const StageThresholds& t);
 bool InsideRegion(const Eigen::Vector3d& p, const Eigen::Vector3d& center, const Eigen::Vector3d& half_extent);
 
-}  // namespace methods::psl
+}  // namespace methods::seq

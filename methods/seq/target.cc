@@ -1,8 +1,8 @@
-#include "methods/psl/seq_target.h"
+#include "methods/seq/target.h"
 
 #include <cmath>
 
-namespace methods::psl {
+namespace methods::seq {
 namespace {
 
 bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
@@ -68,4 +68,4 @@ TargetPose ApplyRule(const ApproachRule& rule, const Eigen::Vector3d& target_pos
   return pose;
 }
 
-}  // namespace methods::psl
+}  // namespace methods::seq

@@ -7,9 +7,9 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "methods/psl/seq_stage_end.h"
+#include "methods/seq/stage_end.h"
 
-namespace methods::psl {
+namespace methods::seq {
 
 enum class Orientation {
   kResetEe,    // the end-effector orientation at reset
@@ -41,4 +41,4 @@ TargetPose ApplyRule(const ApproachRule& rule, const Eigen::Vector3d& target_pos
 // Yaw of a rotation about world z: the angle of its x axis projected on the xy plane.
 double YawOf(const Eigen::Quaterniond& q);
 
-}  // namespace methods::psl
+}  // namespace methods::seq

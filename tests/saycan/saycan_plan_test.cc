@@ -22,7 +22,7 @@ harness::ParamSet Defaults() {
 }
 
 using StepKey = std::tuple<int, int, int>;  // condition, object, region
-std::vector<StepKey> Sorted(const std::vector<psl::SeqStep>& steps) {
+std::vector<StepKey> Sorted(const std::vector<seq::SeqStep>& steps) {
   std::vector<StepKey> out;
   for (const auto& s : steps) out.emplace_back(static_cast<int>(s.condition), s.object, s.region);
   std::sort(out.begin(), out.end());
@@ -55,10 +55,10 @@ TEST(SayCanPlan, PickPlaceTasksGroundToThePapersStages) {
     ASSERT_TRUE(plan) << name << ": " << plan.error;
     EXPECT_EQ(plan.metrics.at("saycan.plan_grounded"), 1.0);
     // Same stages as App. G's PSL plan (CerealMilk's answer follows the description's order: compare as sets).
-    EXPECT_EQ(Sorted(plan.steps), Sorted(psl::GroundPlanExact(task))) << name;
+    EXPECT_EQ(Sorted(plan.steps), Sorted(seq::GroundPlanExact(task))) << name;
     // Each put follows a pick.
     for (size_t k = 0; k < plan.steps.size(); ++k)
-      EXPECT_EQ(plan.steps[k].condition, k % 2 == 0 ? psl::Condition::kGrasp : psl::Condition::kPlace) << name;
+      EXPECT_EQ(plan.steps[k].condition, k % 2 == 0 ? seq::Condition::kGrasp : seq::Condition::kPlace) << name;
   }
 }
 

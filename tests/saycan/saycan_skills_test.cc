@@ -8,7 +8,7 @@
 #include "envs/registry.h"
 #include "methods/llm/prompt_library.h"
 #include "methods/method.h"
-#include "methods/psl/seq_sequencer.h"
+#include "methods/seq/sequencer.h"
 #include "methods/saycan/saycan_skills.h"
 #include "tests/harness/param_table_checks.h"
 #include "tests/rl/memory_recorder.h"
@@ -19,10 +19,10 @@ namespace {
 using methods::rl::testing::MemoryRecorder;
 using methods::rl::testing::ScratchDir;
 
-psl::SeqConfig OracleTeleport() {
-  psl::SeqConfig c;
-  c.pose = "oracle";
-  c.use_planner = false;  // straight to the IK goal: the grasp, not the planner, is under test
+seq::SeqConfig OracleTeleport() {
+  seq::SeqConfig c;
+  c.pose = seq::PoseSource::kOracle;
+  c.motion_plan = false;  // straight to the IK goal: the grasp, not the planner, is under test
   c.stage_timeout = 1000;
   return c;
 }
@@ -38,15 +38,19 @@ TEST(SayCanSkills, EveryParameterIsDeclaredOnce) {
   EXPECT_EQ(c.pick_speed, SkillConfig{}.pick_speed);
 }
 
+TEST(SayCanSkills, SeqParametersAreTheSequencingModulesTable) {
+  test_params::ExpectDeclaredOnce(seq::SeqParamTable(), test_params::WithPrefix(FindMethod("saycan")->params, "seq."));
+}
+
 TEST(SayCanSkills, PickGraspsAndLiftsTheCanWithOraclePoses) {
   const std::unique_ptr<envs::Env> env = envs::MakeEnv("RS-Can");
-  const std::vector<psl::SeqStep> plan = psl::GroundPlanExact(env->task());
+  const std::vector<seq::SeqStep> plan = seq::GroundPlanExact(env->task());
   const int can = plan[0].object;
   ASSERT_EQ(env->task().objects[can].name, "can");
   const SkillConfig config;
   int grasped = 0;
   for (uint64_t seed : {11u, 12u, 13u, 14u}) {
-    psl::Sequencer seq(env.get(), plan, OracleTeleport());
+    seq::Sequencer seq(env.get(), plan, OracleTeleport());
     envs::Obs obs = seq.Reset(seed);
     const ContactProbe probe(*env);
     Primitive pick(Primitive::Kind::kPick, can, obs, config);
@@ -64,13 +68,13 @@ TEST(SayCanSkills, PickGraspsAndLiftsTheCanWithOraclePoses) {
 // + 7.5 cm the box's carried points meet the bin, so IK found no collision-free goal) and the place succeeds.
 TEST(SayCanSkills, TallBoxHeldByItsTopIsPlacedFromARaisedPrePose) {
   const std::unique_ptr<envs::Env> env = envs::MakeEnv("RS-Milk");
-  const std::vector<psl::SeqStep> plan = psl::GroundPlanExact(env->task());
-  psl::SeqConfig config;
-  config.pose = "oracle";
-  config.collision = "pointcloud";  // the default: the box's points ride with the hand into the IK goal check
+  const std::vector<seq::SeqStep> plan = seq::GroundPlanExact(env->task());
+  seq::SeqConfig config;
+  config.pose = seq::PoseSource::kOracle;
+  config.collision = seq::Collision::kPointcloud;  // the default: the box's points ride with the hand into the IK goal check
   int raised = 0, placed = 0, ik_failures = 0;
   for (uint64_t seed : {21u, 22u, 23u}) {
-    psl::Sequencer seq(env.get(), plan, config);
+    seq::Sequencer seq(env.get(), plan, config);
     const SayCanEpisode episode = RunSayCanEpisode(seq, seed, SkillConfig{});
     raised += episode.seq_metrics.count("seq.stage1.target_raise_m") ? 1 : 0;
     placed += episode.outcome.success ? 1 : 0;
@@ -87,7 +91,7 @@ TEST(SayCanSkills, ContactProbeSeesTheHandOnlyWhenItTouches) {
   env->Reset(5);
   for (int t = 0; t < 3; ++t) env->Step(Eigen::VectorXd::Zero(env->task().action_dim));  // contacts of a settled step
   const ContactProbe probe(*env);
-  const auto& can = env->task().objects[psl::GroundPlanExact(env->task())[0].object];
+  const auto& can = env->task().objects[seq::GroundPlanExact(env->task())[0].object];
   EXPECT_FALSE(probe.HandTouches(*env, can.geom_ids));  // the hand starts far above
   EXPECT_TRUE(probe.TouchesSurface(*env, can.geom_ids));  // the can rests on the bin floor
 }

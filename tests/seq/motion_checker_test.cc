@@ -6,16 +6,16 @@
 #include "envs/core/ik.h"
 #include "envs/registry.h"
 #include "methods/planning/sim_checker.h"
-#include "methods/psl/seq_motion.h"
-#include "methods/psl/seq_pose_source.h"
-#include "methods/psl/seq_sequencer.h"
+#include "methods/seq/motion.h"
+#include "methods/seq/pose_source.h"
+#include "methods/seq/sequencer.h"
 
 namespace {
 
-methods::psl::SeqConfig VisionConfig() {
-  methods::psl::SeqConfig c;
-  c.pose = "vision";
-  c.collision = "pointcloud";
+methods::seq::SeqConfig VisionConfig() {
+  methods::seq::SeqConfig c;
+  c.pose = methods::seq::PoseSource::kVision;
+  c.collision = methods::seq::Collision::kPointcloud;
   return c;
 }
 
@@ -24,7 +24,7 @@ Eigen::VectorXd ArmAt(const envs::Env& env, const envs::Obs& reset, const Eigen:
   envs::IkSolver solver(env);
   envs::Rng rng(7);
   const envs::IkResult ik = solver.Solve({p, reset.ee_quat_w}, reset.joint_pos, env.data(), &rng,
-                                         methods::psl::SeqIkOptions());
+                                         methods::seq::SeqIkOptions());
   EXPECT_LT(ik.pos_error, 0.01);
   return ik.q;
 }
@@ -32,9 +32,9 @@ Eigen::VectorXd ArmAt(const envs::Env& env, const envs::Obs& reset, const Eigen:
 TEST(ArmMotionPointCloud, BinWallsAndTheSupportAreObstaclesWhenNothingIsHeldOrTargeted) {
   const auto env = envs::MakeEnv("RS-Can");
   const envs::Obs reset = env->Reset(0);
-  methods::psl::ArmMotion motion(env.get(), VisionConfig(), 1);
-  const methods::psl::SceneSnapshot snap = methods::psl::VisionSnapshot(*env, methods::psl::VisionViews{});
-  methods::psl::MotionContext context;  // held_object = target_object = -1, which is also vision::kLabelScene
+  methods::seq::ArmMotion motion(env.get(), VisionConfig(), 1);
+  const methods::seq::SceneSnapshot snap = methods::seq::VisionSnapshot(*env, methods::seq::VisionViews{});
+  methods::seq::MotionContext context;  // held_object = target_object = -1, which is also vision::kLabelScene
   context.cloud = &snap.cloud;
   const auto checker = motion.MakeChecker(context);
   const planning::SimChecker truth(motion.robot(), env->data());
@@ -55,11 +55,11 @@ TEST(ArmMotionPointCloud, BinWallsAndTheSupportAreObstaclesWhenNothingIsHeldOrTa
 TEST(ArmMotionPointCloud, TheTargetObjectLeavesTheSceneAndTheBinsStay) {
   const auto env = envs::MakeEnv("RS-Can");
   const envs::Obs reset = env->Reset(0);  // the can stands near the source bin's centre, ~20 cm from its walls
-  methods::psl::ArmMotion motion(env.get(), VisionConfig(), 1);
-  const methods::psl::SceneSnapshot snap = methods::psl::VisionSnapshot(*env, methods::psl::VisionViews{});
+  methods::seq::ArmMotion motion(env.get(), VisionConfig(), 1);
+  const methods::seq::SceneSnapshot snap = methods::seq::VisionSnapshot(*env, methods::seq::VisionViews{});
   ASSERT_TRUE(snap.object_pos_w[0].has_value());
   const Eigen::Vector3d can = *snap.object_pos_w[0];
-  methods::psl::MotionContext context;
+  methods::seq::MotionContext context;
   context.cloud = &snap.cloud;
   // The grasp pose (grip site at the can's centre): the fingers straddle it, the palm is a few mm over its top.
   const Eigen::VectorXd at_can = ArmAt(*env, reset, can);

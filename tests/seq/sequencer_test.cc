@@ -1,5 +1,5 @@
 // The Sequencer on real robosuite tasks (oracle poses, MuJoCo collision, teleport: the fast configuration).
-#include "methods/psl/seq_sequencer.h"
+#include "methods/seq/sequencer.h"
 
 #include <gtest/gtest.h>
 
@@ -7,27 +7,27 @@
 
 #include "envs/core/ik.h"
 #include "envs/registry.h"
-#include "methods/psl/seq_motion.h"
-#include "methods/psl/seq_pose_source.h"
+#include "methods/seq/motion.h"
+#include "methods/seq/pose_source.h"
 
 namespace {
 
-methods::psl::SeqConfig FastConfig() {
-  methods::psl::SeqConfig c;
-  c.pose = "oracle";
-  c.collision = "sim";
-  c.exec = "teleport";
+methods::seq::SeqConfig FastConfig() {
+  methods::seq::SeqConfig c;
+  c.pose = methods::seq::PoseSource::kOracle;
+  c.collision = methods::seq::Collision::kSim;
+  c.exec = methods::seq::Exec::kTeleport;
   c.plan_time = 2.0;
   return c;
 }
 
 TEST(GroundPlanExact, CanPlanGroundsToTheCanAndItsCompartment) {
   const auto env = envs::MakeEnv("RS-Can");
-  const std::vector<methods::psl::SeqStep> steps = methods::psl::GroundPlanExact(env->task());
+  const std::vector<methods::seq::SeqStep> steps = methods::seq::GroundPlanExact(env->task());
   ASSERT_EQ(steps.size(), 2u);
-  EXPECT_EQ(steps[0].condition, methods::psl::Condition::kGrasp);
+  EXPECT_EQ(steps[0].condition, methods::seq::Condition::kGrasp);
   EXPECT_EQ(env->task().objects[steps[0].object].name, "can");
-  EXPECT_EQ(steps[1].condition, methods::psl::Condition::kPlace);
+  EXPECT_EQ(steps[1].condition, methods::seq::Condition::kPlace);
   ASSERT_GE(steps[1].region, 0);
   EXPECT_EQ(env->task().regions[steps[1].region].object_index, steps[1].object);
 }
@@ -39,7 +39,7 @@ TEST(GroundPlanExact, UnknownLabelIsAnErrorNamingIt) {
   EXPECT_THROW(
       {
         try {
-          methods::psl::GroundPlanExact(task);
+          methods::seq::GroundPlanExact(task);
         } catch (const std::invalid_argument& e) {
           EXPECT_NE(std::string(e.what()).find("teapot"), std::string::npos);
           throw;
@@ -51,28 +51,28 @@ TEST(GroundPlanExact, UnknownLabelIsAnErrorNamingIt) {
 TEST(ShapeCenterOffset, ZeroForTheCanAndTowardTheHandleForTheNut) {
   const auto can_env = envs::MakeEnv("RS-Can");
   can_env->Reset(1);
-  EXPECT_LT(methods::psl::ShapeCenterOffset(*can_env, 0).norm(), 1e-9);  // a cylinder centred on its origin
+  EXPECT_LT(methods::seq::ShapeCenterOffset(*can_env, 0).norm(), 1e-9);  // a cylinder centred on its origin
   const auto nut_env = envs::MakeEnv("RS-NutSquare");
   nut_env->Reset(1);
-  const Eigen::Vector3d offset = methods::psl::ShapeCenterOffset(*nut_env, 0);
+  const Eigen::Vector3d offset = methods::seq::ShapeCenterOffset(*nut_env, 0);
   EXPECT_GT(offset.head<2>().norm(), 0.01);  // the handle sticks out of the ring on one side
   EXPECT_LT(std::abs(offset.z()), 1e-6);     // flat: ring and handle share their height
-  const std::optional<Eigen::Vector3d> handle = methods::psl::SitePosition(*nut_env, "square_nut_handle_site");
+  const std::optional<Eigen::Vector3d> handle = methods::seq::SitePosition(*nut_env, "square_nut_handle_site");
   ASSERT_TRUE(handle.has_value());
-  const Eigen::Vector3d to_handle = *handle - methods::psl::BodyPosition(*nut_env, 0);
+  const Eigen::Vector3d to_handle = *handle - methods::seq::BodyPosition(*nut_env, 0);
   EXPECT_GT(offset.head<2>().dot(to_handle.head<2>()), 0);  // from the ring centre toward the handle
 }
 
 TEST(VisionSnapshot, NutEstimateIsTheRingCentreWithinOneCentimetre) {
   const auto env = envs::MakeEnv("RS-NutSquare");
-  methods::psl::VisionViews raw;
+  methods::seq::VisionViews raw;
   raw.model_center_offset = false;  // the raw box centre sits between ring and handle
   double corrected_sum = 0, raw_sum = 0;
   for (uint64_t seed : {0u, 1u, 2u, 3u}) {
     env->Reset(seed);
-    const Eigen::Vector3d truth = methods::psl::BodyPosition(*env, 0);
-    const methods::psl::SceneSnapshot snap = methods::psl::VisionSnapshot(*env, methods::psl::VisionViews{});
-    const methods::psl::SceneSnapshot uncorrected = methods::psl::VisionSnapshot(*env, raw);
+    const Eigen::Vector3d truth = methods::seq::BodyPosition(*env, 0);
+    const methods::seq::SceneSnapshot snap = methods::seq::VisionSnapshot(*env, methods::seq::VisionViews{});
+    const methods::seq::SceneSnapshot uncorrected = methods::seq::VisionSnapshot(*env, raw);
     ASSERT_TRUE(snap.object_pos_w[0].has_value() && uncorrected.object_pos_w[0].has_value());
     EXPECT_LT((*snap.object_pos_w[0] - truth).norm(), 0.01) << "seed " << seed;
     corrected_sum += (*snap.object_pos_w[0] - truth).norm();
@@ -87,13 +87,13 @@ TEST(VisionSnapshot, DoorHandleTargetIsWithinOneCentimetreOfTheTrueHandleSite) {
   const auto env = envs::MakeEnv("RS-Door");
   const int handle = 1;
   ASSERT_EQ(env->task().objects[handle].name, "door_handle");
-  EXPECT_TRUE(methods::psl::ObjectMoves(*env, handle));  // hinged latch: estimated as its body origin
+  EXPECT_TRUE(methods::seq::ObjectMoves(*env, handle));  // hinged latch: estimated as its body origin
   for (uint64_t seed : {0u, 1u, 2u}) {
     env->Reset(seed);
-    const methods::psl::SceneSnapshot snap = methods::psl::VisionSnapshot(*env, methods::psl::VisionViews{});
+    const methods::seq::SceneSnapshot snap = methods::seq::VisionSnapshot(*env, methods::seq::VisionViews{});
     ASSERT_TRUE(snap.object_pos_w[handle].has_value()) << "seed " << seed;
-    const Eigen::Vector3d body = methods::psl::BodyPosition(*env, handle);
-    const Eigen::Vector3d site = *methods::psl::SitePosition(*env, "door_handle_site");
+    const Eigen::Vector3d body = methods::seq::BodyPosition(*env, handle);
+    const Eigen::Vector3d site = *methods::seq::SitePosition(*env, "door_handle_site");
     const Eigen::Vector3d target = *snap.object_pos_w[handle] + (site - body);
     EXPECT_LT((target - site).norm(), 0.01) << "seed " << seed;  // measured: 3.9 mm median over 50 resets
   }
@@ -106,7 +106,7 @@ TEST(SeqIk, ReachesAPoseInFrontOfTheRobot) {
   envs::Rng rng(3);
   const Eigen::Vector3d target = obs.ee_pos_w + Eigen::Vector3d(0.05, -0.08, -0.1);
   const envs::IkResult ik =
-      solver.Solve({target, obs.ee_quat_w}, obs.joint_pos, env->data(), &rng, methods::psl::SeqIkOptions());
+      solver.Solve({target, obs.ee_quat_w}, obs.joint_pos, env->data(), &rng, methods::seq::SeqIkOptions());
   ASSERT_EQ(ik.status, envs::IkStatus::kSuccess);
   env->TeleportArm(ik.q);
   const Eigen::Vector3d site = Eigen::Map<const Eigen::Vector3d>(env->data()->site_xpos + 3 * env->ee_site_id());
@@ -115,11 +115,11 @@ TEST(SeqIk, ReachesAPoseInFrontOfTheRobot) {
 
 TEST(Sequencer, ResetMovesTheGripToTheCanAndTimeoutMovesItToTheBin) {
   const auto env = envs::MakeEnv("RS-Can");
-  methods::psl::Sequencer seq(env.get(), methods::psl::GroundPlanExact(env->task()), FastConfig());
+  methods::seq::Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), FastConfig());
   const envs::Obs obs = seq.Reset(0);
   ASSERT_EQ(seq.stage(), 0);
   EXPECT_TRUE(seq.stats()[0].reached) << seq.stats()[0].failure << " err " << seq.stats()[0].reach_error_m;
-  const Eigen::Vector3d can = methods::psl::BodyPosition(*env, seq.plan()[0].object);
+  const Eigen::Vector3d can = methods::seq::BodyPosition(*env, seq.plan()[0].object);
   EXPECT_LT((obs.ee_pos_w - can).norm(), 0.03);
   Eigen::VectorXd open = Eigen::VectorXd::Zero(7);
   open[6] = -1;
@@ -134,7 +134,7 @@ TEST(Sequencer, ResetMovesTheGripToTheCanAndTimeoutMovesItToTheBin) {
 
 TEST(Sequencer, EmptyPlanIsRejected) {
   const auto env = envs::MakeEnv("RS-Lift");
-  EXPECT_THROW(methods::psl::Sequencer(env.get(), {}, FastConfig()), std::invalid_argument);
+  EXPECT_THROW(methods::seq::Sequencer(env.get(), {}, FastConfig()), std::invalid_argument);
 }
 
 }  // namespace

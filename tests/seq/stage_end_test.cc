@@ -1,13 +1,13 @@
-#include "methods/psl/seq_stage_end.h"
+#include "methods/seq/stage_end.h"
 
 #include <gtest/gtest.h>
 
-#include "methods/psl/seq_target.h"
+#include "methods/seq/target.h"
 
 namespace {
 
-using methods::psl::Condition;
-using methods::psl::StageView;
+using methods::seq::Condition;
+using methods::seq::StageView;
 
 StageView Resting() {
   StageView v;
@@ -18,7 +18,7 @@ StageView Resting() {
 }
 
 TEST(StageEnd, GraspNeedsBothLiftAndCage) {
-  const auto grasp = methods::psl::ConditionEnd(Condition::kGrasp);
+  const auto grasp = methods::seq::ConditionEnd(Condition::kGrasp);
   StageView v = Resting();
   v.object_caged = true;
   EXPECT_FALSE(grasp(v));  // caged but not lifted
@@ -31,7 +31,7 @@ TEST(StageEnd, GraspNeedsBothLiftAndCage) {
 }
 
 TEST(StageEnd, PlaceNeedsRegionReleaseAndGripperAway) {
-  const auto place = methods::psl::ConditionEnd(Condition::kPlace);
+  const auto place = methods::seq::ConditionEnd(Condition::kPlace);
   StageView v = Resting();
   v.region_center_w = {0.1975, 0.4025, 0.85};
   v.region_half_extent = {0.0975, 0.1225, 0.05};
@@ -51,60 +51,60 @@ TEST(StageEnd, PlaceNeedsRegionReleaseAndGripperAway) {
 TEST(StageEnd, ArticulationConditionsUseTheirThresholds) {
   StageView v = Resting();
   v.joint_angle = 0.31;
-  EXPECT_TRUE(methods::psl::ConditionEnd(Condition::kOpen)(v));
-  EXPECT_FALSE(methods::psl::ConditionEnd(Condition::kClose)(v));
+  EXPECT_TRUE(methods::seq::ConditionEnd(Condition::kOpen)(v));
+  EXPECT_FALSE(methods::seq::ConditionEnd(Condition::kClose)(v));
   v.joint_start = 0.0;
   v.joint_angle = 0.6;
-  EXPECT_TRUE(methods::psl::ConditionEnd(Condition::kTurn)(v));
+  EXPECT_TRUE(methods::seq::ConditionEnd(Condition::kTurn)(v));
   v.object_pos_w.x() += 0.06;
-  EXPECT_TRUE(methods::psl::ConditionEnd(Condition::kPush)(v));
+  EXPECT_TRUE(methods::seq::ConditionEnd(Condition::kPush)(v));
 }
 
 TEST(StageEnd, ConditionOrTimeoutCombines) {
-  const auto end = methods::psl::Or(methods::psl::ConditionEnd(Condition::kGrasp), methods::psl::Timeout(25));
+  const auto end = methods::seq::Or(methods::seq::ConditionEnd(Condition::kGrasp), methods::seq::Timeout(25));
   EXPECT_EQ(end.name(), "or(grasp, timeout(25))");
   StageView v = Resting();
   v.stage_steps = 24;
   EXPECT_FALSE(end(v));
   v.stage_steps = 25;
   EXPECT_TRUE(end(v));
-  const auto timeout_only = methods::psl::Timeout(25);
+  const auto timeout_only = methods::seq::Timeout(25);
   v.stage_steps = 3;
   v.object_caged = true;
   v.object_pos_w.z() += 0.05;
   EXPECT_TRUE(end(v));
   EXPECT_FALSE(timeout_only(v));
-  EXPECT_FALSE(methods::psl::And(methods::psl::ConditionEnd(Condition::kGrasp), timeout_only)(v));
-  EXPECT_THROW(methods::psl::Timeout(0), std::invalid_argument);
+  EXPECT_FALSE(methods::seq::And(methods::seq::ConditionEnd(Condition::kGrasp), timeout_only)(v));
+  EXPECT_THROW(methods::seq::Timeout(0), std::invalid_argument);
 }
 
 TEST(StageEnd, ConditionNamesRoundTrip) {
   for (const char* name : {"grasp", "place", "push", "open", "close", "turn"})
-    EXPECT_EQ(methods::psl::AsString(methods::psl::ConditionFromString(name)), name);
-  EXPECT_THROW(methods::psl::ConditionFromString("lift"), std::invalid_argument);
+    EXPECT_EQ(methods::seq::AsString(methods::seq::ConditionFromString(name)), name);
+  EXPECT_THROW(methods::seq::ConditionFromString("lift"), std::invalid_argument);
 }
 
 TEST(Target, TopGraspTurnsTheHandAcrossTheObject) {
   const Eigen::Quaterniond down(0, 1, 0, 0);  // x forward, z down: a top-down gripper
-  const auto rule = methods::psl::RuleFor("RS-NutSquare", Condition::kGrasp);
-  EXPECT_EQ(rule.orientation, methods::psl::Orientation::kTopGrasp);
+  const auto rule = methods::seq::RuleFor("RS-NutSquare", Condition::kGrasp);
+  EXPECT_EQ(rule.orientation, methods::seq::Orientation::kTopGrasp);
   EXPECT_EQ(rule.site_suffix, "_handle_site");
-  const auto pose = methods::psl::ApplyRule(rule, {0.1, 0.1, 0.83}, 0.3, down);
+  const auto pose = methods::seq::ApplyRule(rule, {0.1, 0.1, 0.83}, 0.3, down);
   EXPECT_TRUE(pose.pos_w.isApprox(Eigen::Vector3d(0.1, 0.1, 0.86)));
   // The hand's yaw is object yaw + pi/2 modulo a half turn; its approach axis stays vertical.
-  const double yaw = methods::psl::YawOf(pose.quat_w);
+  const double yaw = methods::seq::YawOf(pose.quat_w);
   EXPECT_NEAR(std::remainder(yaw - (0.3 + M_PI / 2), M_PI), 0.0, 1e-9);
   EXPECT_TRUE((pose.quat_w * Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9));
 }
 
 TEST(Target, PickPlaceRulesFollowTheOfficialOffsets) {
   const Eigen::Quaterniond q(0, 1, 0, 0);
-  const auto grasp = methods::psl::ApplyRule(methods::psl::RuleFor("RS-Can", Condition::kGrasp), {0.1, -0.2, 0.86}, 1.0, q);
+  const auto grasp = methods::seq::ApplyRule(methods::seq::RuleFor("RS-Can", Condition::kGrasp), {0.1, -0.2, 0.86}, 1.0, q);
   EXPECT_TRUE(grasp.pos_w.isApprox(Eigen::Vector3d(0.1, -0.2, 0.86)));  // object centre, reset orientation
   EXPECT_TRUE(grasp.quat_w.isApprox(q));
-  const auto place = methods::psl::ApplyRule(methods::psl::RuleFor("RS-Can", Condition::kPlace), {0.1975, 0.4025, 0.85}, 0, q);
+  const auto place = methods::seq::ApplyRule(methods::seq::RuleFor("RS-Can", Condition::kPlace), {0.1975, 0.4025, 0.85}, 0, q);
   EXPECT_NEAR(place.pos_w.z(), 0.925, 1e-12);  // official: bin centre 0.80 + 0.125
-  const auto cereal = methods::psl::ApplyRule(methods::psl::RuleFor("RS-Cereal", Condition::kGrasp), {0, 0, 0.9}, 0, q);
+  const auto cereal = methods::seq::ApplyRule(methods::seq::RuleFor("RS-Cereal", Condition::kGrasp), {0, 0, 0.9}, 0, q);
   EXPECT_NEAR(cereal.pos_w.z(), 0.98, 1e-12);
 }
 

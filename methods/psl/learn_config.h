@@ -1,0 +1,41 @@
+// The `psl` method's own parameters (psl.*): one struct, described once by PslParamTable() (harness/README.md,
+// "Declaring parameters"). The Sequencing Module's seq.*, the Plan module's llm.* and the learner's rl.* keys
+// are the shared libraries' own tables (methods/seq/config.h, methods/llm/llm_config.h, methods/rl/config.h).
+#pragma once
+
+#include "harness/api/param_table.h"
+#include "methods/seq/sequencer.h"
+
+namespace methods::psl {
+
+// The learner's input (learn_env.h): the stage target in the end-effector frame + proprioception, every object's
+// world pose + proprioception, or camera frames (eye-in-hand, agentview, both).
+enum class PslObs { kStateLocal, kStateGlobal, kWrist, kFixed, kWristFixed };
+inline constexpr harness::EnumName<PslObs> kPslObsNames[] = {{PslObs::kStateLocal, "state_local"},
+                                                             {PslObs::kStateGlobal, "state_global"},
+                                                             {PslObs::kWrist, "wrist"},
+                                                             {PslObs::kFixed, "fixed"},
+                                                             {PslObs::kWristFixed, "wrist+fixed"}};
+
+// How a stage ends: its condition or seq.stage_timeout, or the timeout alone (Sec. 5.2).
+inline constexpr harness::EnumName<seq::StageEndMode> kStageTerminationNames[] = {
+    {seq::StageEndMode::kConditionOrTimeout, "condition"}, {seq::StageEndMode::kTimeoutOnly, "timeout"}};
+
+// Where the plan comes from (learn_plan.h): the Plan module (llm.*) or the task's stored paper plan.
+enum class PlanSource { kLlm, kTask };
+inline constexpr harness::EnumName<PlanSource> kPlanSourceNames[] = {{PlanSource::kLlm, "llm"},
+                                                                     {PlanSource::kTask, "task"}};
+
+struct PslConfig {
+  PslObs obs = PslObs::kStateLocal;
+  seq::StageEndMode stage_termination = seq::StageEndMode::kConditionOrTimeout;
+  PlanSource plan = PlanSource::kLlm;
+  int action_repeat = 1;  // env steps per agent action (App. D.3.2: 1 is crucial for PSL)
+
+  bool operator==(const PslConfig&) const = default;
+};
+
+// The one declaration of every psl.* key.
+const harness::ParamTable<PslConfig>& PslParamTable();
+
+}  // namespace methods::psl
