@@ -2,6 +2,7 @@
 file(GLOB PSL_ENVS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/robosuite/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/metaworld/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(psl_envs STATIC ${PSL_ENVS_SOURCES})
 target_link_libraries(psl_envs PUBLIC mujoco::mujoco PkgConfig::OSMESA Eigen3::Eigen fmt::fmt

@@ -89,6 +89,10 @@ struct TaskInfo {
   std::vector<ObjectInfo> objects;
   std::vector<RegionInfo> regions;
   std::vector<std::string> cameras;  // camera names this task can render
+  int action_repeat = 1;         // env steps per agent action in PSL's runs of this suite (Meta-World: 2); the
+                                 // methods' *.action_repeat keys apply it, the Env never repeats actions itself
+  int physics_substeps = 0;      // physics steps per env step (robosuite 25, Meta-World 5; set by the Env)
+  double physics_timestep_s = 0; // seconds per physics step (robosuite 0.002, Meta-World 0.0025; set by the Env)
 };
 
 // The robot as methods see it (Env::robot()): static, resolved once per model. Ids index model(); every

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "envs/core/mujoco_env.h"
+#include "envs/metaworld/metaworld_tasks.h"
 #include "envs/robosuite/robosuite_tasks.h"
 
 namespace envs {
@@ -19,6 +20,8 @@ const std::map<std::string, std::function<std::unique_ptr<Env>()>>& Table() {
     std::map<std::string, std::function<std::unique_ptr<Env>()>> all;
     for (const std::string& name : robosuite::RobosuiteTaskNames())
       all[name] = [name] { return MakeMujocoEnv(robosuite::MakeRobosuiteTask(name)); };
+    for (const std::string& name : metaworld::MetaWorldTaskNames())
+      all[name] = [name] { return MakeMujocoEnv(metaworld::MakeMetaWorldTask(name)); };
     return all;
   }();
   return table;

@@ -232,8 +232,9 @@ std::unique_ptr<ArmController> MakeArmController(ControllerKind kind, const Robo
                                           "StepJointTarget)", robot.name, AsString(kind)));
 }
 
-GripperController::GripperController(const mjModel* m, int left_actuator, int right_actuator, double speed)
-    : speed_(speed) {
+GripperController::GripperController(const mjModel* m, int left_actuator, int right_actuator, double speed,
+                                     bool direct)
+    : speed_(speed), direct_(direct) {
   actuator_[0] = left_actuator;
   actuator_[1] = right_actuator;
   for (int i = 0; i < 2; ++i) {
@@ -245,9 +246,13 @@ GripperController::GripperController(const mjModel* m, int left_actuator, int ri
 }
 
 void GripperController::ApplySubstep(mjData* d, double action) {
-  const double sign = action > 0 ? 1.0 : (action < 0 ? -1.0 : 0.0);
-  state_[0] = std::clamp(state_[0] - speed_ * sign, -1.0, 1.0);
-  state_[1] = std::clamp(state_[1] + speed_ * sign, -1.0, 1.0);
+  if (direct_) {
+    state_ = Eigen::Vector2d(-std::clamp(action, -1.0, 1.0), std::clamp(action, -1.0, 1.0));
+  } else {
+    const double sign = action > 0 ? 1.0 : (action < 0 ? -1.0 : 0.0);
+    state_[0] = std::clamp(state_[0] - speed_ * sign, -1.0, 1.0);
+    state_[1] = std::clamp(state_[1] + speed_ * sign, -1.0, 1.0);
+  }
   for (int i = 0; i < 2; ++i) d->ctrl[actuator_[i]] = bias_[i] + weight_[i] * state_[i];
 }
 

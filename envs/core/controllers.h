@@ -67,7 +67,9 @@ std::unique_ptr<JointTargetController> MakeJointTargetController(const ArmIndex&
 // +1 closes, -1 opens; s starts at 0 (half open); with speed 0.01 a full stroke takes 8 env steps.
 class GripperController {
  public:
-  GripperController(const mjModel* m, int left_actuator, int right_actuator, double speed = 0.01);
+  // direct: the state is set to [-a, +a] at once (Meta-World's Sawyer sends the action to its servos).
+  GripperController(const mjModel* m, int left_actuator, int right_actuator, double speed = 0.01,
+                    bool direct = false);
   void Reset() { state_ = Eigen::Vector2d::Zero(); }
   // One substep: advance the state by sign(action) and write the finger targets into d->ctrl.
   void ApplySubstep(mjData* d, double action);
@@ -78,6 +80,7 @@ class GripperController {
   double bias_[2];
   double weight_[2];
   double speed_;
+  bool direct_;
   Eigen::Vector2d state_ = Eigen::Vector2d::Zero();
 };
 

@@ -43,6 +43,16 @@ std::string LightsXml(const std::string& scene) {
 )";
 }
 
+// The <option> element: timestep and Euler always, solver settings only where the task departs from MuJoCo's
+// defaults (so the robosuite models stay as they were).
+std::string OptionXml(const PhysicsOptions& p) {
+  std::string extra;
+  if (p.elliptic_cones) extra += " cone=\"elliptic\"";
+  if (p.solver_iterations > 0) extra += fmt::format(" iterations=\"{}\"", p.solver_iterations);
+  if (p.solver_tolerance > 0) extra += fmt::format(" tolerance=\"{}\"", p.solver_tolerance);
+  return fmt::format("<option timestep=\"{}\" integrator=\"Euler\"{}/>", p.timestep_s, extra);
+}
+
 }  // namespace
 
 std::string AssembleMjcf(const Task& task, const Robot& robot, const std::string& model_name) {
@@ -50,10 +60,11 @@ std::string AssembleMjcf(const Task& task, const Robot& robot, const std::string
   const RobotPlacement placement = task.Placement();
   const std::string welds = robot.EqualityXml();
   const std::string equality = welds.empty() ? "" : fmt::format("  <equality>\n{}  </equality>\n", welds);
-  // Timestep 2 ms (robosuite macros). Observation rendering: no MSAA; shadows are switched off per render.
+  // Timestep and solver: the task's (robosuite: 2 ms). Observation rendering: no MSAA; shadows are switched off
+  // per render.
   return fmt::format(R"(<mujoco model="{name}">
   <compiler autolimits="true" angle="radian"/>
-  <option timestep="0.002" integrator="Euler"/>
+  {option}
   <visual>
     <global offwidth="256" offheight="256"/>
     <quality shadowsize="1024" offsamples="0"/>
@@ -68,7 +79,8 @@ std::string AssembleMjcf(const Task& task, const Robot& robot, const std::string
 {actuators}  </actuator>
 {equality}</mujoco>
 )",
-                     fmt::arg("name", model_name), fmt::arg("robot_defaults", robot.DefaultXml()),
+                     fmt::arg("name", model_name), fmt::arg("option", OptionXml(task.Physics())),
+                     fmt::arg("robot_defaults", robot.DefaultXml()),
                      fmt::arg("assets", task.SceneAssetsXml()), fmt::arg("lights", LightsXml(scene)),
                      fmt::arg("robot", robot.BodyXml(placement.base_pos_w)), fmt::arg("scene", scene),
                      fmt::arg("cameras", CamerasXml(scene)), fmt::arg("actuators", robot.ActuatorXml()),

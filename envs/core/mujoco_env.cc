@@ -125,6 +125,16 @@ RobotInfo MakeRobotInfo(const mjModel* m, const RobotSpec& spec, const ArmIndex&
   return r;
 }
 
+// The robot's description with the task's mocap box (if it sets one) as the mocap workspace.
+RobotSpec WithMocapBox(const RobotSpec& spec, const RobotPlacement& placement) {
+  RobotSpec out = spec;
+  if (placement.mocap_box_w) {
+    out.mocap.workspace_lo = placement.mocap_box_w->min() - placement.base_pos_w;
+    out.mocap.workspace_hi = placement.mocap_box_w->max() - placement.base_pos_w;
+  }
+  return out;
+}
+
 class MujocoEnv final : public Env {
  public:
   explicit MujocoEnv(std::unique_ptr<Task> task) : task_(std::move(task)) {
@@ -141,18 +151,23 @@ class MujocoEnv final : public Env {
     if (static_cast<int>(spec.init_qpos.size()) != arm_.dof())
       throw std::invalid_argument(fmt::format("robot '{}': {} reset joint values for {} arm joints", spec.name,
                                               spec.init_qpos.size(), arm_.dof()));
-    controller_ = MakeArmController(controller, spec, arm_, placement.base_pos_w);
+    controller_ = MakeArmController(controller, WithMocapBox(spec, placement), arm_, placement.base_pos_w);
     info_.action_dim = controller_->action_dim() + 1;  // + gripper
     if (std::find(spec.controllers.begin(), spec.controllers.end(), ControllerKind::kJointTarget) != spec.controllers.end())
       joint_target_ = MakeJointTargetController(arm_, spec.joint_target);
     gripper_.emplace(model_.get(), RequireId(model_.get(), mjOBJ_ACTUATOR, spec.gripper.left_actuator),
-                     RequireId(model_.get(), mjOBJ_ACTUATOR, spec.gripper.right_actuator), spec.gripper.speed);
+                     RequireId(model_.get(), mjOBJ_ACTUATOR, spec.gripper.right_actuator), spec.gripper.speed,
+                     spec.gripper.direct);
     robot_info_ = MakeRobotInfo(model_.get(), spec, arm_, controller, placement);
     seg_of_geom_ = SegmentationOfGeoms(model_.get(), info_, robot_info_.root_body_id);
-    if (std::abs(model_->opt.timestep - kSimTimestep) > 1e-12) {
-      throw std::invalid_argument(fmt::format("task '{}': timestep {} (must be {})", info_.name,
-                                              model_->opt.timestep, kSimTimestep));
+    physics_ = task_->Physics();
+    if (physics_.substeps_per_step < 1 || std::abs(model_->opt.timestep - physics_.timestep_s) > 1e-12) {
+      throw std::invalid_argument(fmt::format("task '{}': timestep {} s x {} substeps (the task asks for {} s)",
+                                              info_.name, model_->opt.timestep, physics_.substeps_per_step,
+                                              physics_.timestep_s));
     }
+    info_.physics_substeps = physics_.substeps_per_step;
+    info_.physics_timestep_s = physics_.timestep_s;
   }
 
   const TaskInfo& task() const override { return info_; }
@@ -265,12 +280,12 @@ class MujocoEnv final : public Env {
     std::copy(d->xquat + 4 * hand, d->xquat + 4 * hand + 4, d->mocap_quat + 4 * arm_.mocap_id);
   }
 
-  // Runs the 25 substeps with `control` writing d->ctrl between mj_step2 / mj_step1 pairs; stops on a fault.
+  // Runs the task's substeps (robosuite: 25) with `control` writing d->ctrl between mj_step2 / mj_step1 pairs; stops on a fault.
   template <typename Control>
   void RunSubsteps(Control control) {
     const mjModel* m = model_.get();
     mjData* d = data_.get();
-    for (int k = 0; k < kSubstepsPerStep; ++k) {
+    for (int k = 0; k < physics_.substeps_per_step; ++k) {
       control(m, d);
       mj_step2(m, d);
       mj_step1(m, d);  // position/velocity stages of the new state: next substep's controller and Obs use them
@@ -351,6 +366,7 @@ class MujocoEnv final : public Env {
   std::unique_ptr<Renderer> renderer_;
   std::vector<CameraRequest> obs_cameras_;
   std::vector<int32_t> seg_of_geom_;
+  PhysicsOptions physics_;
   int steps_ = 0;
   std::string fault_;  // non-empty once the episode hit a simulation fault
 };

@@ -7,8 +7,8 @@
 //   hand; gripper state 0; task->InitializeEpisode; mj_forward; the controller's reset (the OSC's posture target =
 //   the arm joints now).
 // Step(a): a has action_dim entries (the controller's arm dims, then the gripper); non-finite ->
-//   std::invalid_argument; clipped to [-1,1]; the controller's goal is set once, then 25 substeps of 2 ms (20 Hz)
-//   apply it from mj_step1's kinematics and inertia (mj_step2 integrates); then task->AfterStep, Reward, Success.
+//   std::invalid_argument; clipped to [-1,1]; the controller's goal is set once, then the task's substeps
+//   (Task::Physics: robosuite 25 of 2 ms, 20 Hz; Meta-World 5 of 2.5 ms) apply it from mj_step1's kinematics and inertia (mj_step2 integrates); then task->AfterStep, Reward, Success.
 //   A MuJoCo instability warning (bad qpos/qvel/qacc) or non-finite state ends the episode: terminated = true,
 //   error says why. Later Steps of that episode return the same terminated result without simulating.
 // Between calls the mjData always holds position/velocity-stage results for its current state.
@@ -26,7 +26,7 @@ namespace envs {
 // unknown robot or a controller the robot does not offer.
 std::unique_ptr<Env> MakeMujocoEnv(std::unique_ptr<Task> task);
 
-// Control timing (robosuite: 20 Hz control, 2 ms physics).
+// robosuite's control timing (20 Hz control, 2 ms physics): PhysicsOptions' defaults (task.h).
 constexpr double kControlHz = 20.0;
 constexpr double kSimTimestep = 0.002;
 constexpr int kSubstepsPerStep = 25;

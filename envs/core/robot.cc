@@ -8,6 +8,7 @@
 
 #include "envs/core/free_hand.h"
 #include "envs/core/panda.h"
+#include "envs/core/sawyer.h"
 
 namespace envs {
 namespace {
@@ -19,6 +20,7 @@ const std::map<std::string, std::function<std::unique_ptr<Robot>()>>& Robots() {
   static const std::map<std::string, std::function<std::unique_ptr<Robot>()>> robots = {
       {panda::kRobotName, MakePandaRobot},
       {free_hand::kRobotName, MakeFreeHandRobot},
+      {sawyer::kRobotName, MakeSawyerRobot},
   };
   return robots;
 }

@@ -5,7 +5,8 @@
 // Methods never see this header: they get the resolved RobotInfo through the Env API (envs/env.h).
 //
 // Robots (envs/README.md, "Robots"): "panda" (robosuite's Panda, torque motors: OSC pose, joint target) and
-// "free_hand" (a hand on six passive joints welded to a mocap body: mocap pose / position).
+// "free_hand" (a hand on six passive joints welded to a mocap body: mocap pose / position) and "sawyer"
+// (Meta-World's Sawyer: 7 passive joints following a mocap-welded hand; mocap position, 1 cm steps).
 #pragma once
 
 #include <Eigen/Core>
@@ -64,6 +65,9 @@ struct GripperSpec {
   std::string left_pad, right_pad;            // fingertip pad collision geoms (grasp tests)
   double left_open = 0, right_open = 0;       // joint values fully open, m
   double speed = 0.01;  // command state change per 2 ms substep: a full stroke in 8 env steps (robosuite)
+  // true: the action is the command itself, left servo -a and right +a every substep (Meta-World's Sawyer,
+  // ctrlranges [-1, 1]); speed is then unused.
+  bool direct = false;
 };
 
 // Everything envs/core needs to know about a robot, by MuJoCo name.
@@ -93,7 +97,7 @@ class Robot {
   virtual const RobotSpec& spec() const = 0;
   // <default> children: the classes BodyXml uses.
   virtual std::string DefaultXml() const = 0;
-  // <worldbody> children: the robot with its base at base_pos_w (world, m), facing +x.
+  // <worldbody> children: the robot with its base at base_pos_w (world, m), facing +x (at zero joints).
   virtual std::string BodyXml(const Eigen::Vector3d& base_pos_w) const = 0;
   // <actuator> children.
   virtual std::string ActuatorXml() const = 0;

@@ -8,7 +8,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -23,6 +25,19 @@ struct RobotPlacement {
   std::string robot = "panda";                     // robot description: envs::RobotNames() (robot.h)
   std::string controller;                          // Step()'s action space (ControllerFromString); empty: the
                                                    // robot's default (its first controller)
+  // The mocap controllers' position box, world, m; unset: the robot's workspace around its base. Meta-World
+  // tasks set their hand bounds here.
+  std::optional<Eigen::AlignedBox3d> mocap_box_w;
+};
+
+// Physics settings and control timing: one env step = substeps_per_step physics steps of timestep_s each.
+// The defaults are robosuite's (2 ms, 25 substeps: 20 Hz control, MuJoCo's default solver settings).
+struct PhysicsOptions {
+  double timestep_s = 0.002;
+  int substeps_per_step = 25;
+  bool elliptic_cones = false;  // false: MuJoCo's default pyramidal friction cones
+  int solver_iterations = 0;    // 0: MuJoCo's default (100)
+  double solver_tolerance = 0;  // 0: MuJoCo's default (1e-8)
 };
 
 class Task {
@@ -37,6 +52,7 @@ class Task {
   virtual std::string SceneXml() const = 0;
   virtual std::string SceneAssetsXml() const { return ""; }
   virtual RobotPlacement Placement() const { return {}; }
+  virtual PhysicsOptions Physics() const { return {}; }
   // Resolves names to ids once, after compilation; fills ids into `info` (objects' body_id/geom_ids).
   virtual void Bind(const mjModel* model, TaskInfo* info) = 0;
   // Randomizes object poses etc. for a new episode. Every random draw uses `rng`.

@@ -75,15 +75,15 @@ void Restore(const mjModel* m, const Snapshot& s, mjData* d) {
   std::copy(s.warmstart.begin(), s.warmstart.end(), d->qacc_warmstart);
 }
 
-// 25 raw mj_step per snapshot with the snapshot's controls held (the last substep's torques of the previous
+// The env step's raw mj_steps (robosuite: 25) per snapshot with the snapshot's controls held (the last substep's torques of the previous
 // step) and its solver warm start: the same model, states and contacts as the env run.
-double TimeRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots) {
+double TimeRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots, int substeps) {
   mjData* d = mj_makeData(m);
   double seconds = 0;
   for (const Snapshot& s : snapshots) {
     Restore(m, s, d);
     const auto t0 = Clock::now();
-    for (int k = 0; k < envs::kSubstepsPerStep; ++k) mj_step(m, d);
+    for (int k = 0; k < substeps; ++k) mj_step(m, d);
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
   }
   mj_deleteData(d);
@@ -143,14 +143,14 @@ struct PhysicsProfile {
 };
 
 // The raw replay once more with mjcb_time set, so that mjData.timer accumulates per stage (us); means per mj_step.
-nlohmann::json ProfileRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots) {
+nlohmann::json ProfileRawPhysics(const mjModel* m, const std::vector<Snapshot>& snapshots, int substeps) {
   const mjfTime previous = mjcb_time;
   mjcb_time = MicrosecondsNow;
   mjData* d = mj_makeData(m);
   PhysicsProfile profile;
   for (const Snapshot& s : snapshots) {
     Restore(m, s, d);  // mj_resetData also zeroes the timers
-    for (int k = 0; k < envs::kSubstepsPerStep; ++k) {
+    for (int k = 0; k < substeps; ++k) {
       mj_step(m, d);
       profile.CountStep(m, d);
     }
@@ -193,30 +193,31 @@ void RunEnvBench(const EnvBenchOptions& o) {
   snapshots.reserve(o.steps);
   int warnings = 0;
   const double env_s = TimeEnvSteps(env.get(), o, &snapshots, &warnings);
-  const double raw_s = TimeRawPhysics(env->model(), snapshots);
+  const int substeps = env->task().physics_substeps;
+  const double raw_s = TimeRawPhysics(env->model(), snapshots, substeps);
   const double wrist_fps = FramesPerSecond(env.get(), {"eye_in_hand", 84, 84, true, false, false}, o.frames);
   const double rgbd_fps = FramesPerSecond(env.get(), {"agentview", 128, 128, true, true, false}, o.frames);
-  const double raw_steps_per_s = o.steps * envs::kSubstepsPerStep / raw_s;
+  const double raw_steps_per_s = o.steps * substeps / raw_s;
   nlohmann::json out = {{"task", o.task},
                         {"env_steps", o.steps},
-                        {"substeps_per_env_step", envs::kSubstepsPerStep},
+                        {"substeps_per_env_step", substeps},
                         {"env_steps_per_s", o.steps / env_s},
                         {"raw_mj_steps_per_s", raw_steps_per_s},
-                        {"raw_env_equivalent_steps_per_s", raw_steps_per_s / envs::kSubstepsPerStep},
+                        {"raw_env_equivalent_steps_per_s", raw_steps_per_s / substeps},
                         {"env_over_raw_cost_ratio", env_s / raw_s},
                         {"sim_warnings", warnings},
                         {"render_fps_wrist_rgb_84", wrist_fps},
                         {"render_fps_agentview_rgbd_128", rgbd_fps}};
-  if (o.profile) out["profile"] = ProfileRawPhysics(env->model(), snapshots);
+  if (o.profile) out["profile"] = ProfileRawPhysics(env->model(), snapshots, substeps);
   if (o.json) {
     fmt::print("{}\n", out.dump(2));
     return;
   }
   fmt::print("task {}: {} env steps (random actions, no rendering), {} substeps of {} s each\n", o.task, o.steps,
-             envs::kSubstepsPerStep, envs::kSimTimestep);
+             substeps, env->task().physics_timestep_s);
   fmt::print("  env steps/s                 {:10.1f}\n", o.steps / env_s);
   fmt::print("  raw mj_step/s (same states) {:10.1f}  (= {:.1f} env steps/s of physics alone)\n", raw_steps_per_s,
-             raw_steps_per_s / envs::kSubstepsPerStep);
+             raw_steps_per_s / substeps);
   fmt::print("  env / raw cost per env step {:10.3f}\n", env_s / raw_s);
   fmt::print("  MuJoCo warnings in the run  {:10d}\n", warnings);
   fmt::print("  render fps, 84x84 eye_in_hand RGB      {:8.1f}\n", wrist_fps);

@@ -1,5 +1,6 @@
 // Scripted oracles on privileged state (Env::GetState, TaskInfo): one short script per task family, driven
-// through the OSC with ordinary env Steps (no teleporting, no welds: objects are held by the finger pads).
+// through the task's controller with ordinary env Steps (robosuite: the OSC; Meta-World: the Sawyer's mocap) with
+// no teleporting and no welds: objects are held by the finger pads.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,7 +14,8 @@ namespace methods::scripted {
 class OraclePolicy {
  public:
   virtual ~OraclePolicy() = default;
-  // The next 7-D action (OSC_POSE delta + gripper) for the state `env` is in now; `obs` is its latest Obs.
+  // The next action (robosuite: 7-D OSC_POSE delta + gripper; Meta-World: 4-D mocap delta + gripper) for the
+  // state `env` is in now; `obs` is its latest Obs.
   virtual Eigen::VectorXd Act(const envs::Env& env, const envs::Obs& obs) = 0;
   // Plan stages the script has finished so far (grasp: held and lifted 1 cm; place: released over the target).
   virtual int stages_completed() const = 0;

@@ -100,9 +100,11 @@ int main(int argc, char** argv) {
         for (int j = 0; j < 7; ++j) q += fmt::format(" {:.2f}", obs.joint_pos[j]);
         std::string g;
         for (size_t k = 0; k < s.objects.size(); ++k) g += env->IsGrasped(static_cast<int>(k)) ? "G" : "-";
-        fmt::print("t{:3d} {:8s} ee=({:.3f},{:.3f},{:.3f}) open={:.3f} {} {}{} q=[{}] a=[{:.2f} {:.2f} {:.2f}|{:.2f} {:.2f} {:.2f}|{:.0f}] s={}\n", t, ph,
-                   obs.ee_pos_w.x(), obs.ee_pos_w.y(), obs.ee_pos_w.z(), obs.gripper_opening, g, objs, "", q,
-                   act[0], act[1], act[2], act[3], act[4], act[5], act[6], r.success ? 1 : 0);
+        std::string a;
+        for (int k = 0; k < act.size(); ++k) a += fmt::format("{}{:.2f}", k ? " " : "", act[k]);
+        fmt::print("t{:3d} {:8s} ee=({:.3f},{:.3f},{:.3f}) open={:.3f} {} {}{} q=[{}] a=[{}] r={:.3f} s={}\n", t, ph,
+                   obs.ee_pos_w.x(), obs.ee_pos_w.y(), obs.ee_pos_w.z(), obs.gripper_opening, g, objs, "", q, a,
+                   r.reward, r.success ? 1 : 0);
         if (contacts) PrintArmDetail(env->model(), env->data());
       }
       last_phase = ph;
