@@ -1,0 +1,9 @@
+# test_metaworld: reward pieces, goals, success tests at hand-set states, the Env on every MW task, bad input (fast).
+# test_metaworld_oracle: the scripted oracle on a few eval episodes per task (links the method libraries).
+add_executable(test_metaworld metaworld_test.cc)
+target_link_libraries(test_metaworld PRIVATE psl_envs GTest::gtest_main)
+gtest_discover_tests(test_metaworld DISCOVERY_MODE PRE_TEST)
+
+add_executable(test_metaworld_oracle oracle_test.cc)
+target_link_libraries(test_metaworld_oracle PRIVATE psl_scripted GTest::gtest_main)
+gtest_discover_tests(test_metaworld_oracle DISCOVERY_MODE PRE_TEST)
