@@ -70,6 +70,9 @@ struct RegionInfo {
   // An object counts as in the region only while its origin is below this height (a nut threaded onto a peg:
   // robosuite's on-peg test), world z, m; +inf when the box above is the whole test.
   double inside_below_z = std::numeric_limits<double>::infinity();
+  // The region moves with its object from episode to episode (MW-Assembly's peg): center_w is nominal and its
+  // x, y are the object body's at the episode's reset (object_index must be set).
+  bool follows_object = false;
 };
 
 // One step of a language plan: (region label, stage termination condition), as in the paper's App. G.

@@ -2,11 +2,12 @@
 # so the whole path grid -> cells -> worker processes -> SQLite runs end to end in minutes. `make smoke` runs it
 # twice; the second run must start 0 cells (--expect-none). Add each new method's name to `method:`.
 name: smoke
-description: every registered method on a few robosuite tasks at the smoke budget (CI)
+description: every registered method on a few robosuite tasks and one Meta-World task at the smoke budget (CI)
 budget: smoke
 grid:
   method: [e2e, psl, random, saycan, scripted, tamp]
-  task: [RS-Lift, RS-Door, RS-Can]
+  task: [RS-Lift, RS-Door, RS-Can, MW-BinPick]
   seed: [0]
 exclude:
   - {method: tamp, task: RS-Door}   # tamp has no door problem yet (methods/tamp/README.md)
+  - {method: [saycan, tamp], task: MW-BinPick}   # not on the Sawyer yet (envs/metaworld/README.md, "Methods")

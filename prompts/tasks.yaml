@@ -47,7 +47,7 @@ tasks:
   - {name: MW-Hammer, paper_name: MW-Hammer, suite: metaworld,
      description: "use the red hammer to push in the nail.",
      plan: [[red hammer, grasp], [nail, push]]}
-  - {name: MW-Bin-Picking, paper_name: MW-Bin-Picking, suite: metaworld,
+  - {name: MW-BinPick, paper_name: MW-Bin-Picking, suite: metaworld,
      description: "move the cube in the red bin into the blue bin.",
      plan: [[cube in red bin, grasp], [blue bin, place]]}
   # G.3 Kitchen

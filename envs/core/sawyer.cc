@@ -17,13 +17,15 @@ constexpr double kInitQpos[kArmDof] = {1.70448, -0.863155, -0.617682, 1.63034, 0
 // The gripper (Meta-World's "hand" frame: x along the fingers toward the tips, y the closing axis). Each claw is a
 // box with a pad box 3 mm further in; the fingertip sites sit at the claws' far ends. The claw bodies are placed
 // so that the shifted joints (left 0..0.03 open at 0.03, right -0.04..0 open at -0.04) put the claws at y +-0.05
-// when open, as Meta-World's l_close = 0 / r_close = 0.
+// when open, as Meta-World's l_close = 0 / r_close = 0. The wrist cameras (Meta-World's positions, 15 cm behind
+// the fingers) look along the hand's y (world +y, over the table) pitched 15 deg toward the fingertips, with the
+// image up along -x (world up): upright images, unlike the fork's quat (-1, -1.3, 0, 0), which rolls them 90 deg here.
 constexpr const char* kHandXml = R"(
 <body name="sawyer_hand" pos="0 0 0.12" quat="-1 0 1 0">
   <inertial pos="-0.03 0 0" mass="0.1" diaginertia="1e-4 1e-4 1e-4"/>
-  <camera name="eye_in_hand" mode="fixed" pos="0.06 -0.15 0" quat="-1 -1.3 0 0" fovy="90"/>
-  <camera name="gripperPOVpos" mode="fixed" pos="0.06 -0.15 0" quat="-1 -1.3 0 0" fovy="90"/>
-  <camera name="gripperPOVneg" mode="fixed" pos="-0.06 -0.15 0" quat="-1 -1.3 0 0" fovy="90"/>
+  <camera name="eye_in_hand" mode="fixed" pos="0.06 -0.15 0" xyaxes="0 0 1 -0.965926 0.258819 0" fovy="90"/>
+  <camera name="gripperPOVpos" mode="fixed" pos="0.06 -0.15 0" xyaxes="0 0 1 -0.965926 0.258819 0" fovy="90"/>
+  <camera name="gripperPOVneg" mode="fixed" pos="-0.06 -0.15 0" xyaxes="0 0 1 -0.965926 0.258819 0" fovy="90"/>
   <site name="sawyer_grip_site" pos="0.045 0 0" size="0.005" rgba="1 0 0 0" group="3"/>
   <geom name="sawyer_rail" type="box" pos="-0.05 0 0" size="0.005 0.055 0.005" rgba="0.5 0.5 0.5 1"/>
   <body name="sawyer_right_claw" pos="0 -0.01 0">

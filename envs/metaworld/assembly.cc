@@ -91,9 +91,12 @@ class WrenchTask final : public MetaWorldTask {
     RegionInfo region;
     region.name = "peg";
     region.labels = peg.labels;
-    region.center_w = Eigen::Vector3d(0, 0.8, 0.1);  // nominal; the episode's peg pose is in State::objects[1]
+    // The peg's cylinder (z 0..0.1): the ring centre lies inside once the wrench is down the peg. Nominal x, y;
+    // the episode's are the peg body's (follows_object).
+    region.center_w = Eigen::Vector3d(0, 0.8, kPegHalf);
     region.half_extent = Eigen::Vector3d(kPegRadius, kPegRadius, kPegHalf);
     region.object_index = 1;
+    region.follows_object = true;
     region.support_z = 0.0;
     info->regions = {region};
   }

@@ -47,6 +47,13 @@ Eigen::Vector3d BodyPosition(const envs::Env& env, int object_index) {
   return Eigen::Map<const Eigen::Vector3d>(env.data()->xpos + 3 * body);
 }
 
+Eigen::Vector3d RegionCenter(const envs::Env& env, int region_index) {
+  const envs::RegionInfo& region = env.task().regions.at(region_index);
+  Eigen::Vector3d c = region.center_w;
+  if (region.follows_object && region.object_index >= 0) c.head<2>() = BodyPosition(env, region.object_index).head<2>();
+  return c;
+}
+
 bool ObjectMoves(const envs::Env& env, int object_index) {
   const envs::ObjectInfo& object = env.task().objects.at(object_index);
   return object.movable || (object.body_id >= 0 && env.model()->body_jntnum[object.body_id] > 0);

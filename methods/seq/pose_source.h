@@ -51,6 +51,9 @@ SceneSnapshot OracleSnapshot(const envs::Env& env);
 std::optional<Eigen::Vector3d> SitePosition(const envs::Env& env, const std::string& site);
 // Origin of a TaskInfo object's body from the simulator.
 Eigen::Vector3d BodyPosition(const envs::Env& env, int object_index);
+// A region's centre now: RegionInfo::center_w, with x, y from its object's body when the region follows it
+// (privileged, like the static centres of bins and pegs).
+Eigen::Vector3d RegionCenter(const envs::Env& env, int region_index);
 // True for objects that move (free, or hinged like a door or its latch): vision estimates them as their body
 // origin. Fixed bins and pegs are estimated as seen and compared with their region.
 bool ObjectMoves(const envs::Env& env, int object_index);

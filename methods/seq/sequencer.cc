@@ -153,7 +153,7 @@ Eigen::Vector3d Sequencer::StageTargetPosition(const SeqStep& step, const SceneS
   const envs::TaskInfo& task = env_->task();
   if (step.condition == Condition::kPlace && step.region >= 0) {
     const envs::RegionInfo& region = task.regions[step.region];
-    Eigen::Vector3d p = region.center_w;
+    Eigen::Vector3d p = RegionCenter(*env_, step.region);
     // Vision: the region's object (compartment floor, peg) gives x, y; the height stays the region box's
     // (the official code hard-codes bin centres).
     if (config_.pose == PoseSource::kVision && region.object_index >= 0)
@@ -260,7 +260,7 @@ StageView Sequencer::MakeView(const envs::Obs& obs) {
   const SeqStep& step = plan_[stage_];
   if (step.region >= 0) {
     const envs::RegionInfo& region = env_->task().regions[step.region];
-    v.region_center_w = region.center_w;
+    v.region_center_w = RegionCenter(*env_, step.region);
     v.region_half_extent = region.half_extent;
   }
   v.joint_angle = FirstJointReading(*env_);

@@ -21,7 +21,35 @@ double YawOf(const Eigen::Quaterniond& q) {
   return std::atan2(x.y(), x.x());
 }
 
+namespace {
+
+// Meta-World (envs/metaworld/README.md; the Sawyer's grip site is at the fingertips, the orientation stays the
+// mocap's fingers-down one): the grasp pre-poses put the open claws around the grasp point of the scripted oracle
+// (methods/scripted/README.md, "Meta-World"), 0.5 to 1.5 cm higher (clear of the table); the place and push
+// pre-poses assume that grasp.
+ApproachRule MetaWorldRule(const std::string& task, Condition condition) {
+  ApproachRule rule;
+  if (condition == Condition::kGrasp) {
+    if (task == "MW-Assembly" || task == "MW-Disassemble") {
+      rule.site_suffix = "_handle_site";  // the wrench's handle
+      rule.offset_w = {-0.01, 0, -0.01};
+    } else if (task == "MW-Hammer") {
+      rule.offset_w = {-0.04, 0, -0.01};  // the handle 4 cm behind the hammer's centre
+    }
+  } else if (condition == Condition::kPlace) {
+    // The ring (13 cm from the handle along world -x) 4 cm above the peg top; the cube 9 cm over the bin floor.
+    if (task == "MW-Assembly") rule.offset_w = {0.12, 0, 0.08};
+    if (task == "MW-BinPick") rule.offset_w = {0, 0, 0.09};
+  } else if (condition == Condition::kPush && task == "MW-Hammer") {
+    rule.offset_w = {-0.20, -0.11, -0.005};  // the head (16 cm along +x of the hammer) 11 cm short of the nail in y
+  }
+  return rule;
+}
+
+}  // namespace
+
 ApproachRule RuleFor(const std::string& task, Condition condition) {
+  if (StartsWith(task, "MW-")) return MetaWorldRule(task, condition);
   ApproachRule rule;
   const bool pick_place = task == "RS-Can" || task == "RS-Milk" || task == "RS-Bread" || task == "RS-Cereal" ||
                           task == "RS-CanBread" || task == "RS-CerealMilk";

@@ -25,7 +25,7 @@ struct ApproachRule {
                             // of the object's origin; vision adds the site's offset from the origin (sim pose)
 };
 
-// The rule of a robosuite task (by TaskInfo::name) and condition; tasks or conditions without a rule get the
+// The rule of a robosuite or Meta-World task (by TaskInfo::name) and condition; tasks or conditions without a rule get the
 // default (no offset, reset orientation), which is what the official code does for its other tasks.
 ApproachRule RuleFor(const std::string& task, Condition condition);
 

@@ -68,7 +68,7 @@ TEST(Grounder, TokenOverlapGroundsLongerDescriptions) {
 
 TEST(Grounder, HeadOfAPrepositionalPhraseNamesTheThing) {
   envs::TaskInfo bins;  // Meta-World bin picking: a cube in the red bin, to go into the blue bin
-  bins.name = "MW-Bin-Picking";
+  bins.name = "MW-BinPick";
   bins.objects = {test_llm::Object("cube", {"cube", "green cube"})};
   bins.regions = {test_llm::Region("red_bin", {"red bin"}), test_llm::Region("blue_bin", {"blue bin"})};
   const Grounder grounder(bins, Synonyms());

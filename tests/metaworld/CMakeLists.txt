@@ -7,3 +7,9 @@ gtest_discover_tests(test_metaworld DISCOVERY_MODE PRE_TEST)
 add_executable(test_metaworld_oracle oracle_test.cc)
 target_link_libraries(test_metaworld_oracle PRIVATE psl_scripted GTest::gtest_main)
 gtest_discover_tests(test_metaworld_oracle DISCOVERY_MODE PRE_TEST)
+
+# test_metaworld_grid: MW task names in grids against the real registries (links the harness).
+psl_uses_source_dir(grid_test.cc)
+add_executable(test_metaworld_grid grid_test.cc)
+target_link_libraries(test_metaworld_grid PRIVATE psl_harness GTest::gtest_main)
+gtest_discover_tests(test_metaworld_grid DISCOVERY_MODE PRE_TEST)

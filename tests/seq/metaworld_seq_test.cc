@@ -1,0 +1,98 @@
+// The Sequencer on the Meta-World tasks (oracle poses, MuJoCo collision, planned teleport): each stage's pre-pose
+// is reached on the Sawyer through envs/core's IK, and a few scripted low-level actions from those pre-poses
+// (close and lift; open, or push along +y) meet the stage conditions and solve the task, so the learned policy
+// starts its stages where the task can be finished.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "envs/registry.h"
+#include "methods/psl/seq_pose_source.h"
+#include "methods/psl/seq_sequencer.h"
+
+namespace {
+
+using methods::psl::Sequencer;
+
+methods::psl::SeqConfig Config() {
+  methods::psl::SeqConfig c;
+  c.pose = "oracle";
+  c.collision = "sim";
+  c.exec = "teleport";
+  c.plan_time = 2.0;
+  c.stage_timeout = 60;
+  return c;
+}
+
+Eigen::VectorXd Action(double x, double y, double z, double grip) {
+  Eigen::VectorXd a(4);
+  a << x, y, z, grip;
+  return a;
+}
+
+// Steps `a` until the Sequencer leaves `stage` or the env reports success; returns the last result.
+envs::StepResult StepUntil(Sequencer* seq, const Eigen::VectorXd& a, int stage, int max_steps) {
+  envs::StepResult r;
+  for (int t = 0; t < max_steps; ++t) {
+    r = seq->Step(a);
+    if (r.success || seq->stage() != stage) break;
+  }
+  return r;
+}
+
+// Close the claws on the pre-posed object, then lift until the grasp condition ends stage 0 (or the task succeeds).
+envs::StepResult GraspAndLift(Sequencer* seq) {
+  for (int t = 0; t < 10; ++t) seq->Step(Action(0, 0, 0, 1));
+  return StepUntil(seq, Action(0, 0, 1, 1), 0, 40);
+}
+
+class MetaWorldSequencer : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MetaWorldSequencer, PrePosesAreReachedAndAShortScriptFromThemSolvesTheTask) {
+  const std::string task = GetParam();
+  int solved = 0;
+  for (uint64_t seed : {0, 1, 2}) {
+    SCOPED_TRACE(seed);
+    const auto env = envs::MakeEnv(task);
+    Sequencer seq(env.get(), methods::psl::GroundPlanExact(env->task()), Config());
+    seq.Reset(seed);
+    ASSERT_TRUE(seq.stats()[0].reached) << seq.stats()[0].failure << " err " << seq.stats()[0].reach_error_m;
+    envs::StepResult r = GraspAndLift(&seq);
+    if (seq.num_stages() > 1) {
+      ASSERT_EQ(seq.stage(), 1);
+      EXPECT_TRUE(seq.stats()[0].condition_met);  // grasped and lifted, not timed out
+      ASSERT_TRUE(seq.stats()[1].reached) << seq.stats()[1].failure << " err " << seq.stats()[1].reach_error_m;
+      // BinPick and Assembly: let go over the bin / the peg; Hammer: swing the head into the nail along +y.
+      const Eigen::VectorXd a = task == "MW-Hammer" ? Action(0, 1, 0, 1) : Action(0, 0, 0, -1);
+      r = StepUntil(&seq, a, 1, 40);
+    }
+    EXPECT_TRUE(r.success);
+    solved += r.success;
+    EXPECT_EQ(seq.Metrics().at("seq.ik_failures"), 0);
+  }
+  EXPECT_EQ(solved, 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTasks, MetaWorldSequencer,
+                         ::testing::Values("MW-Assembly", "MW-Disassemble", "MW-Hammer", "MW-BinPick"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
+                           return name;
+                         });
+
+// MW-Assembly's peg moves from episode to episode: the place pre-pose and the place condition follow it.
+TEST(MetaWorldSequencer, AssemblyPegRegionFollowsThePegBody) {
+  const auto env = envs::MakeEnv("MW-Assembly");
+  for (uint64_t seed : {0, 7}) {
+    env->Reset(seed);
+    const Eigen::Vector3d peg = methods::psl::BodyPosition(*env, 1);
+    const Eigen::Vector3d c = methods::psl::RegionCenter(*env, 0);
+    EXPECT_DOUBLE_EQ(c.x(), peg.x());
+    EXPECT_DOUBLE_EQ(c.y(), peg.y());
+    EXPECT_DOUBLE_EQ(c.z(), env->task().regions[0].center_w.z());
+  }
+}
+
+}  // namespace
