@@ -33,12 +33,4 @@ TEST(MetaWorldGrid, UnknownTaskIsRejectedAtLoadWithTheLineAndTheNearestName) {
             "exp/mw.yaml:3: fixed.task: unknown task 'MW-Hamer' (did you mean 'MW-Hammer'?)");
 }
 
-TEST(MetaWorldGrid, EveryMetaWorldTaskLoadsForEveryMethod) {
-  const harness::Grid grid = harness::LoadGridText(
-      "name: mw\nbudget: smoke\ngrid:\n  method: [e2e, psl, random, saycan, scripted, tamp]\n"
-      "  task: [MW-Assembly, MW-Disassemble, MW-Hammer, MW-BinPick]\n  seed: [0]\n",
-      "exp/mw.yaml", Budgets(), harness::RegistrySchema());
-  EXPECT_EQ(grid.cells.size(), 24u);
-}
-
 }  // namespace

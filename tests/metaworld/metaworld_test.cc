@@ -234,25 +234,31 @@ TEST_P(MetaWorldEnv, HandStopsAtTheTasksLowerBoundAndMovesOneCentimetrePerStep) 
 }
 
 // The wrist cameras look over the table with the image upright (world up = image up) and see the fingertips
-// centred left-right, below the image centre.
-TEST_P(MetaWorldEnv, WristCamerasAreUprightAndSeeTheFingertipsBelowTheCentre) {
+// centred left-right: gripperPOVneg (12 cm above gripperPOVpos) below the image centre, the other two (1.5 cm
+// below the tips) above it.
+TEST_P(MetaWorldEnv, WristCamerasAreUprightAndSeeTheFingertips) {
   auto env = MakeEnv(GetParam());
   env->Reset(5);
   const int grip = env->robot().ee_site_id;
   const Eigen::Vector3d tip = Eigen::Map<const Eigen::Vector3d>(env->data()->site_xpos + 3 * grip);
-  for (const char* camera : {"eye_in_hand", "gripperPOVpos", "gripperPOVneg"}) {
+  for (const std::string camera : {"eye_in_hand", "gripperPOVpos", "gripperPOVneg"}) {
     SCOPED_TRACE(camera);
     const Frame f = env->Render({camera, 64, 48, /*rgb=*/true});
     const Eigen::Matrix3d R = f.T_world_cam.rotation();  // columns: image right, image down, forward (world)
-    EXPECT_LT(R.col(1).z(), -0.9);   // image down is world down
-    EXPECT_GT(R.col(2).y(), 0.9);    // looking along +y, over the table
-    EXPECT_NEAR(R.col(0).x(), 1.0, 1e-6);  // image right is world +x
+    EXPECT_LT(R.col(1).z(), -0.9);  // image down is world down
+    EXPECT_GT(R.col(2).y(), 0.9);   // looking along +y, over the table
+    EXPECT_GT(R.col(0).x(), 0.99);  // image right is world +x
     const Eigen::Vector3d p_cam = f.T_world_cam.inverse() * tip;
     ASSERT_GT(p_cam.z(), 0);
     const Eigen::Vector3d uv = f.K * (p_cam / p_cam.z());
     EXPECT_NEAR(uv.x(), 32, 3);
-    EXPECT_GT(uv.y(), 24);
-    EXPECT_LT(uv.y(), 48);
+    if (camera == "gripperPOVneg") {
+      EXPECT_GT(uv.y(), 24);
+      EXPECT_LT(uv.y(), 48);
+    } else {
+      EXPECT_GT(uv.y(), 0);
+      EXPECT_LT(uv.y(), 24);
+    }
   }
 }
 
