@@ -109,10 +109,10 @@ class PlacedTask final : public Task {
 
 TEST(TaskRobot, UnknownRobotsAndControllersAreErrorsNamingTheTask) {
   try {
-    MakeMujocoEnv(std::make_unique<PlacedTask>("sawyer", ""));
+    MakeMujocoEnv(std::make_unique<PlacedTask>("ur5", ""));
     FAIL() << "unknown robot accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("task 'Core-TableCube': unknown robot 'sawyer' (known: free_hand, panda)"),
+    EXPECT_NE(std::string(e.what()).find("task 'Core-TableCube': unknown robot 'ur5' (known: free_hand, panda, sawyer)"),
               std::string::npos) << e.what();
   }
   try {

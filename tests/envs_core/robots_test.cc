@@ -165,10 +165,10 @@ INSTANTIATE_TEST_SUITE_P(BothRobots, RobotsTest,
                            return std::string(info.param.robot) == "panda" ? "Panda" : "FreeHand";
                          });
 
-TEST(Robots, RegistryNamesBothAndRejectsOthers) {
-  EXPECT_EQ(RobotNames(), (std::vector<std::string>{"free_hand", "panda"}));
-  EXPECT_THROW(MakeRobot("sawyer"), std::invalid_argument);
-  EXPECT_THROW(MakeTableCubeTask("sawyer"), std::invalid_argument);
+TEST(Robots, RegistryNamesEveryRobotAndRejectsOthers) {
+  EXPECT_EQ(RobotNames(), (std::vector<std::string>{"free_hand", "panda", "sawyer"}));
+  EXPECT_THROW(MakeRobot("ur5"), std::invalid_argument);
+  EXPECT_THROW(MakeTableCubeTask("ur5"), std::invalid_argument);
   EXPECT_EQ(ControllerFromString("mocap_xyz"), ControllerKind::kMocapPosition);
   EXPECT_THROW(ControllerFromString("osc"), std::invalid_argument);
 }
