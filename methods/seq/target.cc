@@ -1,6 +1,7 @@
 #include "methods/seq/target.h"
 
 #include <cmath>
+#include <limits>
 
 namespace methods::seq {
 namespace {
@@ -34,7 +35,10 @@ ApproachRule MetaWorldRule(const std::string& task, Condition condition) {
       rule.site_suffix = "_handle_site";  // the wrench's handle
       rule.offset_w = {-0.01, 0, -0.01};
     } else if (task == "MW-Hammer") {
-      rule.offset_w = {-0.04, 0, -0.01};  // the handle 4 cm behind the hammer's centre
+      rule.offset_w = {-0.04, 0, 0.005};  // the handle 4 cm behind the hammer's origin (which rests at z ~0.007)
+    } else if (task == "MW-BinPick") {
+      const double inf = std::numeric_limits<double>::infinity();  // x, y of the oracle's grasp box
+      rule.clamp_w = Eigen::AlignedBox3d(Eigen::Vector3d(-0.19, 0.67, -inf), Eigen::Vector3d(-0.05, 0.73, inf));
     }
   } else if (condition == Condition::kPlace) {
     // The ring (13 cm from the handle along world -x) 4 cm above the peg top; the cube 9 cm over the bin floor.
@@ -79,6 +83,7 @@ TargetPose ApplyRule(const ApproachRule& rule, const Eigen::Vector3d& target_pos
                      const Eigen::Quaterniond& reset_ee_quat_w) {
   TargetPose pose;
   pose.pos_w = target_pos_w + rule.offset_w;
+  if (!rule.clamp_w.isEmpty()) pose.pos_w = pose.pos_w.cwiseMax(rule.clamp_w.min()).cwiseMin(rule.clamp_w.max());
   switch (rule.orientation) {
     case Orientation::kResetEe:
       pose.quat_w = reset_ee_quat_w;

@@ -23,6 +23,9 @@ struct ApproachRule {
   Orientation orientation = Orientation::kResetEe;
   std::string site_suffix;  // non-empty: aim at the object's site "<object name><suffix>" (nut handles) instead
                             // of the object's origin; vision adds the site's offset from the origin (sim pose)
+  // The target position (after the offset) is clamped into this box, world, m; empty (the default): no clamp.
+  // MW-BinPick keeps the open claws clear of the red bin's walls, as its scripted oracle does.
+  Eigen::AlignedBox3d clamp_w;
 };
 
 // The rule of a robosuite or Meta-World task (by TaskInfo::name) and condition; tasks or conditions without a rule get the

@@ -74,10 +74,10 @@ TEST_P(MetaWorldSequencer, PrePosesAreReachedAndAShortScriptFromThemSolvesTheTas
   EXPECT_EQ(solved, 3);
 }
 
-// MW-Hammer and MW-BinPick are not here yet: their grasp pre-poses are in collision for the planner's checker
-// (BinPick: open claws within 5 mm of the red bin's walls) and the short script does not yet grasp from them
+// MW-Hammer is not here yet: closing the claws at its grasp pre-pose lifts the hammer out of them
 // (envs/metaworld/README.md, "Methods").
-INSTANTIATE_TEST_SUITE_P(WrenchTasks, MetaWorldSequencer, ::testing::Values("MW-Assembly", "MW-Disassemble"),
+INSTANTIATE_TEST_SUITE_P(Tasks, MetaWorldSequencer,
+                         ::testing::Values("MW-Assembly", "MW-Disassemble", "MW-BinPick"),
                          [](const auto& info) {
                            std::string name = info.param;
                            name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
