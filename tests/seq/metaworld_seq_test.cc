@@ -8,18 +8,18 @@
 #include <string>
 
 #include "envs/registry.h"
-#include "methods/psl/seq_pose_source.h"
-#include "methods/psl/seq_sequencer.h"
+#include "methods/seq/pose_source.h"
+#include "methods/seq/sequencer.h"
 
 namespace {
 
-using methods::psl::Sequencer;
+using methods::seq::Sequencer;
 
-methods::psl::SeqConfig Config() {
-  methods::psl::SeqConfig c;
-  c.pose = "oracle";
-  c.collision = "sim";
-  c.exec = "teleport";
+methods::seq::SeqConfig Config() {
+  methods::seq::SeqConfig c;
+  c.pose = methods::seq::PoseSource::kOracle;
+  c.collision = methods::seq::Collision::kSim;
+  c.exec = methods::seq::Exec::kTeleport;
   c.plan_time = 2.0;
   c.stage_timeout = 60;
   return c;
@@ -55,7 +55,7 @@ TEST_P(MetaWorldSequencer, PrePosesAreReachedAndAShortScriptFromThemSolvesTheTas
   for (uint64_t seed : {0, 1, 2}) {
     SCOPED_TRACE(seed);
     const auto env = envs::MakeEnv(task);
-    Sequencer seq(env.get(), methods::psl::GroundPlanExact(env->task()), Config());
+    Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), Config());
     seq.Reset(seed);
     ASSERT_TRUE(seq.stats()[0].reached) << seq.stats()[0].failure << " err " << seq.stats()[0].reach_error_m;
     envs::StepResult r = GraspAndLift(&seq);
@@ -86,12 +86,12 @@ INSTANTIATE_TEST_SUITE_P(Tasks, MetaWorldSequencer,
 
 // Without the planner (the training setup of experiments/tableC2.yaml) every task's first pre-pose is reached.
 TEST(MetaWorldSequencer, EveryFirstPrePoseIsReachedWithoutThePlanner) {
-  methods::psl::SeqConfig c = Config();
-  c.use_planner = false;
+  methods::seq::SeqConfig c = Config();
+  c.motion_plan = false;
   for (const char* task : {"MW-Assembly", "MW-Disassemble", "MW-Hammer", "MW-BinPick"}) {
     SCOPED_TRACE(task);
     const auto env = envs::MakeEnv(task);
-    Sequencer seq(env.get(), methods::psl::GroundPlanExact(env->task()), c);
+    Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), c);
     for (uint64_t seed : {0, 1, 2}) {
       seq.Reset(seed);
       EXPECT_TRUE(seq.stats()[0].reached) << seed << " " << seq.stats()[0].failure << " err "
@@ -105,8 +105,8 @@ TEST(MetaWorldSequencer, AssemblyPegRegionFollowsThePegBody) {
   const auto env = envs::MakeEnv("MW-Assembly");
   for (uint64_t seed : {0, 7}) {
     env->Reset(seed);
-    const Eigen::Vector3d peg = methods::psl::BodyPosition(*env, 1);
-    const Eigen::Vector3d c = methods::psl::RegionCenter(*env, 0);
+    const Eigen::Vector3d peg = methods::seq::BodyPosition(*env, 1);
+    const Eigen::Vector3d c = methods::seq::RegionCenter(*env, 0);
     EXPECT_DOUBLE_EQ(c.x(), peg.x());
     EXPECT_DOUBLE_EQ(c.y(), peg.y());
     EXPECT_DOUBLE_EQ(c.z(), env->task().regions[0].center_w.z());
