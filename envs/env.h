@@ -70,6 +70,9 @@ struct RegionInfo {
   // An object counts as in the region only while its origin is below this height (a nut threaded onto a peg:
   // robosuite's on-peg test), world z, m; +inf when the box above is the whole test.
   double inside_below_z = std::numeric_limits<double>::infinity();
+  // The region moves with its object from episode to episode (MW-Assembly's peg): center_w is nominal and its
+  // x, y are the object body's at the episode's reset (object_index must be set).
+  bool follows_object = false;
 };
 
 // One step of a language plan: (region label, stage termination condition), as in the paper's App. G.
@@ -89,6 +92,10 @@ struct TaskInfo {
   std::vector<ObjectInfo> objects;
   std::vector<RegionInfo> regions;
   std::vector<std::string> cameras;  // camera names this task can render
+  int action_repeat = 1;         // env steps per agent action in PSL's runs of this suite (Meta-World: 2); the
+                                 // methods' *.action_repeat keys apply it, the Env never repeats actions itself
+  int physics_substeps = 0;      // physics steps per env step (robosuite 25, Meta-World 5; set by the Env)
+  double physics_timestep_s = 0; // seconds per physics step (robosuite 0.002, Meta-World 0.0025; set by the Env)
 };
 
 // The robot as methods see it (Env::robot()): static, resolved once per model. Ids index model(); every
