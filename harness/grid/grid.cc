@@ -409,10 +409,12 @@ void GridBuilder::AddCells(const std::vector<size_t>& combo, Grid* grid, std::se
   ParamSet params;
   methods::Budget budget;
   Resolve(c, info, &params, &budget);
-  CheckCell(c, info, params);
+  bool checked = false;  // the method's check applies to combinations that make a cell, not to excluded ones
   for (uint64_t seed : SeedsFor(c, budget)) {
     c.values["seed"] = static_cast<int64_t>(seed);
     if (Excluded(c.values)) continue;
+    if (!checked) CheckCell(c, info, params);
+    checked = true;
     Cell cell;
     cell.experiment = spec_.name;
     cell.method = c.method;

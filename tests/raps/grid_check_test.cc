@@ -53,6 +53,14 @@ TEST(RapsGridCheck, AWrongArgumentCountNamesTheKey) {
       << msg;
 }
 
+TEST(RapsGridCheck, ATaskWithoutALibraryFailsUnlessItsCellsAreExcluded) {
+  const std::string grid = std::string(kHead) + "grid:\n  method: [raps, random]\n  task: [RS-Lift, MW-BinPick]\n";
+  EXPECT_NE(LoadError(grid).find("raps on task MW-BinPick: MW-BinPick is a metaworld task"), std::string::npos)
+      << LoadError(grid);
+  // The smoke grid's shape: the excluded combination is never checked.
+  EXPECT_EQ(LoadError(grid + "exclude:\n  - {method: raps, task: MW-BinPick}\n"), "");
+}
+
 TEST(RapsGridCheck, TheCliExitsTwoAndRunsNothing) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "psl_raps_grid_check";
