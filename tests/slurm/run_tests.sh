@@ -73,17 +73,19 @@ test_smoke() {
   ok "smoke: collect exits 0" collect $grid "$dir"
   ok "smoke: a second collect changes nothing" collect $grid "$dir"
   ok "smoke: ... (its report)" grep -q "0 row(s) and 0 cell(s) changed" <(tail -1 "$dir/collect.log")
-  ok "smoke: every cell done" eq "$(q "$dir/psl.db" "SELECT COUNT(*) FROM cells WHERE status = 'done'")" 17
+  local n; n=$(q "$dir/psl.db" "SELECT COUNT(*) FROM experiment_cells WHERE experiment = 'smoke'")   # the grid's cells
+  ok "smoke: the grid has cells" test "$n" -gt 0
+  ok "smoke: every cell done" eq "$(q "$dir/psl.db" "SELECT COUNT(*) FROM cells WHERE status = 'done'")" "$n"
   ok "smoke: every cell ran once (one attempt, one task)" eq \
-    "$(q "$dir/psl.db" "SELECT COUNT(*) FROM cells WHERE attempts = 1") $(q "$dir/psl.db" "SELECT COUNT(*) FROM slurm_tasks")" "17 17"
-  ok "smoke: one shard per cell" eq "$(ls "$dir"/results/shards/*/attempt-*.db | wc -l)" 17
+    "$(q "$dir/psl.db" "SELECT COUNT(*) FROM cells WHERE attempts = 1") $(q "$dir/psl.db" "SELECT COUNT(*) FROM slurm_tasks")" "$n $n"
+  ok "smoke: one shard per cell" eq "$(ls "$dir"/results/shards/*/attempt-*.db | wc -l)" "$n"
   t_first=$(cat "$dir"/results/shards/*/attempt-0001.live | python3 -c \
     'import json,sys; print(min(json.loads(l)["started_at"] for l in sys.stdin))')
   local t1; t1=$(date +%s.%N)
   "$BIN" run $grid --budget smoke --db "$dir/local.db" --jobs 2 > "$dir/local.log" 2>&1
   t_local=$(python3 -c "import time; print(time.time() - $t1)")
   ok "smoke: same cell ids as the local pool" eq "$(cell_ids "$dir/psl.db" smoke)" "$(cell_ids "$dir/local.db" smoke)"
-  ok "smoke: local pool all done" eq "$(q "$dir/local.db" "SELECT COUNT(*) FROM cells WHERE status = 'done'")" 17
+  ok "smoke: local pool all done" eq "$(q "$dir/local.db" "SELECT COUNT(*) FROM cells WHERE status = 'done'")" "$n"
   local same=1 id
   for id in $(q "$dir/psl.db" "SELECT id FROM cells WHERE method IN ('random', 'scripted')"); do
     [ "$(curve_of "$dir/psl.db" "$id")" = "$(curve_of "$dir/local.db" "$id")" ] || { same=0; log "  curve differs: $id"; }
