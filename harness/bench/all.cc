@@ -21,10 +21,7 @@
 
 #include "harness/bench/bench.h"
 #include "harness/cli/cli.h"
-
-namespace harness {
-extern const char* const kBuildCodeVersion;  // generated at build time (harness/CMakeLists.txt)
-}
+#include "harness/run/worker.h"
 
 namespace harness::cli {
 namespace {
@@ -87,8 +84,8 @@ std::vector<BenchStep> Steps(const AllBenchArgs& a) {
   std::vector<std::string> state = {"learn", "--no-pixel", "--batches", "256", "--threads", "1", "--json"};
   std::vector<std::string> pixel = {"learn", "--no-state", "--batches", "128", "--threads", "2", "--json"};
   for (auto* v : {&state, &pixel}) {
-    if (a.quick) v->insert(v->end(), {"--state-updates", "20", "--pixel-updates", "2"});  // without --peer
     if (!a.no_peer) v->insert(v->end(), {"--peer", "--peer-rounds", a.quick ? "1" : "3", "--peer-seconds", a.quick ? "1" : "8"});
+    else if (a.quick) v->insert(v->end(), {"--state-updates", "20", "--pixel-updates", "2"});  // counts of the plain bench
   }
   std::vector<BenchStep> steps = {{"learn_state", state}, {"learn_pixel", pixel}};
   for (const char* task : {"RS-Lift", "RS-Can", "RS-NutAssembly"})
@@ -155,7 +152,7 @@ void PrintSummary(const nlohmann::json& runs) {
 void RunAllBench(const AllBenchArgs& args) {
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   const char* coretype = std::getenv("OPENBLAS_CORETYPE");
-  nlohmann::json out = {{"code_version", kBuildCodeVersion},
+  nlohmann::json out = {{"code_version", CodeVersion()},
                         {"hardware_threads", std::thread::hardware_concurrency()},
                         {"openblas_coretype", coretype ? coretype : "(unset)"},
                         {"quick", args.quick},
