@@ -55,12 +55,19 @@ int64_t PlannedEpisodes(const Budget& budget, bool learns) {
 
 harness::CurvePoint Evaluate(const CellContext& ctx, envs::Env& eval_env, const EpisodeRunner& run,
                              int64_t at_episode, int64_t env_steps, double wall_s, harness::Recorder& recorder) {
-  const int64_t n = ctx.budget.eval_episodes;
+  int64_t n = ctx.budget.eval_episodes, first = 0;
   if (n <= 0)
     throw std::logic_error(fmt::format("budget '{}': eval_episodes must be positive (got {})", ctx.budget.name, n));
+  if (ctx.replay_eval_episode) {
+    first = *ctx.replay_eval_episode;
+    if (first < 0 || first >= n)
+      throw std::invalid_argument(fmt::format("evaluation episode {} does not exist: budget '{}' evaluates episodes "
+                                              "0 to {}", first, ctx.budget.name, n - 1));
+    n = 1;
+  }
   // Episode indices are a pure function of the evaluation point, so a resumed cell that repeats an
   // evaluation overwrites the same rows instead of adding new ones.
-  const int64_t first_index = EvalPointNumber(ctx.budget, at_episode) * n;
+  const int64_t first_index = EvalPointNumber(ctx.budget, at_episode) * ctx.budget.eval_episodes;
   harness::CurvePoint point;
   point.episodes = at_episode;
   point.env_steps = env_steps;
@@ -68,7 +75,7 @@ harness::CurvePoint Evaluate(const CellContext& ctx, envs::Env& eval_env, const 
   point.n_eval = static_cast<int>(n);
   int successes = 0;
   double return_sum = 0, stages_sum = 0;
-  for (int64_t i = 0; i < n; ++i) {
+  for (int64_t i = first; i < first + n; ++i) {
     const EpisodeOutcome out = run(eval_env, EvalEpisodeSeed(ctx.seed, i));
     harness::EpisodeRecord rec;
     rec.phase = "eval";

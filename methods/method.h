@@ -33,6 +33,10 @@ struct CellContext {
   harness::ParamSet params;      // every declared parameter, defaults filled in
   Budget budget;
   envs::EnvFactory make_env;     // fresh env instances of `task`
+  // Set by `psl-harness video`: run evaluation episode `replay_eval_episode` (its index within an evaluation
+  // point, 0 .. eval_episodes - 1) once, with the learner's latest checkpoint (the untrained policy when there is
+  // none), and nothing else: no training, no other episodes, no checkpoint written.
+  std::optional<int64_t> replay_eval_episode;
 };
 
 class Method {

@@ -30,6 +30,7 @@ void AddImportCommand(CLI::App& app);    // import DIR          (import.cc)
 void AddTableCommand(CLI::App& app);     // table GRID          (table.cc)
 void AddPlotCommand(CLI::App& app);      // plot GRID           (plot.cc)
 void AddRenderCommand(CLI::App& app);    // render --task       (render.cc)
+void AddVideoCommand(CLI::App& app);     // video CELL          (video.cc)
 }  // namespace cli
 
 }  // namespace harness

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   harness::cli::AddTableCommand(app);
   harness::cli::AddPlotCommand(app);
   harness::cli::AddRenderCommand(app);
+  harness::cli::AddVideoCommand(app);
   CLI::App* bench = app.add_subcommand("bench", "speed and accuracy benchmarks (each takes --json)");
   bench->require_subcommand(1);
   harness::cli::AddBenchEnvCommand(*bench);

@@ -8,12 +8,17 @@
 
 #include "harness/api/recorder.h"
 #include "harness/store/cells.h"
+#include "methods/method.h"
 
 namespace harness {
 
 // Set by SIGTERM/SIGINT once InstallStopHandlers ran; the Recorder's StopRequested reads it.
 std::atomic<bool>& StopFlag();
 void InstallStopHandlers();
+
+// The method's view of the cell of `row`, built from its stored config (throws std::invalid_argument for a config
+// this build cannot read, e.g. an unknown method); `method` (optional) receives the cell's method.
+methods::CellContext ContextForCell(const CellRow& row, const methods::MethodInfo** method = nullptr);
 
 // How an attempt ended: the worker exit code (worker.h) and the status and error to store.
 struct AttemptOutcome {

@@ -75,16 +75,9 @@ std::string ResolveCellId(Store& store, const WorkerOptions& o) {
 
 // Builds the method's view of the cell from the stored config and runs it.
 void RunCell(const CellRow& row, Recorder& recorder) {
-  const Cell cell = CellFromConfig(nlohmann::json::parse(row.config), row.experiment);
-  const methods::MethodInfo* info = methods::FindMethod(cell.method);
-  if (!info) throw std::invalid_argument(fmt::format("unknown method '{}'", cell.method));
-  methods::CellContext ctx;
-  ctx.task = cell.task;
-  ctx.seed = cell.seed;
-  ctx.params = cell.params;
-  ctx.budget = cell.budget;
-  ctx.make_env = envs::MakeEnvFactory(cell.task);
-  info->make()->Run(ctx, recorder);
+  const methods::MethodInfo* method = nullptr;
+  const methods::CellContext ctx = ContextForCell(row, &method);
+  method->make()->Run(ctx, recorder);
 }
 
 int RunClaimed(Store& store, const WorkerOptions& o, const CellRow& row, int64_t attempt) {
@@ -96,6 +89,20 @@ int RunClaimed(Store& store, const WorkerOptions& o, const CellRow& row, int64_t
 }
 
 }  // namespace
+
+methods::CellContext ContextForCell(const CellRow& row, const methods::MethodInfo** method) {
+  const Cell cell = CellFromConfig(nlohmann::json::parse(row.config), row.experiment);
+  const methods::MethodInfo* info = methods::FindMethod(cell.method);
+  if (!info) throw std::invalid_argument(fmt::format("unknown method '{}'", cell.method));
+  if (method) *method = info;
+  methods::CellContext ctx;
+  ctx.task = cell.task;
+  ctx.seed = cell.seed;
+  ctx.params = cell.params;
+  ctx.budget = cell.budget;
+  ctx.make_env = envs::MakeEnvFactory(cell.task);
+  return ctx;
+}
 
 std::atomic<bool>& StopFlag() { return g_stop; }
 

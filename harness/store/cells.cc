@@ -85,6 +85,15 @@ std::optional<CellRow> LoadCell(Store& store, const std::string& id) {
   return ReadRow(q);
 }
 
+std::vector<std::string> CellIdsStartingWith(Store& store, const std::string& prefix, int limit) {
+  // substr instead of LIKE: an id prefix is matched literally (no wildcards) and case-sensitively.
+  Stmt q(store.db(), "SELECT id FROM cells WHERE substr(id, 1, length(?1)) = ?1 ORDER BY id LIMIT ?2");
+  q.Bind(1, prefix).Bind(2, limit);
+  std::vector<std::string> ids;
+  while (q.Step()) ids.push_back(q.Text(0));
+  return ids;
+}
+
 std::optional<std::string> CellIdAt(Store& store, const std::string& experiment, int64_t index) {
   Stmt q(store.db(), "SELECT cell_id FROM experiment_cells WHERE experiment = ? AND cell_index = ? "
                      "ORDER BY registered_at DESC LIMIT 1");

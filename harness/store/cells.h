@@ -38,6 +38,8 @@ struct CellRow {
 void RegisterGrid(Store& store, const Grid& grid);
 
 std::optional<CellRow> LoadCell(Store& store, const std::string& id);
+// Ids of the cells whose id starts with `prefix` (what status prints is the first 10 characters), at most `limit`.
+std::vector<std::string> CellIdsStartingWith(Store& store, const std::string& prefix, int limit = 10);
 // The cell at `index` of the latest registration of `experiment` (Slurm array addressing).
 std::optional<std::string> CellIdAt(Store& store, const std::string& experiment, int64_t index);
 

@@ -41,7 +41,11 @@ rl::Observation PslAgentEnv::Observe(const envs::Obs& obs) const {
   return {rl::GlobalState(env_->GetState(), obs), {}};
 }
 
-rl::Observation PslAgentEnv::Reset(uint64_t seed) { return Observe(seq_->Reset(seed)); }
+rl::Observation PslAgentEnv::Reset(uint64_t seed) {
+  const envs::Obs obs = seq_->Reset(seed);
+  reset_steps_ = env_->steps();  // Seq's move to the first stage (a tracked path, a settling step) counts too
+  return Observe(obs);
+}
 
 rl::AgentStep PslAgentEnv::Step(const std::vector<float>& action) {
   const Eigen::VectorXd a = Eigen::Map<const Eigen::VectorXf>(action.data(), action.size()).cast<double>();
@@ -56,7 +60,8 @@ rl::AgentStep PslAgentEnv::Step(const std::vector<float>& action) {
     out.truncated = !r.terminated && r.truncated;  // the task horizon: bootstraps
     if (out.terminated || out.truncated) break;
   }
-  out.env_steps = env_->steps() - before;  // includes motion steps in track mode
+  out.env_steps = env_->steps() - before + reset_steps_;  // includes motion steps in track mode
+  reset_steps_ = 0;
   out.obs = Observe(r.obs);
   return out;
 }

@@ -48,6 +48,7 @@ class PslAgentEnv final : public rl::AgentEnv {
   std::unique_ptr<seq::Sequencer> seq_;
   PslEnvOptions options_;
   std::vector<std::string> cameras_;
+  int reset_steps_ = 0;  // env steps the first stage's move took inside Reset; the first Step reports them
   rl::ObsSpec spec_;
 };
 

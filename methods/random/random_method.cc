@@ -101,6 +101,10 @@ void RandomMethodImpl::Run(const CellContext& ctx, harness::Recorder& recorder) 
   };
   std::unique_ptr<envs::Env> env = ctx.make_env();
   std::unique_ptr<envs::Env> eval_env = ctx.make_env();
+  if (ctx.replay_eval_episode) {  // `psl-harness video`: the evaluation episode alone
+    Evaluate(ctx, *eval_env, RunRandomEpisode, p.episodes_done, p.env_steps, wall(), recorder);
+    return;
+  }
   if (p.episodes_done > 0) recorder.Metric("random.resumed_at_episode", p.episodes_done, 1);
   for (;;) {
     if (config.debug_fail != DebugFail::kNone && p.episodes_done == config.debug_fail_at)

@@ -285,6 +285,11 @@ bool Trainer::LoadCheckpoint() {
 TrainSummary Trainer::Run() {
   const bool resumed = LoadCheckpoint();
   summary_.start_episode = episode_;
+  if (ctx_.replay_eval_episode) {  // `psl-harness video`: the evaluation episode alone, nothing saved
+    EvaluateNow();
+    summary_.episodes_done = episode_;
+    return summary_;
+  }
   // A fresh cell evaluates the untrained policy first; a resumed one recorded its last point already.
   if (!resumed && methods::IsEvalPoint(ctx_.budget, 0)) {
     EvaluateNow();

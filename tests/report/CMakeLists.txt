@@ -1,5 +1,5 @@
 file(GLOB SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-psl_uses_source_dir(results_cli_test.cc)
+psl_uses_source_dir(results_cli_test.cc video_test.cc)
 add_executable(test_report ${SRC})
 target_link_libraries(test_report PRIVATE psl_harness GTest::gtest_main SQLite::SQLite3)
 # results_cli_test.cc runs the real binary (export, import, table, status, plot).

@@ -4,8 +4,6 @@
 // give the same bytes on both stores, and so does a second export, from the imported store. A second import
 // changes nothing; a damaged folder exits 2 naming file, line and column, and leaves the store as it was.
 #include <gtest/gtest.h>
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,15 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "tests/report/harness_process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const fs::path& path) {
-  std::stringstream s;
-  s << std::ifstream(path, std::ios::binary).rdbuf();
-  return s.str();
-}
+using test_report::ReadFile;
 
 class ResultsCli : public testing::Test {
  protected:
@@ -46,28 +42,7 @@ class ResultsCli : public testing::Test {
   }
 
   // Runs psl-harness; returns its exit code, stdout in out_, stderr in err_.
-  int Harness(const std::vector<std::string>& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const pid_t pid = fork();
-    if (pid == 0) {
-      const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(o, STDOUT_FILENO);
-      dup2(e, STDERR_FILENO);
-      std::vector<std::string> argv = {PSL_HARNESS_BIN};
-      argv.insert(argv.end(), args.begin(), args.end());
-      std::vector<char*> raw;
-      for (std::string& a : argv) raw.push_back(a.data());
-      raw.push_back(nullptr);
-      execv(raw[0], raw.data());
-      _exit(127);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    out_ = ReadFile(out);
-    err_ = ReadFile(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
+  int Harness(const std::vector<std::string>& args) { return test_report::RunHarness(args, dir_, &out_, &err_); }
 
   // What the reports print for a store: the table (its other formats: results_csv_test.cc), status of the grid
   // and of the store.
