@@ -192,8 +192,9 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   const double yaw = yaw_object >= 0 && env_->task().objects[yaw_object].body_id >= 0 ? BodyYaw(*env_, yaw_object) : 0.0;
   target_ = ApplyRule(RuleFor(env_->task().name, step.condition), noisy, yaw, reset_ee_quat_);
   MotionContext context;
-  context.held_object = step.condition == Condition::kPlace && last_grasped_ >= 0 && env_->IsGrasped(last_grasped_)
-                            ? last_grasped_ : -1;
+  // A place or a push after a grasp carries the grasped object (MW-Hammer pushes with the held hammer).
+  const bool carries = step.condition == Condition::kPlace || step.condition == Condition::kPush;
+  context.held_object = carries && last_grasped_ >= 0 && env_->IsGrasped(last_grasped_) ? last_grasped_ : -1;
   context.target_object = step.condition == Condition::kGrasp ? step.object : -1;
   context.cloud = &snap.cloud;
   const std::unique_ptr<planning::CollisionChecker> checker =
@@ -253,11 +254,15 @@ StageView Sequencer::MakeView(const envs::Obs& obs) {
   const int object = StageObject();
   if (object >= 0) {
     const SceneSnapshot snap = Snapshot(condition_views_);
-    if (auto p = ObjectPosition(snap, object)) v.object_pos_w = *p;
+    const std::optional<Eigen::Vector3d> p = ObjectPosition(snap, object);
+    if (p) v.object_pos_w = *p;
     v.object_caged = env_->IsGrasped(object);
+    // A grasp's lift counts from where the object was when the fingers caged it: an object still settling when
+    // the stage began (MW-Hammer's hammer rises out of the table in its first steps) does not count as lifted.
+    if (p && !v.object_caged && plan_[stage_].condition == Condition::kGrasp) object_start_w_ = *p;
   }
-  v.object_start_w = object_start_w_;
   const SeqStep& step = plan_[stage_];
+  v.object_start_w = object_start_w_;
   if (step.region >= 0) {
     const envs::RegionInfo& region = env_->task().regions[step.region];
     v.region_center_w = RegionCenter(*env_, step.region);

@@ -35,7 +35,10 @@ ApproachRule MetaWorldRule(const std::string& task, Condition condition) {
       rule.site_suffix = "_handle_site";  // the wrench's handle
       rule.offset_w = {-0.01, 0, -0.01};
     } else if (task == "MW-Hammer") {
-      rule.offset_w = {-0.04, 0, 0.005};  // the handle 4 cm behind the hammer's origin (which rests at z ~0.007)
+      // The handle 4 cm behind the hammer's origin. At the reset the origin is still in the table (z ~0.008; it
+      // rises to ~0.035 in the first 8 steps), so the hand bound (hand z >= 0.05) keeps the tips at z 0.006:
+      // the pads (9 cm tall) then span the risen handle.
+      rule.offset_w = {-0.04, 0, 0.005};
     } else if (task == "MW-BinPick") {
       const double inf = std::numeric_limits<double>::infinity();  // x, y of the oracle's grasp box
       rule.clamp_w = Eigen::AlignedBox3d(Eigen::Vector3d(-0.19, 0.67, -inf), Eigen::Vector3d(-0.05, 0.73, inf));
@@ -45,7 +48,10 @@ ApproachRule MetaWorldRule(const std::string& task, Condition condition) {
     if (task == "MW-Assembly") rule.offset_w = {0.12, 0, 0.08};
     if (task == "MW-BinPick") rule.offset_w = {0, 0, 0.09};
   } else if (condition == Condition::kPush && task == "MW-Hammer") {
-    rule.offset_w = {-0.20, -0.11, -0.005};  // the head (16 cm along +x of the hammer) 11 cm short of the nail in y
+    // The head (16 cm along +x of the hammer) 11 cm short of the nail in y. The held hammer's origin sits ~3 cm
+    // above the tips and its head ~1.5 cm higher still (tilted ~5 deg): tips 3 cm below the nail put the head's
+    // centre ~1.5 cm above the nail's (measured: hammer z 0.133 with the tips 0.5 cm below the nail).
+    rule.offset_w = {-0.20, -0.11, -0.03};
   }
   return rule;
 }

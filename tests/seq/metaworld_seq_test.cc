@@ -63,7 +63,8 @@ TEST_P(MetaWorldSequencer, PrePosesAreReachedAndAShortScriptFromThemSolvesTheTas
       ASSERT_EQ(seq.stage(), 1);
       EXPECT_TRUE(seq.stats()[0].condition_met);  // grasped and lifted, not timed out
       ASSERT_TRUE(seq.stats()[1].reached) << seq.stats()[1].failure << " err " << seq.stats()[1].reach_error_m;
-      // BinPick and Assembly: let go over the bin / the peg; Hammer: swing the head into the nail along +y.
+      // BinPick and Assembly: let go over the bin / the peg; Hammer: drive the held hammer's head into the nail
+      // along +y (the push pre-pose carries the hammer with the hand).
       const Eigen::VectorXd a = task == "MW-Hammer" ? Action(0, 1, 0, 1) : Action(0, 0, 0, -1);
       r = StepUntil(&seq, a, 1, 40);
     }
@@ -74,10 +75,8 @@ TEST_P(MetaWorldSequencer, PrePosesAreReachedAndAShortScriptFromThemSolvesTheTas
   EXPECT_EQ(solved, 3);
 }
 
-// MW-Hammer is not here yet: closing the claws at its grasp pre-pose lifts the hammer out of them
-// (envs/metaworld/README.md, "Methods").
 INSTANTIATE_TEST_SUITE_P(Tasks, MetaWorldSequencer,
-                         ::testing::Values("MW-Assembly", "MW-Disassemble", "MW-BinPick"),
+                         ::testing::Values("MW-Assembly", "MW-Disassemble", "MW-Hammer", "MW-BinPick"),
                          [](const auto& info) {
                            std::string name = info.param;
                            name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
