@@ -17,10 +17,23 @@ std::string AsString(PlanFailure failure) {
   return "unknown";
 }
 
+namespace {
+
+bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+}  // namespace
+
 std::optional<SkillStage> StageOfSkill(const plan::SkillCall& call) {
   const std::string& skill = call.skill;
-  if (skill.rfind("pick ", 0) == 0) return SkillStage{skill.substr(5), seq::Condition::kGrasp};
-  if (skill.rfind("put ", 0) == 0 && !call.argument.empty()) return SkillStage{call.argument, seq::Condition::kPlace};
+  // robosuite's "pick X" / "put X on/in Y"; Meta-World's "grasp X" / "place X on/in Y" (App. E.4 libraries).
+  if (StartsWith(skill, "pick ")) return SkillStage{skill.substr(5), seq::Condition::kGrasp};
+  if (StartsWith(skill, "grasp ") && skill.find("door") == std::string::npos)
+    return SkillStage{skill.substr(6), seq::Condition::kGrasp};
+  if ((StartsWith(skill, "put ") || StartsWith(skill, "place ")) && !call.argument.empty())
+    return SkillStage{call.argument, seq::Condition::kPlace};
+  // Meta-World's "hit nail with hammer": push the nail with the held tool.
+  if (StartsWith(skill, "hit ") && skill.find(" with ") != std::string::npos)
+    return SkillStage{skill.substr(4, skill.find(" with ") - 4), seq::Condition::kPush};
   return std::nullopt;
 }
 
@@ -33,8 +46,8 @@ SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<plan::
     const std::optional<SkillStage> stage = StageOfSkill(call);
     if (!stage) {
       plan.failure = PlanFailure::kGrounding;
-      plan.error = fmt::format("{}: skill '{}' has no SayCan primitive (only pick / put are scripted)", task.name,
-                               call.skill);
+      plan.error = fmt::format("{}: skill '{}' has no SayCan primitive (only pick / grasp, put / place and hit are "
+                               "scripted)", task.name, call.skill);
       plan.steps.clear();
       return plan;
     }
@@ -59,9 +72,10 @@ SayCanPlan GroundSkillCalls(const envs::TaskInfo& task, const std::vector<plan::
       plan.steps.clear();
       return plan;
     }
-    if (s.condition == seq::Condition::kPlace && s.region < 0) {
+    if ((s.condition == seq::Condition::kPlace || s.condition == seq::Condition::kPush) && s.region < 0) {
       plan.failure = PlanFailure::kGrounding;
-      plan.error = fmt::format("{}: put target '{}' is not a region (bin, peg)", task.name, stage->label);
+      plan.error = fmt::format("{}: {} target '{}' is not a region (bin, peg, nail)", task.name, call.skill,
+                               stage->label);
       plan.steps.clear();
       return plan;
     }

@@ -1,6 +1,7 @@
 // SayCan's plan as Sequencer stages: the App. E.4 answer (plan::MakeSkillPlan: prompt with the suite's skill
 // library -> llm.* backend -> items matched to library skills) turned into grounded SeqSteps. "pick X" is a
-// grasp stage on object X, "put Y on/in X" a place stage on region/object X; labels are grounded with the
+// grasp stage on object X, "put Y on/in X" a place stage on region/object X (Meta-World's library: "grasp X",
+// "place Y on/in X", "hit X with Y" a push stage on X); labels are grounded with the
 // Plan module's Grounder (exact, normalized, synonyms, token overlap). Skills without a scripted primitive
 // (the door skills) and labels that ground to nothing make the plan fail with kGrounding, never an exception.
 #pragma once
@@ -31,8 +32,9 @@ struct SkillStage {
   std::string label;
   seq::Condition condition = seq::Condition::kGrasp;
 };
-// "pick <object>" -> (object, grasp); "put <held> on/in X" -> (X, place). Other skills (grasp/turn door
-// handle, the other suites' skills) have no SayCan primitive here: nullopt.
+// "pick <object>" / "grasp <object>" -> (object, grasp); "put <held> on/in X" / "place <held> on/in X" -> (X,
+// place); "hit <X> with <tool>" -> (X, push, with the held tool). Other skills (grasp/turn door handle, "lift
+// wrench", "place hammer" without a target, the kitchen skills) have no SayCan primitive here: nullopt.
 std::optional<SkillStage> StageOfSkill(const plan::SkillCall& call);
 
 struct SayCanPlan {

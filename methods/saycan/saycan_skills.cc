@@ -17,6 +17,9 @@ constexpr int kHeldSteps = 3;         // pick: both pads on the object this many
 constexpr double kLiftReached = 0.01; // lift done this close to its height, m
 constexpr int kLiftMaxSteps = 20;     // lift done after this many steps at the latest
 constexpr double kTouch = 1e-3;       // a contact with penetration distance below this counts as touching, m
+constexpr double kMocapStepM = 0.01;  // mocap_xyz: m per action unit (the Sawyer, envs/metaworld/README.md)
+constexpr double kPushStrokeM = 0.25; // push: the stroke ends after this far (MW-Hammer needs ~0.2: 11 cm to the
+                                      // nail, 9 cm of nail travel)
 
 bool Contains(const std::vector<int>& geoms, int g) {
   for (int x : geoms)
@@ -82,11 +85,68 @@ bool ContactProbe::TouchesSurface(const envs::Env& env, const std::vector<int>& 
   return false;
 }
 
-Primitive::Primitive(Kind kind, int object, const envs::Obs& start, const SkillConfig& config)
-    : kind_(kind), object_(object), config_(config) {
+Eigen::VectorXd ArmAction(const envs::Env& env, const envs::Obs& obs, const Eigen::Vector3d& target_pos,
+                          const Eigen::Matrix3d& target_rot, double gripper) {
+  const envs::RobotInfo& robot = env.robot();
+  if (robot.controller == "osc_pose")
+    return manipulation::PoseAction(obs.ee_pos_w, obs.ee_quat_w.toRotationMatrix(), target_pos, target_rot, gripper);
+  if (robot.controller != "mocap_xyz" || robot.mocap_body_id < 0)
+    throw std::invalid_argument(fmt::format("saycan: robot '{}' steps with '{}'; the primitives drive osc_pose or "
+                                            "mocap_xyz", robot.name, robot.controller));
+  const mjModel* m = env.model();
+  const mjData* d = env.data();
+  const Eigen::Vector3d hand(d->xpos + 3 * robot.hand_body_id);
+  const Eigen::Vector3d mocap(d->mocap_pos + 3 * m->body_mocapid[robot.mocap_body_id]);
+  // The mocap is welded to the hand: send it where the hand is when the grip site is at the target.
+  Eigen::Vector3d delta = (target_pos + (hand - obs.ee_pos_w) - mocap) / kMocapStepM;
+  const double biggest = delta.cwiseAbs().maxCoeff();
+  if (biggest > 1.0) delta /= biggest;  // shrink uniformly: the direction is kept
+  Eigen::VectorXd a(4);
+  a << delta, gripper;
+  return a;
+}
+
+Eigen::Vector3d PushDirection(const envs::Env& env, int object, const Eigen::Vector3d& from_w,
+                              const Eigen::Vector3d& region_center_w) {
+  const mjModel* m = env.model();
+  const int body = object >= 0 ? env.task().objects.at(object).body_id : -1;
+  for (int j = 0; body >= 0 && j < m->njnt; ++j) {
+    if (m->jnt_bodyid[j] != body || m->jnt_type[j] != mjJNT_SLIDE) continue;
+    Eigen::Vector3d axis(env.data()->xaxis + 3 * j);
+    if (axis.norm() > 0) return axis.normalized();
+  }
+  Eigen::Vector3d toward = region_center_w - from_w;
+  toward.z() = 0;
+  if (toward.norm() < 1e-9)
+    throw std::logic_error("saycan: push toward a region that lies straight below or above the grip site");
+  return toward.normalized();
+}
+
+Primitive::Primitive(Kind kind, int object, const envs::Obs& start, const SkillConfig& config,
+                     const Eigen::Vector3d& stroke_dir_w, bool closed)
+    : kind_(kind), object_(object), config_(config), stroke_dir_(stroke_dir_w), push_closed_(closed) {
   start_z_ = last_z_ = grip_z_ = start.ee_pos_w.z();
   xy_ = start.ee_pos_w.head<2>();
+  start_pos_ = start.ee_pos_w;
   rot_ = start.ee_quat_w.toRotationMatrix();
+  if (kind == Kind::kPush && std::abs(stroke_dir_.norm() - 1.0) > 1e-6)
+    throw std::invalid_argument("saycan: a push primitive needs a unit stroke direction");
+}
+
+// The stroke: along the direction from the start, at place_speed, until it stalls or reaches kPushStrokeM.
+Eigen::VectorXd Primitive::PushAct(const envs::Env& env, const envs::Obs& obs) {
+  const double progress = (obs.ee_pos_w - start_pos_).dot(stroke_dir_);
+  if (phase_ == Phase::kDescend && phase_steps_ > 0) {
+    stalled_ = phase_steps_ > kStallGraceSteps && progress - last_progress_ < config_.stall_m ? stalled_ + 1 : 0;
+    if (stalled_ >= config_.stall_steps) descent_end_ = "stall";
+    else if (progress >= kPushStrokeM) descent_end_ = "cap";
+    if (!descent_end_.empty()) Enter(Phase::kDone);
+  }
+  last_progress_ = progress;
+  ++phase_steps_;
+  const double ahead = phase_ == Phase::kDescend ? config_.place_speed * manipulation::kMaxStepPos : 0.0;
+  const Eigen::Vector3d target = start_pos_ + (std::max(progress, 0.0) + ahead) * stroke_dir_;
+  return ArmAction(env, obs, target, rot_, push_closed_ ? manipulation::kGripperClose : manipulation::kGripperOpen);
 }
 
 void Primitive::Enter(Phase p) {
@@ -95,6 +155,7 @@ void Primitive::Enter(Phase p) {
 }
 
 Eigen::VectorXd Primitive::Act(const envs::Env& env, const envs::Obs& obs, const ContactProbe& probe) {
+  if (kind_ == Kind::kPush) return PushAct(env, obs);
   const Eigen::Vector3d& ee = obs.ee_pos_w;
   const bool pick = kind_ == Kind::kPick;
   static const std::vector<int> kNone;
@@ -130,8 +191,8 @@ Eigen::VectorXd Primitive::Act(const envs::Env& env, const envs::Obs& obs, const
   if (phase_ == Phase::kDescend) z = ee.z() - (pick ? config_.pick_speed : config_.place_speed) * manipulation::kMaxStepPos;
   if (phase_ == Phase::kLift || phase_ == Phase::kDone) z = grip_z_ + config_.lift_m;
   const bool closed = pick ? phase_ != Phase::kDescend : phase_ == Phase::kDescend;
-  return manipulation::PoseAction(ee, obs.ee_quat_w.toRotationMatrix(), Eigen::Vector3d(xy_.x(), xy_.y(), z), rot_,
-                              closed ? manipulation::kGripperClose : manipulation::kGripperOpen);
+  return ArmAction(env, obs, Eigen::Vector3d(xy_.x(), xy_.y(), z), rot_,
+                   closed ? manipulation::kGripperClose : manipulation::kGripperOpen);
 }
 
 SayCanEpisode RunSayCanEpisode(seq::Sequencer& seq, uint64_t seed, const SkillConfig& config) {
@@ -160,6 +221,13 @@ SayCanEpisode RunSayCanEpisode(seq::Sequencer& seq, uint64_t seed, const SkillCo
       if (step.condition == seq::Condition::kGrasp) {
         held = step.object;
         prim = std::make_unique<Primitive>(Primitive::Kind::kPick, step.object, obs, config);
+      } else if (step.condition == seq::Condition::kPush) {
+        // Push the stage's object (the nail) with the held tool, if any.
+        const bool holding = held >= 0 && env.IsGrasped(held);
+        if (held >= 0 && !holding) note("grasp_slipped");
+        const Eigen::Vector3d center = step.region >= 0 ? env.task().regions[step.region].center_w : obs.ee_pos_w;
+        prim = std::make_unique<Primitive>(Primitive::Kind::kPush, step.object, obs, config,
+                                           PushDirection(env, step.object, obs.ee_pos_w, center), holding);
       } else {
         if (held < 0 || !env.IsGrasped(held)) note("grasp_slipped");
         prim = std::make_unique<Primitive>(Primitive::Kind::kPlace, held, obs, config);
@@ -183,8 +251,10 @@ SayCanEpisode RunSayCanEpisode(seq::Sequencer& seq, uint64_t seed, const SkillCo
     if (prim->phase() == Primitive::Phase::kDone && seq.stage() == stage) {
       // The skill is over and its stage's condition did not hold (the last stage's is only recorded).
       const bool last = stage + 1 >= seq.num_stages();
-      const bool pick = prim->kind() == Primitive::Kind::kPick;
-      const std::string reason = pick ? (prim->held_after_close() ? "grasp_slipped" : "grasp_failed") : "placement_missed";
+      const Primitive::Kind kind = prim->kind();
+      const std::string reason = kind == Primitive::Kind::kPick
+                                     ? (prim->held_after_close() ? "grasp_slipped" : "grasp_failed")
+                                     : (kind == Primitive::Kind::kPush ? "push_missed" : "placement_missed");
       if (!last || ++settle > config.settle_steps) {
         note(reason);
         ended = true;

@@ -3,6 +3,10 @@
 //           touches the object, or the descent stalls, or it reaches a cap; close the gripper; lift.
 //   place = lower the held object until it touches a surface (any non-robot geom but itself), or stalls / cap;
 //           open the gripper; lift.
+//   push  = (Meta-World's "hit nail with hammer") stroke the held tool along the pushed object's slide axis
+//           (else toward the stage's region) until the object stops or a 25 cm cap; gripper kept as it was.
+// Actions: OSC delta poses on a robot whose Step() is osc_pose (the Panda), mocap deltas on a mocap_xyz robot
+// (the Sawyer: 4-D, 1 cm per action unit, orientation fixed; envs/metaworld/README.md).
 // Contacts come from MuJoCo (env.model()/env.data()); the primitives are open loop otherwise. RunSayCanEpisode
 // drives a Sequencer with them and names the first thing that went wrong in a failed episode.
 #pragma once
@@ -55,9 +59,13 @@ class ContactProbe {
 // One skill's scripted motion, stepped by the caller once per env step.
 class Primitive {
  public:
-  enum class Kind { kPick, kPlace };
+  enum class Kind { kPick, kPlace, kPush };
+  // kDescend is the push's stroke (a push has no grip or lift phase).
   enum class Phase { kDescend, kGrip, kLift, kDone };
-  Primitive(Kind kind, int object, const envs::Obs& start, const SkillConfig& config);
+  // `stroke_dir_w`: the push's unit direction, world (unused by pick and place); `closed`: a push keeps the
+  // gripper closed (a held tool) or open.
+  Primitive(Kind kind, int object, const envs::Obs& start, const SkillConfig& config,
+            const Eigen::Vector3d& stroke_dir_w = Eigen::Vector3d::Zero(), bool closed = true);
   // The action for this step; advances the phase from what the last step showed.
   Eigen::VectorXd Act(const envs::Env& env, const envs::Obs& obs, const ContactProbe& probe);
   Phase phase() const { return phase_; }
@@ -69,6 +77,7 @@ class Primitive {
 
  private:
   void Enter(Phase p);
+  Eigen::VectorXd PushAct(const envs::Env& env, const envs::Obs& obs);
   Kind kind_;
   int object_;
   SkillConfig config_;
@@ -78,16 +87,31 @@ class Primitive {
   int held_steps_ = 0;
   double start_z_ = 0, last_z_ = 0, grip_z_ = 0;
   Eigen::Vector2d xy_ = Eigen::Vector2d::Zero();
+  Eigen::Vector3d start_pos_ = Eigen::Vector3d::Zero();   // grip site at the skill's start, world
+  Eigen::Vector3d stroke_dir_ = Eigen::Vector3d::Zero();  // push direction, world unit vector
+  bool push_closed_ = true;
+  double last_progress_ = 0;                              // push: stroke length reached at the last step, m
   Eigen::Matrix3d rot_ = Eigen::Matrix3d::Identity();
   std::string descent_end_;
   bool held_after_close_ = false;
 };
 
+// The action that moves the grip site toward (target_pos, target_rot) from `obs` with the gripper command
+// `gripper`, in the env's Step() action space: osc_pose (7-D, PoseAction) or mocap_xyz (4-D: the mocap body is
+// sent to the target plus the hand-to-grip-site offset, at most 1 cm per step per axis; orientation fixed).
+Eigen::VectorXd ArmAction(const envs::Env& env, const envs::Obs& obs, const Eigen::Vector3d& target_pos,
+                          const Eigen::Matrix3d& target_rot, double gripper);
+
+// The unit direction, world, in which a push stage moves `object` (the pushed object, e.g. the nail): its first
+// slide joint's axis, else from the grip site toward `region_center_w`, horizontal.
+Eigen::Vector3d PushDirection(const envs::Env& env, int object, const Eigen::Vector3d& from_w,
+                              const Eigen::Vector3d& region_center_w);
+
 // What one episode did.
 struct SayCanEpisode {
   EpisodeOutcome outcome;
   std::string failure;                   // "" on success, else ik | motion_plan | grasp_failed | grasp_slipped |
-                                         // placement_missed | timeout
+                                         // placement_missed | push_missed | timeout
   std::vector<std::string> descent_ends; // per primitive run: contact | stall | cap
   std::map<std::string, double> seq_metrics;  // the Sequencer's episode numbers
 };

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""One-off provenance script: writes SayCan answers (GPT-4, temperature 0) for every robosuite task of
-tasks.yaml into prompts/recorded/gpt-4/saycan/<task>.json.
+"""One-off provenance script: writes SayCan answers (GPT-4, temperature 0) for every robosuite and Meta-World
+task of tasks.yaml into prompts/recorded/gpt-4/saycan/<task>.json.
 
 The paper prints no SayCan answers (App. E.4 gives only the prompt and the skill libraries), so the answers
 below are authored by the harness: the plan a correct reply gives, written with the library's own skill
@@ -34,7 +34,19 @@ ANSWERS = {
     "RS-NutRound": ["pick silver nut", "put silver nut on/in silver peg"],
     "RS-Lift": ["pick cube"],
     "RS-Door": ["grasp door handle", "turn door handle"],
+    # Meta-World (App. E.4's library: grasp cube, place cube on/in X, grasp hammer, place hammer, hit nail with
+    # hammer, grasp wrench, lift wrench).
+    "MW-BinPick": ["grasp cube", "place cube on/in blue bin"],
+    "MW-Hammer": ["grasp hammer", "hit nail with hammer"],
+    "MW-Disassemble": ["grasp wrench", "lift wrench"],
+    # The library has no skill that places the wrench: a reply restricted to it uses its only place skill.
+    "MW-Assembly": ["grasp wrench", "place cube on/in maroon peg"],
 }
+NOTES = {
+    "MW-Assembly": "; the Meta-World library has no skill that places the wrench, so the answer uses its only "
+                   "place skill (place cube on/in X) with the peg",
+}
+SUITES = ("robosuite", "metaworld")
 
 
 def read_template(path):
@@ -49,9 +61,9 @@ def main():
     out_dir = HERE / "recorded" / "gpt-4" / "saycan"
     out_dir.mkdir(parents=True, exist_ok=True)
     for task in tasks:
-        if task["suite"] != "robosuite":
+        if task["suite"] not in SUITES:
             continue
-        skills = ANSWERS[task["name"]]  # every robosuite task must have an answer
+        skills = ANSWERS[task["name"]]  # every task of these suites must have an answer
         prompt = template.replace("{description}", task["description"], 1)
         prompt = prompt.replace("{skills}", ", ".join(libraries[task["suite"]]), 1)
         entry = {
@@ -60,7 +72,7 @@ def main():
             "system": SYSTEM,
             "prompt": prompt,
             "response": "\n".join(f"{i + 1}. {s}" for i, s in enumerate(skills)),
-            "source": SOURCE,
+            "source": SOURCE + NOTES.get(task["name"], ""),
         }
         path = out_dir / f"{task['name']}.json"
         path.write_text(json.dumps(entry, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
