@@ -2,15 +2,15 @@
 # 10K training episodes; `psl-harness table experiments/tableC2.yaml` shows ours beside results/paper/tableC2.csv.
 #
 # The paper's rows: E2E (e2e), RAPS (raps), TAMP (tamp), SayCan (saycan), PSL (psl). This grid lists the methods
-# that run on the Sawyer today (envs/metaworld/README.md, "Methods"): saycan and tamp have no Meta-World skills or
-# problems yet and show as "not run"; scripted is our oracle reference row. Add them here when they land.
+# that run on the Sawyer today (envs/metaworld/README.md, "Methods"): tamp has no Meta-World problems yet and shows
+# as "not run"; scripted is our oracle reference row. Add them here when they land.
 name: tableC2
 description: "Table C.2: two-stage Meta-World tasks (MW-BinPick, MW-Assembly, MW-Hammer)"
 budget: quick
 fixed:
   rl.stddev_schedule: "linear(1.0,0.1,50%)"
 grid:
-  method: [e2e, psl, scripted]
+  method: [e2e, psl, saycan, scripted]
   task: [MW-BinPick, MW-Assembly, MW-Hammer]
   seed: budget
 # PSL runs Meta-World with action repeat 2 (200 env steps, 100 decisions; e2e's default is already 2). The
