@@ -31,16 +31,20 @@ struct EnvBenchOptions {
   bool profile = false;
 };
 
-// The physics state at the start of one env step, to replay with raw mj_step.
+// The physics state at the start of one env step, to replay with raw mj_step: joints, controls, applied forces
+// (the Sawyer's gravity compensation) and mocap poses (its hand weld's target).
 struct Snapshot {
-  std::vector<double> qpos, qvel, ctrl, warmstart;
+  std::vector<double> qpos, qvel, ctrl, warmstart, qfrc_applied, mocap_pos, mocap_quat;
 };
 
 Snapshot Take(const mjModel* m, const mjData* d) {
   return {{d->qpos, d->qpos + m->nq},
           {d->qvel, d->qvel + m->nv},
           {d->ctrl, d->ctrl + m->nu},
-          {d->qacc_warmstart, d->qacc_warmstart + m->nv}};
+          {d->qacc_warmstart, d->qacc_warmstart + m->nv},
+          {d->qfrc_applied, d->qfrc_applied + m->nv},
+          {d->mocap_pos, d->mocap_pos + 3 * m->nmocap},
+          {d->mocap_quat, d->mocap_quat + 4 * m->nmocap}};
 }
 
 // Env steps with random actions; resets at the horizon (reset time excluded). Records each step's start state.
@@ -61,6 +65,10 @@ double TimeEnvSteps(envs::Env* env, const EnvBenchOptions& o, std::vector<Snapsh
     const auto t0 = Clock::now();
     const envs::StepResult r = env->Step(a);
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    // The mocap target is set once at the start of a step (Meta-World's Sawyer): replay with the one it used.
+    const mjData* d = env->data();
+    std::copy(d->mocap_pos, d->mocap_pos + 3 * env->model()->nmocap, snapshots->back().mocap_pos.begin());
+    std::copy(d->mocap_quat, d->mocap_quat + 4 * env->model()->nmocap, snapshots->back().mocap_quat.begin());
     if (r.terminated) throw std::runtime_error(fmt::format("bench env: episode terminated: {}", r.error));
   }
   *warnings += env->sim_warnings();
@@ -73,6 +81,9 @@ void Restore(const mjModel* m, const Snapshot& s, mjData* d) {
   std::copy(s.qvel.begin(), s.qvel.end(), d->qvel);
   std::copy(s.ctrl.begin(), s.ctrl.end(), d->ctrl);
   std::copy(s.warmstart.begin(), s.warmstart.end(), d->qacc_warmstart);
+  std::copy(s.qfrc_applied.begin(), s.qfrc_applied.end(), d->qfrc_applied);
+  std::copy(s.mocap_pos.begin(), s.mocap_pos.end(), d->mocap_pos);
+  std::copy(s.mocap_quat.begin(), s.mocap_quat.end(), d->mocap_quat);
 }
 
 // The env step's raw mj_steps (robosuite: 25) per snapshot with the snapshot's controls held (the last substep's torques of the previous
