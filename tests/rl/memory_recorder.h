@@ -2,6 +2,8 @@
 // checkpoint folder, and can ask the cell to stop after a number of training episodes (as SIGTERM would).
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <map>
 #include <string>
@@ -43,7 +45,9 @@ class MemoryRecorder final : public harness::Recorder {
 
 // A fresh, empty folder under the temp directory.
 inline std::string ScratchDir(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("psl_rl_test_" + name);
+  // Per process: other checkouts may run the same test at the same time, and a checkpoint left in a shared folder
+  // would be resumed by the wrong run.
+  const auto p = std::filesystem::temp_directory_path() / ("psl_rl_test_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();
