@@ -9,10 +9,13 @@
 
 namespace methods::e2e {
 
-// The global view: every object's world pose + proprioception, or the fixed `agentview` camera.
-enum class E2EObs { kStateGlobal, kFixed };
+// The global view: every object's world pose + proprioception, or the fixed `agentview` camera; with `+local`
+// / `+wrist` the local view too (paper Fig. C.5): objects in the hand's frame, or the wrist camera.
+enum class E2EObs { kStateGlobal, kFixed, kStateGlobalLocal, kFixedWrist };
 inline constexpr harness::EnumName<E2EObs> kE2EObsNames[] = {{E2EObs::kStateGlobal, "state_global"},
-                                                             {E2EObs::kFixed, "fixed"}};
+                                                             {E2EObs::kFixed, "fixed"},
+                                                             {E2EObs::kStateGlobalLocal, "state_global+local"},
+                                                             {E2EObs::kFixedWrist, "fixed+wrist"}};
 
 struct E2EConfig {
   E2EObs obs = E2EObs::kStateGlobal;

@@ -18,7 +18,12 @@ E2EAgentEnv::E2EAgentEnv(std::unique_ptr<envs::Env> env, const E2EEnvOptions& op
       env_->SetObservationCameras({});
       spec_.state_dim = rl::GlobalStateDim(task, env_->GetState());
       break;
+    case E2EObs::kStateGlobalLocal:
+      env_->SetObservationCameras({});
+      spec_.state_dim = rl::GlobalLocalStateDim(task, env_->GetState());
+      break;
     case E2EObs::kFixed:
+    case E2EObs::kFixedWrist:
       cameras_ = rl::CamerasForObs(std::string(harness::NameOf(kE2EObsNames, options.obs)), task);
       rl::RequestCameras(env_.get(), cameras_, options.image_size);
       spec_ = rl::PixelSpec(static_cast<int>(cameras_.size()), options.image_size, options.frame_stack);
@@ -28,6 +33,7 @@ E2EAgentEnv::E2EAgentEnv(std::unique_ptr<envs::Env> env, const E2EEnvOptions& op
 
 rl::Observation E2EAgentEnv::Observe(const envs::Obs& obs) const {
   if (spec_.pixels()) return {{}, rl::CameraFrame(obs, cameras_, spec_)};
+  if (options_.obs == E2EObs::kStateGlobalLocal) return {rl::GlobalLocalState(env_->GetState(), obs), {}};
   return {rl::GlobalState(env_->GetState(), obs), {}};
 }
 

@@ -15,9 +15,11 @@ enum class Learner { kDrQV2 };
 inline constexpr harness::EnumName<Learner> kLearnerNames[] = {{Learner::kDrQV2, "drqv2"}};
 
 // The global view: every object's world pose + proprioception, or the fixed `agentview` camera.
-enum class RapsObs { kStateGlobal, kFixed };
+enum class RapsObs { kStateGlobal, kFixed, kStateGlobalLocal, kFixedWrist };
 inline constexpr harness::EnumName<RapsObs> kRapsObsNames[] = {{RapsObs::kStateGlobal, "state_global"},
-                                                               {RapsObs::kFixed, "fixed"}};
+                                                               {RapsObs::kFixed, "fixed"},
+                                                               {RapsObs::kStateGlobalLocal, "state_global+local"},
+                                                               {RapsObs::kFixedWrist, "fixed+wrist"}};
 
 // A primitive's reward: the env's reward summed over its low-level steps, or 1 when the task's success held at
 // one of them (RAPS's robosuite setting), else 0.

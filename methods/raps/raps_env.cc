@@ -60,7 +60,11 @@ RapsAgentEnv::RapsAgentEnv(std::unique_ptr<envs::Env> env, const RapsEnvOptions&
     case RapsObs::kStateGlobal:
       spec_.state_dim = rl::GlobalStateDim(task, env_->GetState());
       break;
+    case RapsObs::kStateGlobalLocal:
+      spec_.state_dim = rl::GlobalLocalStateDim(task, env_->GetState());
+      break;
     case RapsObs::kFixed:
+    case RapsObs::kFixedWrist:
       cameras_ = rl::CamerasForObs(std::string(harness::NameOf(kRapsObsNames, options.config.obs)), task);
       spec_ = rl::PixelSpec(static_cast<int>(cameras_.size()), options.image_size, options.frame_stack);
       break;
@@ -69,6 +73,7 @@ RapsAgentEnv::RapsAgentEnv(std::unique_ptr<envs::Env> env, const RapsEnvOptions&
 }
 
 rl::Observation RapsAgentEnv::Observe(const envs::Obs& obs) {
+  if (options_.config.obs == RapsObs::kStateGlobalLocal) return {rl::GlobalLocalState(env_->GetState(), obs), {}};
   if (!spec_.pixels()) return {rl::GlobalState(env_->GetState(), obs), {}};
   envs::Obs with_frames = obs;
   for (const std::string& cam : cameras_)

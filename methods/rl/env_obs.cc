@@ -34,6 +34,18 @@ std::vector<float> GlobalState(const envs::State& state, const envs::Obs& obs) {
   return out;
 }
 
+int GlobalLocalStateDim(const envs::TaskInfo& task, const envs::State& state) {
+  return GlobalStateDim(task, state) + static_cast<int>(7 * task.objects.size());
+}
+
+std::vector<float> GlobalLocalState(const envs::State& state, const envs::Obs& obs) {
+  std::vector<float> out = GlobalState(state, obs);
+  const Eigen::Quaterniond q_ee = obs.ee_quat_w.normalized();
+  for (const auto& o : state.objects)
+    AppendPose(q_ee.conjugate() * (o.pos_w - obs.ee_pos_w), q_ee.conjugate() * o.quat_w.normalized(), &out);
+  return out;
+}
+
 std::string CameraForView(const std::string& view, const envs::TaskInfo& task) {
   std::string cam;
   if (view == "wrist") cam = "eye_in_hand";

@@ -22,6 +22,12 @@ void AppendPose(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, std::vect
 int GlobalStateDim(const envs::TaskInfo& task, const envs::State& state);
 std::vector<float> GlobalState(const envs::State& state, const envs::Obs& obs);
 
+// state_global+local: state_global, then every object's pose in the end-effector site frame (7 each). The state
+// analog of adding the wrist camera to the fixed one (paper Fig. C.5): what the wrist sees is where the objects
+// are relative to the hand.
+int GlobalLocalStateDim(const envs::TaskInfo& task, const envs::State& state);
+std::vector<float> GlobalLocalState(const envs::State& state, const envs::Obs& obs);
+
 // "wrist" -> "eye_in_hand", "fixed" -> "agentview"; throws std::invalid_argument for other views or
 // when the task cannot render the camera.
 std::string CameraForView(const std::string& view, const envs::TaskInfo& task);
