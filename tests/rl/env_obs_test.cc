@@ -37,7 +37,7 @@ TEST(EnvObs, E2EAndRapsTrainWithTheLocalViewAdded) {
   for (const std::string method : {"e2e", "raps"}) {
     const CellContext ctx = TinyCell(method, "RS-Lift", 2, {{method + ".obs", std::string("state_global+local")}});
     MemoryRecorder rec(ScratchDir(method + "_local"));
-    RunCell(ctx, &rec);
+    FindMethod(method)->make()->Run(ctx, rec);
     EXPECT_EQ(rec.curve.size(), 2u) << method;  // episodes 0 and 2
     EXPECT_EQ(rec.Phase("train").size(), 2u) << method;
   }
