@@ -37,6 +37,7 @@ struct Completion {
   std::string error;     // what went wrong, naming the endpoint or key, and what to do (not kOk)
   int attempts = 0;      // HTTP attempts made (0 for the recorded backend)
   int http_status = 0;   // last HTTP status seen, 0 if none
+  std::string origin;    // the file the answer was read from or recorded into (recorded backends), else ""
   explicit operator bool() const { return status == CompletionStatus::kOk; }
 };
 

@@ -23,6 +23,7 @@ Completion RecordedBackend::Complete(const CompletionRequest& request) {
   Completion out;
   if (const StoredResponse* stored = store_->Find(request)) {
     out.text = stored->response;
+    out.origin = stored->path.string();
     return out;
   }
   out.status = CompletionStatus::kNotRecorded;
@@ -38,7 +39,10 @@ Completion RecordedBackend::Complete(const CompletionRequest& request) {
 
 Completion RecordingBackend::Complete(const CompletionRequest& request) {
   Completion out = live_->Complete(request);
-  if (out) store_->Put(request, out.text, fmt::format("recorded {} from {}", UtcNow(), source_label_));
+  if (out) {
+    const std::string source = fmt::format("recorded {} from {}", UtcNow(), source_label_);
+    out.origin = store_->Put(request, out.text, source).path.string();
+  }
   return out;
 }
 

@@ -26,10 +26,11 @@ std::string AsString(DropReason reason) {
 FilteredPlan FilterPlan(const envs::TaskInfo& task, const std::vector<ParsedStep>& steps, const SynonymTable& synonyms) {
   FilteredPlan out;
   const Grounder grounder(task, synonyms);
-  for (const auto& step : steps) {
+  for (size_t index = 0; index < steps.size(); ++index) {
+    const ParsedStep& step = steps[index];
     const auto condition = CanonicalCondition(step.condition);
     if (!condition) {
-      out.dropped.push_back({step, DropReason::kUnknownCondition,
+      out.dropped.push_back({step, index, DropReason::kUnknownCondition,
                              fmt::format("condition '{}' is not one of grasp, place, push, open, close, turn",
                                          step.condition)});
       continue;
@@ -40,16 +41,17 @@ FilteredPlan FilterPlan(const envs::TaskInfo& task, const std::vector<ParsedStep
         out.kept.push_back({envs::PlanStep{step.region, *condition}, g});
         break;
       case GroundStatus::kAmbiguous:
-        out.dropped.push_back({step, DropReason::kAmbiguousRegion,
+        out.dropped.push_back({step, index, DropReason::kAmbiguousRegion,
                                fmt::format("region '{}' matches several targets of {} ({} match): {}", step.region,
                                            task.name, AsString(g.match), CandidateNames(g.candidates))});
         break;
       case GroundStatus::kNoMatch:
-        out.dropped.push_back({step, DropReason::kNoMatch,
-                               fmt::format("region '{}' names no object or region of {}", step.region, task.name)});
+        out.dropped.push_back({step, index, DropReason::kNoMatch,
+                               fmt::format("region '{}' names no object or region of {} (the scene has {})",
+                                           step.region, task.name, SceneTargets(task))});
         break;
       case GroundStatus::kEmptyLabel:
-        out.dropped.push_back({step, DropReason::kEmptyRegion, "the step has no region"});
+        out.dropped.push_back({step, index, DropReason::kEmptyRegion, "the step has no region"});
         break;
     }
   }

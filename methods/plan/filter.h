@@ -24,6 +24,7 @@ std::string AsString(DropReason reason);
 // A step the filter removed.
 struct DroppedStep {
   ParsedStep step;
+  size_t index = 0;  // the step's position in the parsed plan, from 0
   DropReason reason = DropReason::kUnknownCondition;
   std::string detail;  // e.g. "condition 'pick' is not one of grasp, place, push, open, close, turn"
 };

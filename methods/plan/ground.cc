@@ -1,5 +1,7 @@
 #include "methods/plan/ground.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <functional>
@@ -133,6 +135,19 @@ std::vector<std::string> NormalizedTokens(const std::string& label) {
     start = end + 1;
   }
   return tokens;
+}
+
+std::string SceneTargets(const envs::TaskInfo& task) {
+  auto one = [](const std::string& name, const std::vector<std::string>& labels) {
+    std::string quoted;
+    for (const std::string& l : labels) quoted += fmt::format("{}'{}'", quoted.empty() ? "" : ", ", l);
+    return quoted.empty() ? name : fmt::format("{} ({})", name, quoted);
+  };
+  std::string objects, regions;
+  for (const envs::ObjectInfo& o : task.objects) objects += (objects.empty() ? "" : ", ") + one(o.name, o.labels);
+  for (const envs::RegionInfo& r : task.regions) regions += (regions.empty() ? "" : ", ") + one(r.name, r.labels);
+  return fmt::format("objects {}; regions {}", objects.empty() ? "(none)" : objects,
+                     regions.empty() ? "(none)" : regions);
 }
 
 Grounder::Grounder(const envs::TaskInfo& task, const SynonymTable& synonyms) : synonyms_(synonyms) {

@@ -52,6 +52,10 @@ using SynonymTable = std::map<std::string, std::string>;
 // articles removed, plural nouns made singular.
 std::vector<std::string> NormalizedTokens(const std::string& label);
 
+// What a task's scene offers to a plan, for error messages: "objects cube ('cube in red bin', 'cube'), red_bin
+// ('red bin'); regions blue_bin ('blue bin')" (each target's name and its language labels, in TaskInfo order).
+std::string SceneTargets(const envs::TaskInfo& task);
+
 // Grounds labels against one task's scene. Holds references: task and synonyms must outlive it.
 class Grounder {
  public:

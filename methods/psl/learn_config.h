@@ -21,15 +21,21 @@ inline constexpr harness::EnumName<PslObs> kPslObsNames[] = {{PslObs::kStateLoca
 inline constexpr harness::EnumName<seq::StageEndMode> kStageTerminationNames[] = {
     {seq::StageEndMode::kConditionOrTimeout, "condition"}, {seq::StageEndMode::kTimeoutOnly, "timeout"}};
 
-// Where the plan comes from (learn_plan.h): the Plan module (llm.*) or the task's stored paper plan.
-enum class PlanSource { kLlm, kTask };
-inline constexpr harness::EnumName<PlanSource> kPlanSourceNames[] = {{PlanSource::kLlm, "llm"},
-                                                                     {PlanSource::kTask, "task"}};
+// Which plan the learner follows (learn_plan.h): the Plan module's (llm.* backend), the task's stored paper plan,
+// or the Plan module's plan made wrong on purpose, for the bad-plans ablation of the paper's Fig. C.4
+// (learn_bad_plan.h says what each does). The wrong plans are values of psl.plan rather than a key of their own
+// so that the cells of every existing grid keep their ids (a new key would enter every psl cell's config).
+enum class PlanChoice { kLlm, kTask, kSwapStages, kWrongObject, kDropStage };
+inline constexpr harness::EnumName<PlanChoice> kPlanChoiceNames[] = {{PlanChoice::kLlm, "llm"},
+                                                                     {PlanChoice::kTask, "task"},
+                                                                     {PlanChoice::kSwapStages, "swap_stages"},
+                                                                     {PlanChoice::kWrongObject, "wrong_object"},
+                                                                     {PlanChoice::kDropStage, "drop_stage"}};
 
 struct PslConfig {
   PslObs obs = PslObs::kStateLocal;
   seq::StageEndMode stage_termination = seq::StageEndMode::kConditionOrTimeout;
-  PlanSource plan = PlanSource::kLlm;
+  PlanChoice plan = PlanChoice::kLlm;
   int action_repeat = 1;  // env steps per agent action (App. D.3.2: 1 is crucial for PSL)
 
   bool operator==(const PslConfig&) const = default;

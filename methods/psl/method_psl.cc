@@ -1,6 +1,11 @@
 #include "methods/psl/method_psl.h"
 
+#include <fmt/format.h>
+
+#include <cstdio>
+
 #include "methods/llm/llm_config.h"
+#include "methods/psl/learn_bad_plan.h"
 #include "methods/psl/learn_config.h"
 #include "methods/psl/learn_env.h"
 #include "methods/psl/learn_plan.h"
@@ -21,8 +26,14 @@ class PslMethodImpl final : public Method {
     opt.image_size = cfg.image_size;
     opt.frame_stack = cfg.frame_stack;
     // Plan once per cell: the plan depends on the task description only (temperature 0).
-    const psl::LearnPlan plan = psl::PlanForLearning(ctx.make_env()->task(), opt.psl.plan, ctx.params);
+    const envs::TaskInfo task = ctx.make_env()->task();
+    const psl::LearnPlan plan = psl::PlanForLearning(task, opt.psl.plan, ctx.params);
     for (const auto& [key, value] : plan.metrics) recorder.Metric(key, 0, value);
+    // The worker's output is the cell's log: say which plan this cell follows.
+    fmt::print(stderr, "psl: task {}: psl.plan={}: {} stages from {}: {}\n", task.name,
+               harness::NameOf(psl::kPlanChoiceNames, opt.psl.plan), plan.steps.size(), plan.source,
+               psl::DescribePlan(task, plan.steps));
+    std::fflush(stderr);
     auto make = [plan, seq_config, opt](std::unique_ptr<envs::Env> env) -> std::unique_ptr<rl::AgentEnv> {
       return std::make_unique<psl::PslAgentEnv>(std::move(env), plan.steps, seq_config, opt);
     };
@@ -40,8 +51,10 @@ MethodInfo PslMethod() {
   append(seq::SeqParamTable().Specs());
   append(llm::LlmParams());
   append(rl::RlParamSpecs());
-  return {"psl", "Plan-Seq-Learn: LLM plan, sequencer to each stage's target, one DrQ-v2 policy for all stages",
-          std::move(params), [] { return std::make_unique<PslMethodImpl>(); }};
+  MethodInfo info{"psl", "Plan-Seq-Learn: LLM plan, sequencer to each stage's target, one DrQ-v2 policy for all stages",
+                  std::move(params), [] { return std::make_unique<PslMethodImpl>(); }};
+  info.check_cell = psl::CheckPslCell;
+  return info;
 }
 
 }  // namespace methods

@@ -66,6 +66,7 @@ std::vector<SeqStep> GroundPlanExact(const envs::TaskInfo& task) {
   for (const envs::PlanStep& p : task.plan) {
     SeqStep s;
     s.condition = ConditionFromString(Lower(p.condition));
+    const size_t stage = steps.size() + 1;
     s.label = p.region;
     const std::string label = Lower(p.region);
     for (size_t r = 0; r < task.regions.size() && s.region < 0; ++r)
@@ -74,8 +75,9 @@ std::vector<SeqStep> GroundPlanExact(const envs::TaskInfo& task) {
       if (HasLabel(task.objects[o].labels, task.objects[o].name, label)) s.object = static_cast<int>(o);
     if (s.object < 0 && s.region >= 0) s.object = task.regions[s.region].object_index;
     if (s.object < 0 && s.region < 0)
-      throw std::invalid_argument(fmt::format("task {}: plan label '{}' matches no object or region label",
-                                              task.name, p.region));
+      throw std::invalid_argument(fmt::format("task {}: plan stage {} of {} ('{}', {}): the label matches no object or "
+                                              "region label", task.name, stage, task.plan.size(), p.region,
+                                              p.condition));
     steps.push_back(s);
   }
   return steps;

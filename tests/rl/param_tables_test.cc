@@ -67,7 +67,7 @@ TEST(ParamTables, ModesAreParsedWhenTheConfigIsRead) {
   const psl::PslConfig pc = psl::PslParamTable().Read(q);
   EXPECT_EQ(pc.obs, psl::PslObs::kWristFixed);
   EXPECT_EQ(pc.stage_termination, seq::StageEndMode::kTimeoutOnly);
-  EXPECT_EQ(pc.plan, psl::PlanSource::kTask);
+  EXPECT_EQ(pc.plan, psl::PlanChoice::kTask);
   q.Set("seq.pose", std::string("vision"));
   q.Set("seq.planner", std::string("rrtconnect"));
   q.Set("seq.collision", std::string("sim"));
