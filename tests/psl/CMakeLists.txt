@@ -1,0 +1,5 @@
+file(GLOB SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+psl_uses_source_dir(bad_plans_grid_test.cc)
+add_executable(test_psl ${SRC})
+target_link_libraries(test_psl PRIVATE psl_harness psl_methods GTest::gtest_main)
+psl_discover_tests(test_psl)
