@@ -46,6 +46,17 @@ CorruptedPlan WrongObject(const envs::TaskInfo& task, std::vector<seq::SeqStep> 
   return out;
 }
 
+// A place stage that no grasp precedes has nothing to place. The Sequencer measures a place stage's condition on
+// the last grasped object, else on the stage's own object, which for a region is the object it belongs to (a peg
+// inside its own region would count as placed at once); -1 makes the stage end by its timeout instead.
+// Place targets keep the reset orientation, so the object's yaw is not needed.
+void NothingToPlace(std::vector<seq::SeqStep>* plan) {
+  for (seq::SeqStep& s : *plan) {
+    if (s.condition == seq::Condition::kGrasp) return;
+    if (s.condition == seq::Condition::kPlace && s.region >= 0) s.object = -1;
+  }
+}
+
 }  // namespace
 
 PlanCorruption CorruptionOf(PlanChoice choice) {
@@ -71,6 +82,7 @@ CorruptedPlan CorruptPlan(const envs::TaskInfo& task, std::vector<seq::SeqStep> 
         return out;
       }
       std::swap(plan[0], plan[1]);
+      NothingToPlace(&plan);
       out.steps = std::move(plan);
       return out;
     case PlanCorruption::kDropStage:
@@ -79,6 +91,7 @@ CorruptedPlan CorruptPlan(const envs::TaskInfo& task, std::vector<seq::SeqStep> 
         return out;
       }
       plan.erase(plan.begin());
+      NothingToPlace(&plan);
       out.steps = std::move(plan);
       return out;
     case PlanCorruption::kWrongObject: return WrongObject(task, std::move(plan));

@@ -33,6 +33,13 @@ TEST(BadPlans, MetaWorldAssemblyRecordedPlan) {
   // The wrench is the only movable object: the grasp goes to the peg, the first other object.
   EXPECT_EQ(Planned("MW-Assembly", PlanChoice::kWrongObject), "grasp 'maroon peg' (peg), place 'maroon peg' (peg region)");
   EXPECT_EQ(Planned("MW-Assembly", PlanChoice::kDropStage), "place 'maroon peg' (peg region)");
+  // A place that no grasp precedes has nothing to place: it aims at no object (the correct plan's place keeps the
+  // peg, the region's object).
+  const envs::TaskInfo task = Task("MW-Assembly");
+  EXPECT_EQ(ResolvePlan(task, PlanChoice::kLlm, PslDefaults()).steps[1].object, 1);
+  EXPECT_EQ(ResolvePlan(task, PlanChoice::kSwapStages, PslDefaults()).steps[0].object, -1);
+  EXPECT_EQ(ResolvePlan(task, PlanChoice::kDropStage, PslDefaults()).steps[0].object, -1);
+  EXPECT_EQ(ResolvePlan(task, PlanChoice::kWrongObject, PslDefaults()).steps[1].object, 1);
 }
 
 TEST(BadPlans, MetaWorldBinPickAndHammerRecordedPlans) {
@@ -120,7 +127,12 @@ TEST(BadPlans, WrongPlansRunInTheSequencer) {
       sequencer.Reset(7);
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(env->task().action_dim);
       for (int i = 0; i < 10; ++i) sequencer.Step(zero);
-      EXPECT_EQ(sequencer.stage(), sequencer.num_stages() - 1) << name << " " << DescribePlan(env->task(), plan.steps);
+      const std::string what = name + std::string(" ") + DescribePlan(env->task(), plan.steps);
+      EXPECT_EQ(sequencer.stage(), sequencer.num_stages() - 1) << what;
+      // Standing still meets no wrong first stage: a leading place has nothing to place (MW-Assembly's peg is inside
+      // its own region, which must not count), and nothing was grasped or pushed.
+      EXPECT_FALSE(sequencer.stats()[0].condition_met) << what;
+      if (sequencer.num_stages() > 1) EXPECT_TRUE(sequencer.stats()[0].timed_out) << what;
     }
   }
 }
