@@ -1,4 +1,4 @@
-// How to pick each robosuite object with the parallel-jaw gripper from above: grip height, the object's top and
+// How to pick each robosuite (and Meta-World) object with the parallel-jaw gripper from above: grip height, the object's top and
 // footprint, which way the closing axis may lie, carry and release heights. Privileged geometry of our stand-ins
 // for robosuite's objects (envs/robosuite); the scripted oracle and tamp's grasp and placement samplers read it.
 #pragma once
@@ -29,6 +29,9 @@ struct GraspSpec {
 // The spec of a TaskInfo object name ("cube", "milk", "square_nut", ...). Throws std::invalid_argument naming
 // an object that has none.
 const GraspSpec& GraspSpecFor(const std::string& object_name);
+// The spec of an object of a task of `suite` (TaskInfo::suite): robosuite's table above, or Meta-World's (the
+// Sawyer's claws on the MW table at z 0: "cube" of MW-BinPick, "wrench" of MW-Assembly).
+const GraspSpec& GraspSpecFor(const std::string& suite, const std::string& object_name);
 
 // How far above the grasp point (grip-site height grasp_z, world, m) the hover pose sits for an object of `spec`
 // whose origin is at height obj_z (world, m): kHoverHeight, or more so the grip site clears the object's top by

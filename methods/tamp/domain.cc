@@ -57,6 +57,9 @@ const std::map<std::string, GoalSpec>& Goals() {
       {"RS-NutSquare", {{{"square_nut", "gold_peg"}}, {}}},
       {"RS-NutRound", {{{"round_nut", "silver_peg"}}, {}}},
       {"RS-NutAssembly", {{{"square_nut", "gold_peg"}, {"round_nut", "silver_peg"}}, {}}},
+      // Meta-World (envs/metaworld): the cube within 5 cm of the blue bin's origin; the ring down the peg.
+      {"MW-BinPick", {{{"cube", "blue_bin"}}, {}}},
+      {"MW-Assembly", {{{"wrench", "peg"}}, {}}},
   };
   return goals;
 }
@@ -182,6 +185,8 @@ std::vector<std::string> TaskProblemNames() {
   return names;
 }
 
+bool HasTaskProblem(const std::string& task_name) { return Goals().count(task_name) > 0; }
+
 Problem TaskProblem(const envs::TaskInfo& task, const envs::State& state) {
   auto it = Goals().find(task.name);
   if (it == Goals().end())
@@ -197,6 +202,7 @@ Problem TaskProblem(const envs::TaskInfo& task, const envs::State& state) {
     for (const std::string& c : objects.compartments) objects.fits.emplace_back(o, c);
     if (o == "square_nut" && Contains(objects.pegs, "gold_peg")) objects.fits.emplace_back(o, "gold_peg");
     if (o == "round_nut" && Contains(objects.pegs, "silver_peg")) objects.fits.emplace_back(o, "silver_peg");
+    if (o == "wrench" && Contains(objects.pegs, "peg")) objects.fits.emplace_back(o, "peg");  // MW-Assembly
   }
   AtomSet init{"HandEmpty"};
   for (size_t i = 0; i < task.objects.size(); ++i) {

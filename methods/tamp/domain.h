@@ -67,6 +67,8 @@ std::vector<std::vector<Action>> FindPlans(const Problem& problem, int max_plans
 Problem TaskProblem(const envs::TaskInfo& task, const envs::State& state);
 // Task names TaskProblem knows.
 std::vector<std::string> TaskProblemNames();
+// Whether TaskProblem knows `task_name`.
+bool HasTaskProblem(const std::string& task_name);
 // True when object `object` of `task` lies in region `region` at `state` (the region's success test, without
 // the gripper-away part: compartments = inside robosuite's bin box, pegs = within 3 cm in xy and below 0.87 m).
 bool InRegion(const envs::TaskInfo& task, const envs::State& state, int object, int region);

@@ -42,7 +42,7 @@ TampPlanner::~TampPlanner() = default;
 TampPlan TampPlanner::Plan(std::chrono::steady_clock::time_point deadline) {
   const envs::Env& env = impl_->scene.env();
   TampPlan plan;
-  const Problem problem = TaskProblem(env.task(), env.GetState());
+  const Problem problem = TaskProblem(impl_->scene.task(), env.GetState());
   const std::vector<std::vector<Action>> skeletons = FindPlans(problem, impl_->config.skeletons);
   plan.skeletons = static_cast<int>(skeletons.size());
   if (skeletons.empty()) {

@@ -85,7 +85,7 @@ bool Refiner::RefinePick(const std::vector<Action>& skeleton, size_t k, const No
 
 bool Refiner::PickSegments(int k, const Node& node, int o, const Grasp& g, const StepCheckers& checkers,
                            std::vector<Segment>* out, Node* child) {
-  const manipulation::GraspSpec& spec = manipulation::GraspSpecFor(scene_.task().objects.at(o).name);
+  const manipulation::GraspSpec& spec = manipulation::GraspSpecFor(scene_.task().suite, scene_.task().objects.at(o).name);
   const Eigen::Vector3d pre = g.hand_pos + Eigen::Vector3d(0, 0, g.hover_m);
   Eigen::VectorXd q_pre;
   std::vector<Eigen::VectorXd> approach, transit, lift;

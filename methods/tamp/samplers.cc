@@ -26,6 +26,10 @@ constexpr double kMaxWristTurn = -1.8;     // hand turns about world z from the 
 constexpr double kMaxWristTurnUp = 3.2;    //   [kMaxWristTurn, kMaxWristTurnUp] (joint 7's range; scripted README)
 constexpr size_t kGraspYaws = 3;           // grasp yaws per height (the smallest hand turns)
 constexpr double kGraspRaiseM = 0.005;     // grasp height samples: the spec's, then +5 mm, +10 mm
+// A robot that holds its orientation (the Sawyer) cannot turn its claws away from a wall: its grasps also slide
+// along the closing axis by these amounts (the open pads are 8.8 cm apart, MW's cube 4 cm wide), m.
+constexpr double kClosingShiftsM[] = {0.0, 0.01, -0.01, 0.02, -0.02};
+constexpr double kCentreJitterM = 0.01;    // Meta-World bins: later placement samples within 1 cm of the centre
 
 // Half the object's width between the fingers of grasp g: the extent, along the closing axis, of the object's
 // geoms that the fingers' plane (the vertical plane through the grip site along the closing axis) cuts.
@@ -53,8 +57,10 @@ double HalfWidthAtGrasp(const TampScene& scene, const Qpos& qpos, int object, co
 }
 
 // Hand turns about world z (from the reset orientation) that put the closing axis across the object's grasp
-// faces, inside the wrist's range, the kGraspYaws smallest.
+// faces, inside the wrist's range, the kGraspYaws smallest. A robot that holds its orientation (the Sawyer's
+// mocap_xyz) grasps at the reset orientation only.
 std::vector<double> GraspTurns(const TampScene& scene, const GraspSpec& spec, const Eigen::Quaterniond& obj_q) {
+  if (scene.fixed_orientation()) return {0.0};
   std::vector<double> turns;
   if (spec.symmetry == 0) {  // round: any yaw; try the reset yaw, then eighth turns
     for (int k = -4; k <= 4; ++k) turns.push_back(k * M_PI / 4);
@@ -72,11 +78,11 @@ std::vector<double> GraspTurns(const TampScene& scene, const GraspSpec& spec, co
 }
 
 // Object yaw changes to try for a placement: none for bins; on a peg (the hand at the handle, 5-6 cm off the
-// ring's centre) the turns that keep the wrist in range, the hand nearest the robot base first (the pegs are far
+// ring's centre; none for a robot that holds its orientation) the turns that keep the wrist in range, the hand nearest the robot base first (the pegs are far
 // away); the square nut only by turns that square it with the peg. Empty when no turn keeps the wrist in range.
 std::vector<double> PlacementTurns(const TampScene& scene, const GraspSpec& spec, const Grasp& grasp,
                                    const envs::RegionInfo& r) {
-  if (IsCompartment(r.name)) return {0.0};
+  if (IsCompartment(r.name) || scene.fixed_orientation()) return {0.0};
   const Eigen::Vector3d closing = grasp.hand_rot * scene.closing_local();
   const double hand_turn0 = std::atan2(closing.y(), closing.x()) - scene.ResetClosingYaw();
   std::vector<double> turns;
@@ -101,6 +107,9 @@ Eigen::Vector2d PlacementXY(const TampScene& scene, const GraspSpec& spec, const
                             const envs::RegionInfo& r, double turn, int i, envs::Rng* rng) {
   const Eigen::Vector2d c = r.center_w.head<2>();
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  // MW-BinPick succeeds within a 5 cm ball around the blue bin's origin (envs/metaworld/README.md): the centre.
+  if (IsCompartment(r.name) && scene.task().suite == "metaworld")
+    return i == 0 ? c : c + kCentreJitterM * Eigen::Vector2d(unit(*rng), unit(*rng));
   if (!IsCompartment(r.name)) {
     if (i == 0) return c;
     return c + 0.001 * Eigen::Vector2d(unit(*rng), unit(*rng));
@@ -119,7 +128,7 @@ Eigen::Vector2d PlacementXY(const TampScene& scene, const GraspSpec& spec, const
 
 std::vector<Grasp> SampleGrasps(const TampScene& scene, const Qpos& qpos, int object, int n) {
   const envs::ObjectInfo& info = scene.task().objects.at(object);
-  const GraspSpec& spec = GraspSpecFor(info.name);
+  const GraspSpec& spec = GraspSpecFor(scene.task().suite, info.name);
   Eigen::Vector3d obj_p;
   Eigen::Quaterniond obj_q;
   scene.ObjectPose(qpos, object, &obj_p, &obj_q);
@@ -131,12 +140,18 @@ std::vector<Grasp> SampleGrasps(const TampScene& scene, const Qpos& qpos, int ob
   }
   const std::vector<double> turns = GraspTurns(scene, spec, obj_q);
   // The kGraspYaws smallest turns at one height before the next height: the spec's grasp height first, then a few
-  // mm higher (the fingertips of a low grasp may not clear the table).
+  // mm higher (the fingertips of a low grasp may not clear the table). A fixed-orientation robot: its one turn at
+  // the spec's height, slid along the closing axis (kClosingShiftsM), then higher.
+  std::vector<double> shifts{0.0};
+  if (scene.fixed_orientation()) shifts.assign(std::begin(kClosingShiftsM), std::end(kClosingShiftsM));
+  const int per_height = static_cast<int>(turns.size() * shifts.size());
   std::vector<Grasp> out;
-  for (int i = 0; static_cast<int>(out.size()) < n && !turns.empty() && i < 3 * static_cast<int>(turns.size()); ++i) {
+  for (int i = 0; static_cast<int>(out.size()) < n && !turns.empty() && i < 3 * per_height; ++i) {
     Grasp g;
     g.hand_rot = RotZ(turns[i % turns.size()]) * scene.down_rot();
-    g.hand_pos = ref + Eigen::Vector3d(0, 0, spec.grip_dz + kGraspRaiseM * (i / static_cast<int>(turns.size())));
+    const double shift = shifts[(i % per_height) / turns.size()];
+    g.hand_pos = ref + Eigen::Vector3d(0, 0, spec.grip_dz + kGraspRaiseM * (i / per_height)) +
+                 shift * (g.hand_rot * scene.closing_local());
     g.obj_pos = obj_p;
     g.obj_quat = obj_q;
     g.hover_m = manipulation::PreGraspHeight(spec, obj_p.z(), g.hand_pos.z());
@@ -148,7 +163,7 @@ std::vector<Grasp> SampleGrasps(const TampScene& scene, const Qpos& qpos, int ob
 
 std::vector<Placement> SamplePlacements(const TampScene& scene, const Grasp& grasp, int object, int region, int n,
                                         envs::Rng* rng) {
-  const GraspSpec& spec = GraspSpecFor(scene.task().objects.at(object).name);
+  const GraspSpec& spec = GraspSpecFor(scene.task().suite, scene.task().objects.at(object).name);
   const envs::RegionInfo& r = scene.task().regions.at(region);
   const std::vector<double> turns = PlacementTurns(scene, spec, grasp, r);
   if (turns.empty()) return {};

@@ -18,10 +18,24 @@ constexpr double kRestSpeed = 0.01;  // ... ends once every free object moves sl
 
 }  // namespace
 
-bool IsCompartment(const std::string& region) { return region.rfind("compartment", 0) == 0; }
+bool IsCompartment(const std::string& region) {
+  const std::string bin = "_bin";
+  return region.rfind("compartment", 0) == 0 ||
+         (region.size() > bin.size() && region.compare(region.size() - bin.size(), bin.size(), bin) == 0);
+}
+
+envs::TaskInfo LiveTask(const envs::Env& env) {
+  envs::TaskInfo task = env.task();
+  for (envs::RegionInfo& r : task.regions) {
+    if (!r.follows_object || r.object_index < 0) continue;
+    const int body = task.objects.at(r.object_index).body_id;
+    r.center_w.head<2>() = Eigen::Vector2d(env.data()->xpos[3 * body], env.data()->xpos[3 * body + 1]);
+  }
+  return task;
+}
 
 TampScene::TampScene(const envs::Env& e)
-    : env_(e), task_(e.task()), robot_(e.model(), e.arm_qpos_adr()), limits_(manipulation::ArmLimits(e)),
+    : env_(e), task_(LiveTask(e)), robot_(e.model(), e.arm_qpos_adr()), limits_(manipulation::ArmLimits(e)),
       arm_adr_(e.arm_qpos_adr()), world_(mj_makeData(e.model())) {
   const mjData* d = env_.data();
   Eigen::Matrix3d site_rot;

@@ -27,7 +27,11 @@ class TampScene {
   TampScene& operator=(const TampScene&) = delete;
 
   const envs::Env& env() const { return env_; }
+  // The task with this episode's region centres (a region that follows its object, MW-Assembly's peg, at the
+  // object's reset x, y; LiveTask).
   const envs::TaskInfo& task() const { return task_; }
+  // Step() holds the hand's orientation (mocap_xyz: the Sawyer): grasps and placements keep the reset one.
+  bool fixed_orientation() const { return env_.robot().controller == "mocap_xyz"; }
   const planning::RobotSpheres& robot() const { return robot_; }
   const planning::JointLimits& limits() const { return limits_; }
   // The scratch data; Load() fills it (mutable through a const scene: the planner's working copy).
@@ -59,7 +63,7 @@ class TampScene {
   int FreeQposAdr(int object) const;
 
   const envs::Env& env_;
-  const envs::TaskInfo& task_;
+  const envs::TaskInfo task_;
   planning::RobotSpheres robot_;
   planning::JointLimits limits_;
   std::vector<int> arm_adr_;
@@ -69,7 +73,11 @@ class TampScene {
   Eigen::Vector2d base_xy_ = Eigen::Vector2d::Zero();         // robot base position, world, m
 };
 
-// True for a bin compartment region ("compartment0" ...); the other regions are pegs.
+// True for a bin compartment region ("compartment0" ..., Meta-World's "blue_bin"); the other regions are pegs.
 bool IsCompartment(const std::string& region);
+
+// env.task() with the centres of regions that follow their object (RegionInfo::follows_object) moved to the
+// object body's x, y now (call after Reset).
+envs::TaskInfo LiveTask(const envs::Env& env);
 
 }  // namespace methods::tamp

@@ -7,8 +7,10 @@
 #include <chrono>
 #include <cmath>
 
+#include "envs/core/mujoco_util.h"
 #include "methods/manipulation/arm_state.h"
 #include "methods/tamp/domain.h"
+#include "methods/tamp/scene.h"
 
 namespace methods {
 namespace tamp {
@@ -19,6 +21,8 @@ constexpr double kSettledM = 0.003;       // grip site this close to a settling 
 constexpr int kMinOpenSteps = 3;          // opening lasts at least this many steps, then ends once released
 constexpr int kMinCloseSteps = 3;         // closing lasts at least this many steps, then ends once grasped
 constexpr int kReleaseOnReplanSteps = 3;  // open the gripper this long before re-planning
+constexpr double kMocapStepM = 0.01;      // mocap_xyz (the Sawyer): m per action unit (envs/metaworld/README.md)
+constexpr int kMocapMaxSteps = 30;        // env steps toward one waypoint at most (the mocap box may clip it)
 
 // Points along the piecewise-linear path, spaced max_step apart in joint-space arc length (inf-norm per piece),
 // plus the last waypoint: finely sampled straight lines (one IK point per cm) become a few controller targets,
@@ -40,12 +44,53 @@ std::vector<Eigen::VectorXd> ResampleArc(const std::vector<Eigen::VectorXd>& pat
 }
 
 // Steps the env and keeps the episode's books; false once the episode must stop (horizon, termination).
+// A robot with a joint-target controller tracks q directly; a mocap_xyz robot (the Sawyer, which offers none)
+// moves its mocap, at most 1 cm per env step, to where the hand is at q (forward kinematics on a scratch copy).
 class Stepper {
  public:
-  Stepper(envs::Env& env, int limit, TampEpisode* ep) : env_(env), limit_(limit), ep_(ep) {}
+  Stepper(envs::Env& env, int limit, TampEpisode* ep)
+      : env_(env), limit_(limit), ep_(ep), joint_target_(env.robot().offers("joint_target")) {
+    if (!joint_target_) {
+      if (env.robot().controller != "mocap_xyz" || env.robot().mocap_body_id < 0)
+        throw std::invalid_argument(fmt::format("tamp: robot '{}' offers neither joint_target nor mocap_xyz",
+                                                env.robot().name));
+      scratch_.reset(mj_makeData(env.model()));
+    }
+  }
   bool Step(const Eigen::VectorXd& q, double gripper) {
     if (done()) return false;
-    const envs::StepResult r = env_.StepJointTarget(q, gripper);
+    if (joint_target_) return Apply(env_.StepJointTarget(q, gripper));
+    const Eigen::Vector3d goal = HandAt(q);
+    for (int i = 0; i < kMocapMaxSteps && !done(); ++i) {
+      const Eigen::Vector3d mocap = Mocap();
+      Eigen::Vector3d delta = (goal - mocap) / kMocapStepM;
+      const double biggest = delta.cwiseAbs().maxCoeff();
+      if (biggest > 1.0) delta /= biggest;
+      Eigen::VectorXd a(4);
+      a << delta, gripper;
+      if (!Apply(env_.Step(a))) return false;
+      // Done once the mocap is there (or the mocap box stopped it short).
+      if (biggest <= 1.0 || (Mocap() - mocap).norm() < 1e-6) break;
+    }
+    return !done();
+  }
+  bool done() const { return terminated_ || ep_->outcome.length >= limit_; }
+  bool terminated() const { return terminated_; }
+
+ private:
+  Eigen::Vector3d Mocap() const {
+    return Eigen::Vector3d(env_.data()->mocap_pos + 3 * env_.model()->body_mocapid[env_.robot().mocap_body_id]);
+  }
+  Eigen::Vector3d HandAt(const Eigen::VectorXd& q) {
+    const mjModel* m = env_.model();
+    std::copy(env_.data()->qpos, env_.data()->qpos + m->nq, scratch_->qpos);
+    const std::vector<int>& adr = env_.arm_qpos_adr();
+    for (size_t i = 0; i < adr.size(); ++i) scratch_->qpos[adr[i]] = q[i];
+    mj_kinematics(m, scratch_.get());
+    return Eigen::Vector3d(scratch_->xpos + 3 * env_.robot().hand_body_id);
+  }
+  // Books one env step; false once the episode must stop.
+  bool Apply(const envs::StepResult& r) {
     ep_->outcome.ret += r.reward;
     ep_->outcome.length += 1;
     ep_->outcome.success = ep_->outcome.success || r.success;
@@ -55,13 +100,12 @@ class Stepper {
     }
     return !done();
   }
-  bool done() const { return terminated_ || ep_->outcome.length >= limit_; }
-  bool terminated() const { return terminated_; }
 
- private:
   envs::Env& env_;
   int limit_;
   TampEpisode* ep_;
+  bool joint_target_;
+  envs::DataPtr scratch_;  // forward kinematics for mocap targets
   bool terminated_ = false;
   std::string error_;
 };
@@ -100,15 +144,15 @@ std::string CheckFailure(const Segment& s) {
   }
 }
 
-bool CheckHolds(const envs::Env& env, const Segment& s) {
+bool CheckHolds(const envs::Env& env, const envs::TaskInfo& task, const Segment& s) {
   switch (s.check) {
     case Segment::Check::kGrasped: return env.IsGrasped(s.object);
     case Segment::Check::kHeld:
-      return env.IsGrasped(s.object) || (s.region >= 0 && InRegion(env.task(), env.GetState(), s.object, s.region));
+      return env.IsGrasped(s.object) || (s.region >= 0 && InRegion(task, env.GetState(), s.object, s.region));
     case Segment::Check::kPlaced: {
       // Over the region in xy: right after the retreat a released object may still be falling into the bin or
       // sliding down the peg, so the height part of the region test is left to the task's success test.
-      const envs::RegionInfo& r = env.task().regions.at(s.region);
+      const envs::RegionInfo& r = task.regions.at(s.region);
       const Eigen::Vector3d p = env.GetState().objects.at(s.object).pos_w;
       return ((p - r.center_w).head<2>().cwiseAbs().array() < r.half_extent.head<2>().array()).all();
     }
@@ -127,12 +171,13 @@ std::string SkeletonString(const std::vector<Action>& skeleton) {
 // ran to its end or the episode ran out of steps.
 bool ExecutePlan(envs::Env& env, const TampPlan& plan, double track_step, Stepper* stepper, TampEpisode* ep,
                  Eigen::VectorXd* hold_q, std::string* first_problem) {
+  const envs::TaskInfo task = LiveTask(env);  // this episode's region centres (MW-Assembly's peg)
   for (const Segment& s : plan.segments) {
     const int before = ep->outcome.length;
     const bool in_time = ExecuteSegment(env, s, track_step, stepper, hold_q);
     ep->trace += fmt::format("{}{}:{}", ep->trace.empty() ? "" : " ", s.label, ep->outcome.length - before);
     if (!in_time) return false;
-    if (!CheckHolds(env, s)) {
+    if (!CheckHolds(env, task, s)) {
       if (first_problem->empty()) *first_problem = CheckFailure(s);
       return true;
     }
@@ -202,10 +247,18 @@ class TampMethodImpl final : public Method {
     const TampConfig config = TampParamTable().Read(ctx.params);
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<envs::Env> env = ctx.make_env();
-    TaskProblem(env->task(), env->GetState());  // fails the cell early, naming the task, when it has no problem
     int64_t index = 0;
     double plan_time_sum = 0;
+    // A task without a problem (methods/tamp/README.md, "Problems": RS-Door, MW-Hammer, MW-Disassemble) is a
+    // recorded failure, not a crash: every episode fails with fail.no_problem, and tamp.no_problem is 1.
+    const bool has_problem = HasTaskProblem(env->task().name);
+    recorder.Metric("tamp.no_problem", 0, has_problem ? 0.0 : 1.0);
     const EpisodeRunner run = [&](envs::Env& e, uint64_t seed) {
+      if (!has_problem) {
+        e.Reset(seed);
+        recorder.Metric("fail.no_problem", index++, 1.0);
+        return EpisodeOutcome{};
+      }
       const TampEpisode ep = RunTampEpisode(e, seed, config);
       recorder.Metric("tamp.plan_time_s", index, ep.plan_time_s);
       recorder.Metric("tamp.replans", index, ep.replans);
