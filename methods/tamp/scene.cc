@@ -38,6 +38,8 @@ TampScene::TampScene(const envs::Env& e)
     : env_(e), task_(LiveTask(e)), robot_(e.model(), e.arm_qpos_adr()), limits_(manipulation::ArmLimits(e)),
       arm_adr_(e.arm_qpos_adr()), world_(mj_makeData(e.model())) {
   const mjData* d = env_.data();
+  // Mocap bodies keep this episode's poses in the scratch world (MW-Assembly's peg is one; Load sets qpos only).
+  mj_copyData(world_.get(), e.model(), d);
   Eigen::Matrix3d site_rot;
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k) site_rot(r, k) = d->site_xmat[9 * env_.ee_site_id() + 3 * r + k];
