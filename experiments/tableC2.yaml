@@ -2,20 +2,23 @@
 # 10K training episodes; `psl-harness table experiments/tableC2.yaml` shows ours beside results/paper/tableC2.csv.
 #
 # The paper's rows: E2E (e2e), RAPS (raps), TAMP (tamp), SayCan (saycan), PSL (psl). This grid lists the methods
-# that run on the Sawyer today (envs/metaworld/README.md, "Methods"): tamp has no Meta-World problems yet and shows
-# as "not run"; scripted is our oracle reference row. Add them here when they land.
+# that run on the Sawyer today (envs/metaworld/README.md, "Methods"); scripted is our oracle reference row. tamp has
+# no MW-Hammer problem (a tool push): its Hammer cells record fail.no_problem for every episode (success 0; the
+# paper's TAMP also reads 0.0 there).
 name: tableC2
 description: "Table C.2: two-stage Meta-World tasks (MW-BinPick, MW-Assembly, MW-Hammer)"
 budget: quick
 fixed:
   rl.stddev_schedule: "linear(1.0,0.1,50%)"
 grid:
-  method: [e2e, psl, saycan, scripted]
+  method: [e2e, psl, saycan, scripted, tamp]
   task: [MW-BinPick, MW-Assembly, MW-Hammer]
   seed: budget
 # PSL runs Meta-World with action repeat 2 (200 env steps, 100 decisions; e2e's default is already 2). The
 # learners use the CPU setting of experiments/table2.yaml: psl on state_local with oracle target poses, teleport
 # between stages and no motion planning (the official code's training setup). e2e keeps its 500-step horizon
 # default (the official E2E episode length; e2e.horizon 0 would be PSL's 200).
+# TAMP is stochastic (samplers, planner): the paper averages it over 50 evaluations (App. E.3).
 methods:
   psl: {psl.obs: state_local, psl.action_repeat: 2, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
+  tamp: {eval_episodes: 50}
