@@ -67,16 +67,61 @@ std::vector<std::string> TaskNames() {
   return names;
 }
 
-bool HasTask(const std::string& name) { return Table().count(name) > 0; }
+bool HasTask(const std::string& name) {
+  return TaskOptionError(name).empty() && Table().count(ParseTaskRef(name).base) > 0;
+}
 
 std::unique_ptr<Env> MakeEnv(const std::string& name) {
-  auto it = Table().find(name);
-  if (it == Table().end()) throw std::invalid_argument(UnknownTaskMessage(name));
+  const TaskRef ref = ParseTaskRef(name);
+  auto it = Table().find(ref.base);
+  if (it == Table().end()) throw std::invalid_argument(UnknownTaskMessage(ref.base));
+  if (ref.goal >= 0) return MakeMujocoEnv(metaworld::MakeMetaWorldTask(ref.base, ref.goal));
   return it->second();
 }
 
+TaskRef ParseTaskRef(const std::string& name) {
+  TaskRef ref;
+  const size_t at = name.find('@');
+  ref.base = name.substr(0, at);
+  if (at == std::string::npos) return ref;
+  const std::string option = name.substr(at + 1);
+  const size_t eq = option.find('=');
+  const std::string key = option.substr(0, eq);
+  if (key != "goal" || eq == std::string::npos)
+    throw std::invalid_argument(fmt::format("task '{}': unknown option '{}' (valid: goal=N, a Meta-World goal "
+                                            "index 0-{})", name, option, metaworld::kNumGoals - 1));
+  if (ref.base.rfind("MW-", 0) != 0)
+    throw std::invalid_argument(fmt::format("task '{}': option 'goal' is for Meta-World (MW-*) tasks only", name));
+  const std::string value = option.substr(eq + 1);
+  size_t used = 0;
+  long goal = -1;
+  try {
+    goal = std::stol(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != value.size())
+    throw std::invalid_argument(fmt::format("task '{}': goal '{}' is not an integer (valid: 0-{})", name, value,
+                                            metaworld::kNumGoals - 1));
+  if (goal < 0 || goal >= metaworld::kNumGoals)
+    throw std::invalid_argument(fmt::format("task '{}': goal index {} is outside 0-{} (Meta-World has {} fixed goals "
+                                            "per task)", name, goal, metaworld::kNumGoals - 1, metaworld::kNumGoals));
+  ref.goal = static_cast<int>(goal);
+  return ref;
+}
+
+std::string TaskOptionError(const std::string& name) {
+  try {
+    ParseTaskRef(name);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
 EnvFactory MakeEnvFactory(const std::string& name) {
-  if (!HasTask(name)) throw std::invalid_argument(UnknownTaskMessage(name));
+  if (const std::string why = TaskOptionError(name); !why.empty()) throw std::invalid_argument(why);
+  if (!HasTask(name)) throw std::invalid_argument(UnknownTaskMessage(ParseTaskRef(name).base));
   return [name] { return MakeEnv(name); };
 }
 

@@ -131,8 +131,7 @@ Cell CellFromConfig(const nlohmann::json& config, const std::string& experiment,
   const nlohmann::json& task = config.at("task");
   if (!task.is_string()) BadConfig("task: expected a string");
   cell.task = task.get<std::string>();
-  if (std::find(schema.tasks.begin(), schema.tasks.end(), cell.task) == schema.tasks.end())
-    BadConfig(fmt::format("task: unknown task '{}'{}", cell.task, grid_yaml::DidYouMean(cell.task, schema.tasks)));
+  if (const std::string why = schema.TaskError(cell.task); !why.empty()) BadConfig("task: " + why);
   const nlohmann::json& seed = config.at("seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<int64_t>() >= 0))
     BadConfig(fmt::format("seed: expected a non-negative int, got {}", seed.dump()));

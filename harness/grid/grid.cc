@@ -28,7 +28,16 @@ std::vector<std::string> GridSchema::MethodNames() const {
   return names;
 }
 
-GridSchema RegistrySchema() { return {methods::Methods(), envs::TaskNames()}; }
+std::string GridSchema::TaskError(const std::string& name) const {
+  const std::string base = name.substr(0, name.find('@'));
+  if (std::find(tasks.begin(), tasks.end(), base) == tasks.end())
+    return fmt::format("unknown task '{}'{}", base, grid_yaml::DidYouMean(base, tasks));
+  if (base == name) return "";
+  if (!task_options) return fmt::format("unknown task '{}' (task options after '@' are not known here)", name);
+  return task_options(name);
+}
+
+GridSchema RegistrySchema() { return {methods::Methods(), envs::TaskNames(), envs::TaskOptionError}; }
 
 namespace {
 
@@ -120,9 +129,8 @@ void GridBuilder::CollectMethodsAndTasks() {
     std::string name = grid_yaml::ScalarText(value, file_, e.path, e.key_node);
     if (e.key == "task") {
       has_task = true;
-      if (std::find(schema_.tasks.begin(), schema_.tasks.end(), name) == schema_.tasks.end())
-        Fail(file_, LineOf(value, e.key_node), e.path,
-             fmt::format("unknown task '{}'{}", name, grid_yaml::DidYouMean(name, schema_.tasks)));
+      if (const std::string why = schema_.TaskError(name); !why.empty())
+        Fail(file_, LineOf(value, e.key_node), e.path, why);
       return;
     }
     const methods::MethodInfo* info = schema_.FindMethod(name);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -57,8 +58,13 @@ struct Grid {
 struct GridSchema {
   std::vector<methods::MethodInfo> methods;
   std::vector<std::string> tasks;
+  // Why a task name's '@' options are invalid ("" = valid; envs::TaskOptionError); unset: names with options are
+  // unknown tasks.
+  std::function<std::string(const std::string&)> task_options;
   const methods::MethodInfo* FindMethod(const std::string& name) const;
   std::vector<std::string> MethodNames() const;
+  // "" when `name` is a task (a registered name, optionally with valid options), else the error message.
+  std::string TaskError(const std::string& name) const;
 };
 // methods::Methods() and envs::TaskNames().
 GridSchema RegistrySchema();

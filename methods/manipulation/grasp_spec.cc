@@ -34,7 +34,9 @@ const GraspSpec& GraspSpecFor(const std::string& suite, const std::string& objec
   static const std::map<std::string, GraspSpec> specs = {
       // BinPick cube (half 0.02, origin at z 0.03 on the red bin's floor): tips at its centre (hand 0.075); carried
       // with its origin at 0.14 (bin walls 6 cm high), released 5 mm above its rest height in the blue bin.
-      {"cube", {0.0, 0.02, false, 2, 0.02, 0.14, 0.035, false}},
+      // The reset leaves it against a wall at the box's extremes: the first 7 cm of its lift (until its bottom
+      // clears the 6 cm walls by the checker's margin) are not checked.
+      {"cube", {0.0, 0.02, false, 2, 0.02, 0.14, 0.035, false, false, 0.07}},
       // Assembly wrench, gripped at its handle site 1 cm below the handle's centre line (hand 0.055); the ring
       // (outer radius ~0.067) carried at 0.16 over the 0.1 m peg top and let go with its origin at 0.06, on the
       // peg (the ring then drops to the table).

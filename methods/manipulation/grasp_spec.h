@@ -24,6 +24,8 @@ struct GraspSpec {
   bool handle_to_robot = false; // nuts: turn the handle toward the robot base while carrying (keeps the arm off
                                 // full stretch over the far pegs)
   bool square = false;          // square nut: the carried yaw must be 0 mod pi/2 to slide over the square peg
+  double lift_skip_m = 0;       // tamp: this much of the lift is not collision-checked (0: tamp's 2 cm), m: an
+                                // object that rests against a bin wall slides up along it (MW-BinPick's cube)
 };
 
 // The spec of a TaskInfo object name ("cube", "milk", "square_nut", ...). Throws std::invalid_argument naming

@@ -98,7 +98,7 @@ bool Refiner::PickSegments(int k, const Node& node, int o, const Grasp& g, const
   child->grasp_qpos = scene_.WithArm(node.qpos, q_grasp);
   const auto holding = scene_.Checker(child->grasp_qpos, o, -1, g.finger_half);
   const double lift_dz = std::max(0.03, spec.carry_z - g.obj_pos.z());
-  const Line up{g.hand_pos, g.hand_pos + Eigen::Vector3d(0, 0, lift_dz), g.hand_rot, kLiftSkipM};
+  const Line up{g.hand_pos, g.hand_pos + Eigen::Vector3d(0, 0, lift_dz), g.hand_rot, std::max(kLiftSkipM, spec.lift_skip_m)};
   if (!segments_->StraightPath(q_grasp, up, *holding, child->grasp_qpos, &lift))
     return Fail(k, PlanFailure::kIk, "pick.lift"), false;
   if (!segments_->Motion(*checkers.move, node.q, q_pre, deadline_, &transit))

@@ -27,8 +27,9 @@ constexpr double kMaxWristTurnUp = 3.2;    //   [kMaxWristTurn, kMaxWristTurnUp]
 constexpr size_t kGraspYaws = 3;           // grasp yaws per height (the smallest hand turns)
 constexpr double kGraspRaiseM = 0.005;     // grasp height samples: the spec's, then +5 mm, +10 mm
 // A robot that holds its orientation (the Sawyer) cannot turn its claws away from a wall: its grasps also slide
-// along the closing axis by these amounts (the open pads are 8.8 cm apart, MW's cube 4 cm wide), m.
-constexpr double kClosingShiftsM[] = {0.0, 0.01, -0.01, 0.02, -0.02};
+// along the closing axis (the open pads are 8.8 cm apart, MW's cube 4 cm wide) and across it (the pads are 3 cm
+// wide), m: (along, across) pairs, the likeliest first.
+constexpr double kGraspShiftsM[][2] = {{0, 0}, {0.01, 0}, {-0.01, 0}, {0, 0.01}, {0, -0.01}, {0.02, 0}, {-0.02, 0}};
 constexpr double kCentreJitterM = 0.01;    // Meta-World bins: later placement samples within 1 cm of the centre
 
 // Half the object's width between the fingers of grasp g: the extent, along the closing axis, of the object's
@@ -141,17 +142,18 @@ std::vector<Grasp> SampleGrasps(const TampScene& scene, const Qpos& qpos, int ob
   const std::vector<double> turns = GraspTurns(scene, spec, obj_q);
   // The kGraspYaws smallest turns at one height before the next height: the spec's grasp height first, then a few
   // mm higher (the fingertips of a low grasp may not clear the table). A fixed-orientation robot: its one turn at
-  // the spec's height, slid along the closing axis (kClosingShiftsM), then higher.
-  std::vector<double> shifts{0.0};
-  if (scene.fixed_orientation()) shifts.assign(std::begin(kClosingShiftsM), std::end(kClosingShiftsM));
-  const int per_height = static_cast<int>(turns.size() * shifts.size());
+  // the spec's height, slid along and across the closing axis (kGraspShiftsM), then higher.
+  const int shifts = scene.fixed_orientation() ? static_cast<int>(std::size(kGraspShiftsM)) : 1;
+  const int per_height = static_cast<int>(turns.size()) * shifts;
   std::vector<Grasp> out;
   for (int i = 0; static_cast<int>(out.size()) < n && !turns.empty() && i < 3 * per_height; ++i) {
     Grasp g;
     g.hand_rot = RotZ(turns[i % turns.size()]) * scene.down_rot();
-    const double shift = shifts[(i % per_height) / turns.size()];
-    g.hand_pos = ref + Eigen::Vector3d(0, 0, spec.grip_dz + kGraspRaiseM * (i / per_height)) +
-                 shift * (g.hand_rot * scene.closing_local());
+    const double* shift = kGraspShiftsM[(i % per_height) / turns.size()];
+    const Eigen::Vector3d along = g.hand_rot * scene.closing_local();
+    const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(along).normalized();
+    g.hand_pos = ref + Eigen::Vector3d(0, 0, spec.grip_dz + kGraspRaiseM * (i / per_height)) + shift[0] * along +
+                 shift[1] * across;
     g.obj_pos = obj_p;
     g.obj_quat = obj_q;
     g.hover_m = manipulation::PreGraspHeight(spec, obj_p.z(), g.hand_pos.z());

@@ -283,6 +283,27 @@ TEST(MetaWorldBadInput, GoalIndexOutsideZeroToFortyNine) {
   EXPECT_NO_THROW(MakeMetaWorldTask("MW-Hammer", 49));
 }
 
+// The registry's task option "@goal=N" builds the task with that fixed goal: every episode, whatever its seed.
+TEST(MetaWorldBadInput, GoalOptionFixesTheGoalAndOutOfRangeThrows) {
+  const auto fixed = envs::MakeEnv("MW-Hammer@goal=7");
+  const auto direct = envs::MakeMujocoEnv(MakeMetaWorldTask("MW-Hammer", 7));
+  for (uint64_t seed : {3, 11}) {
+    fixed->Reset(seed);
+    direct->Reset(seed + 1);
+    EXPECT_EQ(fixed->GetState().objects[0].pos_w, direct->GetState().objects[0].pos_w) << seed;
+  }
+  EXPECT_TRUE(envs::HasTask("MW-Hammer@goal=49"));
+  EXPECT_FALSE(envs::HasTask("MW-Hammer@goal=50"));
+  for (const char* bad : {"MW-Hammer@goal=50", "MW-Hammer@goal=", "MW-Hammer@goals=1", "RS-Lift@goal=1"}) {
+    try {
+      envs::MakeEnvFactory(bad);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(MetaWorldBadInput, UnknownTaskNamesTheValidOnes) {
   try {
     MakeMetaWorldTask("MW-Basketball");
