@@ -26,6 +26,16 @@
 #include "methods/seq/sequencer.h"
 
 namespace harness::cli {
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+
 namespace {
 
 struct PlanBenchArgs {
@@ -40,14 +50,6 @@ struct PlanBenchArgs {
   std::string exec = "track";
   bool json = false;
 };
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
 
 // A configuration inside the limits with `clearance` under MuJoCo's collision model.
 Eigen::VectorXd SampleClear(const planning::JointLimits& limits, const planning::CollisionChecker& clear,

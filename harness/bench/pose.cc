@@ -31,14 +31,6 @@ struct PoseBenchArgs {
   bool json = false;
 };
 
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
-
 // The region an object owns, or -1.
 int RegionOf(const envs::TaskInfo& task, int object) {
   for (size_t r = 0; r < task.regions.size(); ++r)

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   harness::cli::AddBenchPoseCommand(*bench);
   harness::cli::AddBenchPlanCommand(*bench);
   harness::cli::AddBenchLearnCommand(*bench);
+  harness::cli::AddBenchSeqCommand(*bench);
   harness::cli::AddBenchAllCommand(*bench);
   try {
     app.parse(argc, argv);

@@ -7,6 +7,7 @@
 #include "methods/manipulation/arm_state.h"
 #include "methods/planning/pointcloud_checker.h"
 #include "methods/planning/sim_checker.h"
+#include "methods/seq/seq_times.h"
 
 namespace methods::seq {
 namespace {
@@ -74,10 +75,15 @@ std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionC
   return checker;
 }
 
-MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context) {
+MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context,
+                                const planning::CollisionChecker* checker) {
   const Eigen::VectorXd q_start = ArmJoints(*env_);
   if (!config_.motion_plan) return Execute({q_start, q_goal}, context.held_object);
-  const std::unique_ptr<planning::CollisionChecker> checker = MakeChecker(context);
+  std::unique_ptr<planning::CollisionChecker> own;
+  if (!checker) {
+    own = MakeChecker(context);
+    checker = own.get();
+  }
   planning::JointPlannerConfig pc;
   pc.planner = config_.planner;
   pc.time_s = config_.plan_time;
@@ -98,6 +104,7 @@ MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionConte
 }
 
 MotionOutcome ArmMotion::Execute(const std::vector<Eigen::VectorXd>& path, int held_object) {
+  const double t0 = ThreadCpuSeconds();
   MotionOutcome out;
   out.status = planning::PlanStatus::kSolved;
   const double gripper = held_object >= 0 ? 1.0 : -1.0;  // keep holding, or keep the fingers open
@@ -118,6 +125,7 @@ MotionOutcome ArmMotion::Execute(const std::vector<Eigen::VectorXd>& path, int h
     }
   }
   out.goal_error_rad = (ArmJoints(*env_) - goal).cwiseAbs().maxCoeff();
+  out.exec_cpu_s = ThreadCpuSeconds() - t0;
   return out;
 }
 

@@ -33,6 +33,7 @@ struct MotionOutcome {
   double reward = 0;                // sum of rewards over those steps
   bool success = false;             // env success at any of those steps
   bool start_escaped = false;       // the start was in contact and was left through the escape ball
+  double exec_cpu_s = 0;            // CPU time of the execution (this thread), s
 };
 
 class ArmMotion {
@@ -45,7 +46,9 @@ class ArmMotion {
   // The checker seq.collision names, for the env's current state.
   std::unique_ptr<planning::CollisionChecker> MakeChecker(const MotionContext& context) const;
   // Plans from the current arm joints to q_goal and executes; a failed plan leaves the robot where it was.
-  MotionOutcome MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context);
+  // `checker`: MakeChecker(context) for the current state when the caller has it already (built here when null).
+  MotionOutcome MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context,
+                       const planning::CollisionChecker* checker = nullptr);
   // Executes a given path (first waypoint = current joints) with seq.exec.
   MotionOutcome Execute(const std::vector<Eigen::VectorXd>& path, int held_object);
 

@@ -11,11 +11,19 @@
 namespace methods::seq {
 
 SceneSnapshot VisionSnapshot(envs::Env& env, const VisionViews& views) {
+  return SnapshotFromFrames(env, RenderViews(env, views), views);
+}
+
+std::vector<envs::Frame> RenderViews(envs::Env& env, const VisionViews& views) {
   std::vector<envs::Frame> frames;
   for (const std::string& camera : views.cameras) {
     envs::CameraRequest request{camera, views.width, views.height, /*rgb=*/false, /*depth=*/true, /*seg=*/true};
     frames.push_back(env.Render(request));
   }
+  return frames;
+}
+
+SceneSnapshot SnapshotFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames, const VisionViews& views) {
   const int n = static_cast<int>(env.task().objects.size());
   vision::SceneEstimate estimate = vision::EstimateScene(frames, n, views.estimate);
   if (views.model_center_offset && views.estimate.estimator == vision::PositionEstimator::kBoxCenter) {

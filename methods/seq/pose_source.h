@@ -41,9 +41,13 @@ struct SceneSnapshot {
   vision::LabelledCloud cloud;                               // robot-free scene cloud (vision only; empty in oracle)
 };
 
-// Renders the views (depth + segmentation) and estimates every object's position. Throws std::invalid_argument
-// for a camera the task cannot render.
+// Renders the views (depth + segmentation) and estimates every object's position: RenderViews, then
+// SnapshotFromFrames. Throws std::invalid_argument for a camera the task cannot render.
 SceneSnapshot VisionSnapshot(envs::Env& env, const VisionViews& views);
+// The views' depth + segmentation frames, rendered now.
+std::vector<envs::Frame> RenderViews(envs::Env& env, const VisionViews& views);
+// Every object's position (and the robot-free cloud) from frames RenderViews made for `views` at the env's state.
+SceneSnapshot SnapshotFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames, const VisionViews& views);
 // Sim truth: the origin of each object's body (world frame).
 SceneSnapshot OracleSnapshot(const envs::Env& env);
 

@@ -115,7 +115,10 @@ envs::StepResult Sequencer::Step(const Eigen::VectorXd& action) {
   ++stage_steps_;
   StageStats& st = stats_[stage_];
   ++st.steps;
+  const double t = ThreadCpuSeconds();
   const StageView view = MakeView(r.obs);
+  times_.condition_s += (ThreadCpuSeconds() - t);
+  ++times_.steps;
   const bool condition = mode_ == StageEndMode::kConditionOrTimeout &&
                          ConditionEnd(plan_[stage_].condition, thresholds_)(view);
   const bool timeout = Timeout(config_.stage_timeout)(view);
@@ -171,13 +174,26 @@ Eigen::Vector3d Sequencer::StageTargetPosition(const SeqStep& step, const SceneS
   return p;
 }
 
+SceneSnapshot Sequencer::TimedSnapshot(const VisionViews& views, bool vision) {
+  if (!vision) return OracleSnapshot(*env_);
+  double t = ThreadCpuSeconds();
+  const std::vector<envs::Frame> frames = RenderViews(*env_, views);
+  times_.render_s += (ThreadCpuSeconds() - t);
+  t = ThreadCpuSeconds();
+  SceneSnapshot snap = SnapshotFromFrames(*env_, frames, views);
+  times_.estimate_s += (ThreadCpuSeconds() - t);
+  return snap;
+}
+
 void Sequencer::BeginStage(envs::StepResult* fold) {
+  const double t_stage = ThreadCpuSeconds();
+  const double parts_before = times_.StageTotal();
   const SeqStep& step = plan_[stage_];
   StageStats& st = stats_[stage_];
   stage_steps_ = 0;
   const bool need_cloud =
       config_.pose == PoseSource::kVision || (config_.motion_plan && config_.collision == Collision::kPointcloud);
-  SceneSnapshot snap = need_cloud ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
+  SceneSnapshot snap = TimedSnapshot(views_, need_cloud);
   // The table, bins and pegs don't move: the first cloud's scene points stay in the planner's scene, so that
   // what the arm hides later is still an obstacle.
   if (need_cloud && static_scene_.empty()) static_scene_ = snap.cloud.PointsWithLabel(vision::kLabelScene);
@@ -197,34 +213,23 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   context.held_object = carries && last_grasped_ >= 0 && env_->IsGrasped(last_grasped_) ? last_grasped_ : -1;
   context.target_object = step.condition == Condition::kGrasp ? step.object : -1;
   context.cloud = &snap.cloud;
+  double t = ThreadCpuSeconds();
   const std::unique_ptr<planning::CollisionChecker> checker =
       config_.motion_plan ? motion_->MakeChecker(context) : nullptr;
-  const auto collision_free = [&](const Eigen::VectorXd& q) { return !checker || checker->IsValid(q); };
-  const envs::IkOptions ik_options = SeqIkOptions();
-  envs::Rng ik_rng = IkRng(episode_seed_, stage_, 0);
-  envs::IkResult ik = ik_->Solve({target_.pos_w, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
-                                 collision_free);
-  // A held object that hangs far below the hand (a tall box grasped by its top) can put the fixed place pre-pose
-  // into the bin floor: raise the pre-pose until a collision-free goal exists (the official pose is kept
-  // whenever it is collision-free, so learners that grasp near the centre see no change).
-  int raise_step = 0;
-  for (double raise = kPlaceRaiseStep; !ik && context.held_object >= 0 && raise <= kPlaceRaiseMax + 1e-9;
-       raise += kPlaceRaiseStep) {
-    const Eigen::Vector3d raised = target_.pos_w + Eigen::Vector3d(0, 0, raise);
-    ik_rng = IkRng(episode_seed_, stage_, ++raise_step);
-    envs::IkResult again = ik_->Solve({raised, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
-                                      collision_free);
-    if (!again) continue;
-    ik = std::move(again);
-    target_.pos_w = raised;  // only a raise that worked moves the target (a failure reports the planned pose)
-    st.target_raise_m = raise;
-  }
+  times_.checker_s += (ThreadCpuSeconds() - t);
+  t = ThreadCpuSeconds();
+  const envs::IkResult ik = SolveStageIk(checker.get(), context.held_object >= 0, &st);
+  times_.ik_s += (ThreadCpuSeconds() - t);
   if (!ik) {
     st.ik_failures = 1;
     st.failure = planning::AsString(planning::PlanStatus::kNoIk);
   } else {
-    // Move, and fold the motion's env steps into the caller's result.
+    // Move (with the checker the IK used: same context, same state), and fold the motion's env steps into the
+    // caller's result.
+    t = ThreadCpuSeconds();
     const MotionOutcome m = motion_->MoveTo(ik.q, context);
+    times_.exec_s += m.exec_cpu_s;
+    times_.plan_s += (ThreadCpuSeconds() - t) - m.exec_cpu_s;
     st.plan_time_s = m.plan_time_s;
     st.motion_steps = m.env_steps;
     if (m.status != planning::PlanStatus::kSolved) {
@@ -242,9 +247,34 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   st.reached = st.failure.empty() && st.reach_error_m < kReachTolerance;
   // The stage's reference state for its condition.
   const int object = StageObject();
-  const SceneSnapshot now = Snapshot(views_);
+  const SceneSnapshot now = TimedSnapshot(views_, config_.pose == PoseSource::kVision);
   if (auto p = ObjectPosition(now, object)) object_start_w_ = *p;
   joint_start_ = FirstJointReading(*env_);
+  ++times_.transitions;
+  times_.stage_other_s += (ThreadCpuSeconds() - t_stage) - (times_.StageTotal() - parts_before);
+}
+
+envs::IkResult Sequencer::SolveStageIk(const planning::CollisionChecker* checker, bool holding, StageStats* st) {
+  const auto collision_free = [&](const Eigen::VectorXd& q) { return !checker || checker->IsValid(q); };
+  const envs::IkOptions ik_options = SeqIkOptions();
+  envs::Rng ik_rng = IkRng(episode_seed_, stage_, 0);
+  envs::IkResult ik = ik_->Solve({target_.pos_w, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
+                                 collision_free);
+  // A held object that hangs far below the hand (a tall box grasped by its top) can put the fixed place pre-pose
+  // into the bin floor: raise the pre-pose until a collision-free goal exists (the official pose is kept
+  // whenever it is collision-free, so learners that grasp near the centre see no change).
+  int raise_step = 0;
+  for (double raise = kPlaceRaiseStep; !ik && holding && raise <= kPlaceRaiseMax + 1e-9; raise += kPlaceRaiseStep) {
+    const Eigen::Vector3d raised = target_.pos_w + Eigen::Vector3d(0, 0, raise);
+    ik_rng = IkRng(episode_seed_, stage_, ++raise_step);
+    envs::IkResult again = ik_->Solve({raised, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
+                                      collision_free);
+    if (!again) continue;
+    ik = std::move(again);
+    target_.pos_w = raised;  // only a raise that worked moves the target (a failure reports the planned pose)
+    st->target_raise_m = raise;
+  }
+  return ik;
 }
 
 StageView Sequencer::MakeView(const envs::Obs& obs) {

@@ -24,6 +24,7 @@
 #include "methods/seq/motion.h"
 #include "methods/seq/config.h"
 #include "methods/seq/pose_source.h"
+#include "methods/seq/seq_times.h"
 #include "methods/seq/stage_end.h"
 #include "methods/seq/target.h"
 
@@ -100,9 +101,17 @@ class Sequencer {
   // seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
   std::map<std::string, double> Metrics() const;
   envs::Env& env() { return *env_; }
+  // Wall time per part since construction or the last ClearTimes() (bench seq).
+  const SeqTimes& times() const { return times_; }
+  void ClearTimes() { times_ = SeqTimes{}; }
 
  private:
   void BeginStage(envs::StepResult* fold);
+  // Snapshot of the scene at stage transitions, vision (render + estimate timed apart) or oracle.
+  SceneSnapshot TimedSnapshot(const VisionViews& views, bool vision);
+  // IK to target_ whose solution `checker` accepts (any when null); a held object raises the place pre-pose when
+  // no goal is free (kPlaceRaiseStep, moves target_, records st->target_raise_m).
+  envs::IkResult SolveStageIk(const planning::CollisionChecker* checker, bool holding, StageStats* st);
   // The scene as seq.pose sees it: sim state, or the given views (vision).
   SceneSnapshot Snapshot(const VisionViews& views) const;
   std::optional<Eigen::Vector3d> ObjectPosition(const SceneSnapshot& snap, int object);
@@ -134,6 +143,7 @@ class Sequencer {
                                  // occludes later (vision collision checking)
   std::vector<std::optional<Eigen::Vector3d>> cached_pos_;  // last seen estimate per object (vision occlusion)
   std::vector<StageStats> stats_;
+  SeqTimes times_;
 };
 
 }  // namespace methods::seq
