@@ -4,7 +4,7 @@
 // 4 stage transitions (grasp region, place region per object). Two settings run on the same seeds:
 // the baseline (seq.pose oracle, seq.motion_plan false, seq.exec teleport: the official training setting) and the
 // full module (by default vision, motion planning on the point cloud, tracked execution: the paper's). Per part
-// (methods/seq/seq_times.h) the mean and median CPU seconds per episode (this thread: on a shared machine wall
+// (methods/seq/seq_times.h) the mean and median CPU seconds per episode (CLOCK_PROCESS_CPUTIME_ID: on a shared machine wall
 // time mostly measures the others' load; "total_wall" is the episode's wall time); "caller_steps" is the env
 // stepping of the caller's actions (the same work in both); the overhead is the full module's mean episode CPU
 // time minus the baseline's. Also the fraction of stage moves that reached their target, so that speed is not bought with
@@ -51,6 +51,7 @@ void AddEpisode(const seq::SeqTimes& t, double total_s, double wall_s, PartSecon
   (*parts)["ik"].push_back(t.ik_s);
   (*parts)["plan"].push_back(t.plan_s);
   (*parts)["exec"].push_back(t.exec_s);
+  (*parts)["reference"].push_back(t.reference_s);
   (*parts)["stage_other"].push_back(t.stage_other_s);
   (*parts)["condition"].push_back(condition);
   (*parts)["caller_steps"].push_back(total_s - stages - condition);
@@ -75,12 +76,12 @@ nlohmann::json RunSetting(const std::string& task, const seq::SeqConfig& config,
   for (int e = 0; e < episodes; ++e) {
     sequencer.ClearTimes();
     const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = seq::ThreadCpuSeconds();
+    const double c0 = seq::CpuSeconds();
     sequencer.Reset(static_cast<uint64_t>(e));
     int k = 0;
     for (; k < env->task().horizon; ++k)
       if (sequencer.Step(zero).terminated) break;
-    AddEpisode(sequencer.times(), seq::ThreadCpuSeconds() - c0,
+    AddEpisode(sequencer.times(), seq::CpuSeconds() - c0,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), &parts);
     steps += k;
     moves += sequencer.stage() + 1;  // the stages begun: each had one move

@@ -104,7 +104,7 @@ MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionConte
 }
 
 MotionOutcome ArmMotion::Execute(const std::vector<Eigen::VectorXd>& path, int held_object) {
-  const double t0 = ThreadCpuSeconds();
+  const double t0 = CpuSeconds();
   MotionOutcome out;
   out.status = planning::PlanStatus::kSolved;
   const double gripper = held_object >= 0 ? 1.0 : -1.0;  // keep holding, or keep the fingers open
@@ -125,7 +125,7 @@ MotionOutcome ArmMotion::Execute(const std::vector<Eigen::VectorXd>& path, int h
     }
   }
   out.goal_error_rad = (ArmJoints(*env_) - goal).cwiseAbs().maxCoeff();
-  out.exec_cpu_s = ThreadCpuSeconds() - t0;
+  out.exec_cpu_s = CpuSeconds() - t0;
   return out;
 }
 

@@ -33,7 +33,7 @@ struct MotionOutcome {
   double reward = 0;                // sum of rewards over those steps
   bool success = false;             // env success at any of those steps
   bool start_escaped = false;       // the start was in contact and was left through the escape ball
-  double exec_cpu_s = 0;            // CPU time of the execution (this thread), s
+  double exec_cpu_s = 0;            // CPU time of the execution (the process, all threads), s
 };
 
 class ArmMotion {

@@ -115,9 +115,9 @@ envs::StepResult Sequencer::Step(const Eigen::VectorXd& action) {
   ++stage_steps_;
   StageStats& st = stats_[stage_];
   ++st.steps;
-  const double t = ThreadCpuSeconds();
+  const double t = CpuSeconds();
   const StageView view = MakeView(r.obs);
-  times_.condition_s += (ThreadCpuSeconds() - t);
+  times_.condition_s += (CpuSeconds() - t);
   ++times_.steps;
   const bool condition = mode_ == StageEndMode::kConditionOrTimeout &&
                          ConditionEnd(plan_[stage_].condition, thresholds_)(view);
@@ -176,21 +176,22 @@ Eigen::Vector3d Sequencer::StageTargetPosition(const SeqStep& step, const SceneS
 
 SceneSnapshot Sequencer::TimedSnapshot(const VisionViews& views, bool vision) {
   if (!vision) return OracleSnapshot(*env_);
-  double t = ThreadCpuSeconds();
+  double t = CpuSeconds();
   const std::vector<envs::Frame> frames = RenderViews(*env_, views);
-  times_.render_s += (ThreadCpuSeconds() - t);
-  t = ThreadCpuSeconds();
+  times_.render_s += (CpuSeconds() - t);
+  t = CpuSeconds();
   SceneSnapshot snap = SnapshotFromFrames(*env_, frames, views);
-  times_.estimate_s += (ThreadCpuSeconds() - t);
+  times_.estimate_s += (CpuSeconds() - t);
   return snap;
 }
 
 void Sequencer::BeginStage(envs::StepResult* fold) {
-  const double t_stage = ThreadCpuSeconds();
+  const double t_stage = CpuSeconds();
   const double parts_before = times_.StageTotal();
   const SeqStep& step = plan_[stage_];
   StageStats& st = stats_[stage_];
   stage_steps_ = 0;
+  view_object_ = -1;  // the motion moved the arm (and maybe the object): the condition views start afresh
   const bool need_cloud =
       config_.pose == PoseSource::kVision || (config_.motion_plan && config_.collision == Collision::kPointcloud);
   SceneSnapshot snap = TimedSnapshot(views_, need_cloud);
@@ -213,23 +214,23 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   context.held_object = carries && last_grasped_ >= 0 && env_->IsGrasped(last_grasped_) ? last_grasped_ : -1;
   context.target_object = step.condition == Condition::kGrasp ? step.object : -1;
   context.cloud = &snap.cloud;
-  double t = ThreadCpuSeconds();
+  double t = CpuSeconds();
   const std::unique_ptr<planning::CollisionChecker> checker =
       config_.motion_plan ? motion_->MakeChecker(context) : nullptr;
-  times_.checker_s += (ThreadCpuSeconds() - t);
-  t = ThreadCpuSeconds();
+  times_.checker_s += (CpuSeconds() - t);
+  t = CpuSeconds();
   const envs::IkResult ik = SolveStageIk(checker.get(), context.held_object >= 0, &st);
-  times_.ik_s += (ThreadCpuSeconds() - t);
+  times_.ik_s += (CpuSeconds() - t);
   if (!ik) {
     st.ik_failures = 1;
     st.failure = planning::AsString(planning::PlanStatus::kNoIk);
   } else {
     // Move (with the checker the IK used: same context, same state), and fold the motion's env steps into the
     // caller's result.
-    t = ThreadCpuSeconds();
-    const MotionOutcome m = motion_->MoveTo(ik.q, context);
+    t = CpuSeconds();
+    const MotionOutcome m = motion_->MoveTo(ik.q, context, checker.get());
     times_.exec_s += m.exec_cpu_s;
-    times_.plan_s += (ThreadCpuSeconds() - t) - m.exec_cpu_s;
+    times_.plan_s += (CpuSeconds() - t) - m.exec_cpu_s;
     st.plan_time_s = m.plan_time_s;
     st.motion_steps = m.env_steps;
     if (m.status != planning::PlanStatus::kSolved) {
@@ -245,13 +246,18 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   }
   st.reach_error_m = (fold->obs.ee_pos_w - target_.pos_w).norm();
   st.reached = st.failure.empty() && st.reach_error_m < kReachTolerance;
-  // The stage's reference state for its condition.
+  // The stage's reference state for its condition: the object's position where the condition compares with it
+  // (grasp: risen, push: moved), from the same views as the per-step checks.
   const int object = StageObject();
-  const SceneSnapshot now = TimedSnapshot(views_, config_.pose == PoseSource::kVision);
-  if (auto p = ObjectPosition(now, object)) object_start_w_ = *p;
+  const bool reads_start = step.condition == Condition::kGrasp || step.condition == Condition::kPush;
+  if (object >= 0 && reads_start && mode_ == StageEndMode::kConditionOrTimeout) {
+    t = CpuSeconds();
+    if (auto p = ConditionPosition(object)) object_start_w_ = *p;
+    times_.reference_s += CpuSeconds() - t;
+  }
   joint_start_ = FirstJointReading(*env_);
   ++times_.transitions;
-  times_.stage_other_s += (ThreadCpuSeconds() - t_stage) - (times_.StageTotal() - parts_before);
+  times_.stage_other_s += (CpuSeconds() - t_stage) - (times_.StageTotal() - parts_before);
 }
 
 envs::IkResult Sequencer::SolveStageIk(const planning::CollisionChecker* checker, bool holding, StageStats* st) {
@@ -277,19 +283,37 @@ envs::IkResult Sequencer::SolveStageIk(const planning::CollisionChecker* checker
   return ik;
 }
 
+std::optional<Eigen::Vector3d> Sequencer::ConditionPosition(int object) {
+  if (config_.pose != PoseSource::kVision) return ObjectPosition(OracleSnapshot(*env_), object);
+  // The views are rendered again only once the object has moved: until then they would show the same object
+  // (only the arm's occlusion changes, and the estimate's own spread is a few mm).
+  const Eigen::Vector3d body = BodyPosition(*env_, object);
+  if (view_object_ == object && (body - view_body_w_).norm() < kViewStillM) return view_pos_;
+  view_pos_ = ObjectPosition(Snapshot(condition_views_), object);
+  view_object_ = object;
+  view_body_w_ = body;
+  return view_pos_;
+}
+
 StageView Sequencer::MakeView(const envs::Obs& obs) {
   StageView v;
   v.stage_steps = stage_steps_;
   v.grip_pos_w = obs.ee_pos_w;
   const int object = StageObject();
   if (object >= 0) {
-    const SceneSnapshot snap = Snapshot(condition_views_);
-    const std::optional<Eigen::Vector3d> p = ObjectPosition(snap, object);
-    if (p) v.object_pos_w = *p;
     v.object_caged = env_->IsGrasped(object);
-    // A grasp's lift counts from where the object was when the fingers caged it: an object still settling when
-    // the stage began (MW-Hammer's hammer rises out of the table in its first steps) does not count as lifted.
-    if (p && !v.object_caged && plan_[stage_].condition == Condition::kGrasp) object_start_w_ = *p;
+    // The views are rendered only when the condition needs the position (timeout-only stages never do): a grasp
+    // not yet caged for its reference, since its lift counts from where the object was when the fingers caged it
+    // (an object still settling when the stage began, MW-Hammer's hammer rising out of the table, does not count
+    // as lifted); a caged grasp, a released place and a push for their test.
+    const Condition c = plan_[stage_].condition;
+    if (mode_ == StageEndMode::kConditionOrTimeout) {
+      if (c == Condition::kGrasp && !v.object_caged) {
+        if (auto p = ConditionPosition(object)) object_start_w_ = *p;
+      } else if (ConditionReadsObjectPosition(c, v.object_caged)) {
+        if (auto p = ConditionPosition(object)) v.object_pos_w = *p;
+      }
+    }
   }
   const SeqStep& step = plan_[stage_];
   v.object_start_w = object_start_w_;

@@ -74,6 +74,9 @@ class Sequencer {
   // kPlaceRaiseMax, m.
   static constexpr double kPlaceRaiseStep = 0.02;
   static constexpr double kPlaceRaiseMax = 0.12;
+  // The per-step condition views are rendered again once the stage's object has moved this far, m (the vision
+  // estimate's own median error is 3-5 mm: methods/vision/README.md).
+  static constexpr double kViewStillM = 0.001;
 
   // env must outlive the sequencer. plan must be non-empty (std::invalid_argument otherwise).
   Sequencer(envs::Env* env, std::vector<SeqStep> plan, SeqConfig config,
@@ -117,6 +120,9 @@ class Sequencer {
   std::optional<Eigen::Vector3d> ObjectPosition(const SceneSnapshot& snap, int object);
   Eigen::Vector3d StageTargetPosition(const SeqStep& step, const SceneSnapshot& snap);
   StageView MakeView(const envs::Obs& obs);
+  // The object's position for the stage condition: vision on condition_views_ (rendered again only once the
+  // object's body moved kViewStillM since the last rendering in this stage), or the sim (oracle).
+  std::optional<Eigen::Vector3d> ConditionPosition(int object);
   int StageObject() const;
 
   envs::Env* env_;
@@ -144,6 +150,11 @@ class Sequencer {
   std::vector<std::optional<Eigen::Vector3d>> cached_pos_;  // last seen estimate per object (vision occlusion)
   std::vector<StageStats> stats_;
   SeqTimes times_;
+  // The condition views' last estimate in this stage (vision): of object view_object_ (-1: none yet), with the
+  // object's body at view_body_w_ then.
+  int view_object_ = -1;
+  std::optional<Eigen::Vector3d> view_pos_;
+  Eigen::Vector3d view_body_w_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace methods::seq

@@ -41,6 +41,16 @@ bool PlaceHolds(const StageView& v, const StageThresholds& t) {
          (v.grip_pos_w - v.object_pos_w).norm() > t.gripper_away_m;
 }
 
+bool ConditionReadsObjectPosition(Condition c, bool object_caged) {
+  switch (c) {
+    case Condition::kGrasp: return object_caged;    // GraspHolds: caged && risen
+    case Condition::kPlace: return !object_caged;   // PlaceHolds: !caged && inside && away
+    case Condition::kPush: return true;
+    case Condition::kOpen: case Condition::kClose: case Condition::kTurn: return false;
+  }
+  throw std::logic_error("ConditionReadsObjectPosition: unhandled condition");
+}
+
 StageEnd ConditionEnd(Condition c, const StageThresholds& t) {
   switch (c) {
     case Condition::kGrasp: return StageEnd([t](const StageView& v) { return GraspHolds(v, t); }, "grasp");

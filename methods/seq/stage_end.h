@@ -62,6 +62,11 @@ StageEnd And(StageEnd a, StageEnd b);
 // Always false: a stage that only the episode horizon ends.
 StageEnd Never();
 
+// False when condition `c` cannot depend on StageView::object_pos_w for this value of object_caged (grasp needs
+// the object caged first, place needs it released, open/close/turn read joints only): the caller may then skip
+// estimating the object's position (the Sequencer's per-step vision renders).
+bool ConditionReadsObjectPosition(Condition c, bool object_caged);
+
 // The individual tests, for callers that want the reason.
 bool GraspHolds(const StageView& v, const StageThresholds& t);
 bool PlaceHolds(const StageView& v, const StageThresholds& t);
