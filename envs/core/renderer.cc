@@ -94,6 +94,14 @@ static void EnsureContext(mjModel* model, std::unique_ptr<Renderer::Gl>* gl_ptr,
   if (gl->con.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo offscreen buffer unavailable");
 }
 
+// The depth buffer just read into gl->depth, as metric depth into `frame`.
+static void StoreDepth(const mjModel* model, Renderer::Gl* gl, int w, int h, Frame* frame) {
+  const double near_m = model->vis.map.znear * model->stat.extent;
+  const double far_m = model->vis.map.zfar * model->stat.extent;
+  for (float& z : gl->depth) z = static_cast<float>(LinearizeDepth(z, near_m, far_m));
+  FlipRowsInto(gl->depth, w, h, 1, &frame->depth_m);
+}
+
 // Colour pass: RGB and/or metric depth into `frame`.
 static void RenderColorDepth(const mjModel* model, Renderer::Gl* gl, const mjrRect& viewport, bool rgb, bool depth,
                              Frame* frame) {
@@ -104,18 +112,15 @@ static void RenderColorDepth(const mjModel* model, Renderer::Gl* gl, const mjrRe
   gl->depth.resize(static_cast<size_t>(w) * h);
   mjr_readPixels(rgb ? gl->rgb.data() : nullptr, depth ? gl->depth.data() : nullptr, viewport, &gl->con);
   if (rgb) FlipRowsInto(gl->rgb, w, h, 3, &frame->rgb);
-  if (depth) {
-    const double near_m = model->vis.map.znear * model->stat.extent;
-    const double far_m = model->vis.map.zfar * model->stat.extent;
-    for (float& z : gl->depth) z = static_cast<float>(LinearizeDepth(z, near_m, far_m));
-    FlipRowsInto(gl->depth, w, h, 1, &frame->depth_m);
-  }
+  if (depth) StoreDepth(model, gl, w, h, frame);
 }
 
 // Segmentation pass: every visual geom is drawn flat in colour segid+1 (0 = background), then mapped through
 // the scene's geom list to model geoms and on to segmentation ids.
-static void RenderSegmentation(const std::vector<int32_t>& seg_of_geom, Renderer::Gl* gl, const mjrRect& viewport,
-                               Frame* frame) {
+// With `depth`, the same pass's depth buffer gives the metric depth too (the geometry and the depth test are the
+// colour pass's, so the values are the same: RendererTest.DepthFromTheSegmentationPassEqualsTheColourPass).
+static void RenderSegmentation(const mjModel* model, const std::vector<int32_t>& seg_of_geom, Renderer::Gl* gl,
+                               const mjrRect& viewport, bool depth, Frame* frame) {
   const int w = viewport.width, h = viewport.height;
   gl->seg_of_segid.assign(gl->scene.ngeom + 1, -1);
   for (int i = 0; i < gl->scene.ngeom; ++i) {
@@ -127,7 +132,9 @@ static void RenderSegmentation(const std::vector<int32_t>& seg_of_geom, Renderer
   mjr_render(viewport, &gl->scene, &gl->con);
   SetObservationFlags(&gl->scene, false);
   gl->rgb.resize(static_cast<size_t>(w) * h * 3);
-  mjr_readPixels(gl->rgb.data(), nullptr, viewport, &gl->con);
+  gl->depth.resize(static_cast<size_t>(w) * h);
+  mjr_readPixels(gl->rgb.data(), depth ? gl->depth.data() : nullptr, viewport, &gl->con);
+  if (depth) StoreDepth(model, gl, w, h, frame);
   std::vector<int32_t> ids(static_cast<size_t>(w) * h);
   for (size_t p = 0; p < ids.size(); ++p) {
     const int color = gl->rgb[3 * p] | (gl->rgb[3 * p + 1] << 8) | (gl->rgb[3 * p + 2] << 16);
@@ -157,8 +164,11 @@ Frame Renderer::Render(mjData* data, const CameraRequest& request) {
   frame.K = IntrinsicsFromFovy(model_->cam_fovy[cam_id], request.width, request.height);
   frame.T_world_cam = CameraPoseOpenCv(data, cam_id);
   const mjrRect viewport = {0, 0, request.width, request.height};
-  if (request.rgb || request.depth) RenderColorDepth(model_, gl_.get(), viewport, request.rgb, request.depth, &frame);
-  if (request.seg) RenderSegmentation(seg_of_geom_, gl_.get(), viewport, &frame);
+  // Depth with segmentation and no RGB (the vision estimate's request) comes from the segmentation pass alone.
+  const bool depth_from_seg = request.seg && request.depth && !request.rgb;
+  if (request.rgb || (request.depth && !depth_from_seg))
+    RenderColorDepth(model_, gl_.get(), viewport, request.rgb, request.depth, &frame);
+  if (request.seg) RenderSegmentation(model_, seg_of_geom_, gl_.get(), viewport, depth_from_seg, &frame);
   return frame;
 }
 

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <mujoco/mujoco.h>
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_types.h>
+
+#include "methods/vision/point_index.h"
 
 namespace planning {
 
@@ -14,8 +14,8 @@ struct PointCloudChecker::Impl {
   const mjModel* model = nullptr;
   mjData* scratch = nullptr;
   PointCloudCheckerConfig config;
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  bool has_scene = false;
+  std::unique_ptr<vision::PointIndex> tree;  // the scene (null: none)
+  mutable std::vector<size_t> hits;          // scratch of GeomTouches' radius queries
   std::vector<std::pair<int, int>> self_pairs;
   std::vector<Sphere> carried;  // on robot->hand_body()
   Sphere carried_bound;         // holds every carried sphere: far from the scene, none of them is queried
@@ -56,12 +56,7 @@ struct PointCloudChecker::Impl {
   ~Impl() {
     if (scratch) mj_deleteData(scratch);
   }
-  bool Touches(const Eigen::Vector3d& c, double r) const {
-    if (!has_scene) return false;
-    pcl::Indices idx;
-    std::vector<float> d2;
-    return tree.radiusSearch(pcl::PointXYZ(c.x(), c.y(), c.z()), r, idx, d2, 1) > 0;
-  }
+  bool Touches(const Eigen::Vector3d& c, double r) const { return tree && tree->AnyWithin(c, r); }
   // Distance from world point p to geom g in the scratch pose (negative inside), for the primitives the robot
   // is made of; NaN for other types (their covering spheres decide).
   double GeomDistance(int g, const Eigen::Vector3d& p) const {
@@ -87,14 +82,11 @@ struct PointCloudChecker::Impl {
   // radius + margin of its centre are candidates, then the geom's exact distance decides (the covers overshoot
   // their geoms by up to ~1 cm, enough to make fingertips at a grasp touch the support under the object).
   bool GeomTouches(const Sphere& sphere, const Eigen::Vector3d& c, double margin) const {
-    if (!has_scene) return false;
-    pcl::Indices idx;
-    std::vector<float> d2;
-    if (tree.radiusSearch(pcl::PointXYZ(c.x(), c.y(), c.z()), sphere.radius + margin, idx, d2) == 0) return false;
-    if (sphere.geom < 0) return true;
-    const pcl::PointCloud<pcl::PointXYZ>& cloud = *tree.getInputCloud();
-    for (const auto i : idx) {
-      const double d = GeomDistance(sphere.geom, Eigen::Vector3d(cloud[i].x, cloud[i].y, cloud[i].z));
+    if (!tree) return false;
+    if (sphere.geom < 0) return tree->AnyWithin(c, sphere.radius + margin);
+    tree->Within(c, sphere.radius + margin, &hits);
+    for (const size_t i : hits) {
+      const double d = GeomDistance(sphere.geom, tree->point(i));
       if (!(d >= margin)) return true;  // NaN (no exact distance): the sphere's word stands
     }
     return false;
@@ -110,13 +102,7 @@ PointCloudChecker::PointCloudChecker(const RobotSpheres& robot, const mjData* re
   impl_->model = robot.model();
   impl_->scratch = mj_makeData(impl_->model);
   mj_copyData(impl_->scratch, impl_->model, reference);
-  if (!scene_w.empty()) {
-    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    for (const Eigen::Vector3d& p : scene_w) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-    impl_->tree.setSortedResults(false);
-    impl_->tree.setInputCloud(cloud);
-    impl_->has_scene = true;
-  }
+  if (!scene_w.empty()) impl_->tree = std::make_unique<vision::PointIndex>(scene_w);
   const std::vector<Sphere>& all = robot.spheres();
   for (size_t i = 0; i < all.size(); ++i) {
     auto it = std::find_if(impl_->bounds.begin(), impl_->bounds.end(), [&](const Impl::Bound& b) { return b.body == all[i].body; });

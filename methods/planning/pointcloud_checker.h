@@ -1,5 +1,5 @@
 // Collision checking from vision (paper App. D.2): the robot's link spheres at q against a k-d tree
-// (pcl::KdTreeFLANN) of the robot-free scene cloud (the spheres find candidate points, the exact distance to the
+// (vision::PointIndex, FLANN) of the robot-free scene cloud (the spheres find candidate points, the exact distance to the
 // robot's primitive geoms decides), plus sphere self-collision. A grasped object is removed from
 // the scene by the caller and carried with the hand as a set of small spheres around its points. Optionally a
 // support plane seen in the cloud (vision::EstimateSupportHeight) is an obstacle everywhere: the robot's geoms

@@ -17,3 +17,6 @@ else()
 endif()
 # The fused Adam loop vectorizes its sqrt only without errno (no other effect: the loop never sees a negative).
 set_source_files_properties(drqv2_flat.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The LayerNorm + ReLU row loops of the Q heads: `omp simd` reductions (no OpenMP runtime, no threads) and no
+# errno on their sqrt, so they vectorize (drqv2_mlp.cc says how).
+set_source_files_properties(drqv2_mlp.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno")

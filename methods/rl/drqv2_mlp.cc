@@ -78,19 +78,34 @@ void Linear(at::Tensor out, const at::Tensor& x, const at::Tensor& w, const at::
 // Column block j (of width `w`) of a [B, K*w] activation buffer: head j's part, row stride K*w.
 at::Tensor Block(const at::Tensor& t, int64_t j, int64_t w) { return t.narrow(1, j * w, w); }
 
+// The LayerNorm + ReLU loops below accumulate in float over one row of H values, each reduction as `omp simd`
+// lanes (-fopenmp-simd, this file only: no threads), and the batch loops are compiled twice, for AVX2 and for the
+// baseline ISA, the CPU picking one at load time (target_clones): the row loops become 8-wide vector code
+// wherever AVX2 exists while the binary still runs everywhere. Against the former double accumulation the
+// moments differ by float rounding (about 1e-7 relative at H = 256); tests/rl's autograd references hold.
+#define PSL_ROW_INLINE inline __attribute__((always_inline))
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define PSL_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PSL_CLONES
+#endif
+
 // One head's LayerNorm + ReLU on one row of H pre-activations `v`, in place (nn::LayerNorm: biased variance,
 // rstd = 1 / sqrt(var + eps), y = (v - mean) * rstd * g + beta; then max(y, 0)); the normalised values go to `n`.
-// Moments in double, two passes. Returns rstd.
-float LayerNormReluRow(float* v, float* n, const float* g, const float* beta, int64_t h, double eps) {
-  double sum = 0;
+// Moments in two passes. Returns rstd.
+PSL_ROW_INLINE float LayerNormReluRow(float* __restrict v, float* __restrict n, const float* __restrict g,
+                                      const float* __restrict beta, int64_t h, float eps) {
+  float sum = 0.0f;
+#pragma omp simd reduction(+ : sum)
   for (int64_t i = 0; i < h; ++i) sum += v[i];
-  const double mean = sum / static_cast<double>(h);
-  double sq = 0;
+  const float mean = sum / static_cast<float>(h);
+  float sq = 0.0f;
+#pragma omp simd reduction(+ : sq)
   for (int64_t i = 0; i < h; ++i) sq += (v[i] - mean) * (v[i] - mean);
-  const float rstd = static_cast<float>(1.0 / std::sqrt(sq / static_cast<double>(h) + eps));
-  const float m = static_cast<float>(mean);
+  const float rstd = 1.0f / std::sqrt(sq / static_cast<float>(h) + eps);
+#pragma omp simd
   for (int64_t i = 0; i < h; ++i) {
-    n[i] = (v[i] - m) * rstd;
+    n[i] = (v[i] - mean) * rstd;
     const float y = n[i] * g[i] + beta[i];
     v[i] = y > 0.0f ? y : 0.0f;
   }
@@ -100,22 +115,54 @@ float LayerNormReluRow(float* v, float* n, const float* g, const float* beta, in
 // Backward of LayerNormReluRow for one row: `d` holds dLoss/d(ReLU output) and receives dLoss/dv; `r` is the ReLU
 // output (its mask), `n` the normalised values. Adds this row's gain and shift gradients into dg and db when they
 // are not null.
-void LayerNormReluRowBackward(float* d, const float* r, const float* n, float rstd, const float* g, float* dg,
-                              float* db, int64_t h) {
-  double s1 = 0, s2 = 0;  // sums of dLoss/dn and of dLoss/dn * n
-  for (int64_t i = 0; i < h; ++i) {
-    const float dy = r[i] > 0.0f ? d[i] : 0.0f;
-    if (dg) {
+PSL_ROW_INLINE void LayerNormReluRowBackward(float* __restrict d, const float* __restrict r, const float* __restrict n,
+                                             float rstd, const float* __restrict g, float* __restrict dg,
+                                             float* __restrict db, int64_t h) {
+  float s1 = 0.0f, s2 = 0.0f;  // sums of dLoss/dn and of dLoss/dn * n
+  if (dg) {
+#pragma omp simd reduction(+ : s1, s2)
+    for (int64_t i = 0; i < h; ++i) {
+      const float dy = r[i] > 0.0f ? d[i] : 0.0f;
       dg[i] += dy * n[i];
       db[i] += dy;
+      const float dn = dy * g[i];
+      d[i] = dn;
+      s1 += dn;
+      s2 += dn * n[i];
     }
-    const float dn = dy * g[i];
-    d[i] = dn;
-    s1 += dn;
-    s2 += static_cast<double>(dn) * n[i];
+  } else {
+#pragma omp simd reduction(+ : s1, s2)
+    for (int64_t i = 0; i < h; ++i) {
+      const float dn = (r[i] > 0.0f ? d[i] : 0.0f) * g[i];
+      d[i] = dn;
+      s1 += dn;
+      s2 += dn * n[i];
+    }
   }
-  const float m1 = static_cast<float>(s1 / static_cast<double>(h)), m2 = static_cast<float>(s2 / static_cast<double>(h));
+  const float m1 = s1 / static_cast<float>(h), m2 = s2 / static_cast<float>(h);
+#pragma omp simd
   for (int64_t i = 0; i < h; ++i) d[i] = rstd * (d[i] - m1 - n[i] * m2);
+}
+
+// The CPU loops of the two functions below over B rows of K heads of H values (layout [B, K*H]).
+PSL_CLONES void HeadsLayerNormReluLoops(float* v, float* n, float* rstd, const float* g, const float* beta,
+                                        int64_t rows, int64_t k, int64_t h, float eps) {
+  for (int64_t b = 0; b < rows; ++b)
+    for (int64_t j = 0; j < k; ++j) {
+      const int64_t o = (b * k + j) * h;
+      rstd[b * k + j] = LayerNormReluRow(v + o, n + o, g + j * h, beta + j * h, h, eps);
+    }
+}
+
+PSL_CLONES void HeadsLayerNormReluBackwardLoops(float* d, const float* r, const float* n, const float* rstd,
+                                                const float* g, float* dg, float* db, int64_t rows, int64_t k,
+                                                int64_t h) {
+  for (int64_t b = 0; b < rows; ++b)
+    for (int64_t j = 0; j < k; ++j) {
+      const int64_t o = (b * k + j) * h;
+      LayerNormReluRowBackward(d + o, r + o, n + o, rstd[b * k + j], g + j * h, dg ? dg + j * h : nullptr,
+                               db ? db + j * h : nullptr, h);
+    }
 }
 
 // Per head LayerNorm + ReLU of the [B, K*H] pre-activations `v`, in place; gains and shifts g, beta [K, H]; the
@@ -132,13 +179,8 @@ void HeadsLayerNormRelu(at::Tensor v, const at::Tensor& g, const at::Tensor& bet
     at::relu_out(v, (n.view({rows, k, h}) * g + beta).view({rows, k * h}));
     return;
   }
-  float *pv = v.data_ptr<float>(), *pn = n.data_ptr<float>(), *pr = rstd.data_ptr<float>();
-  const float *pg = g.data_ptr<float>(), *pb = beta.data_ptr<float>();
-  for (int64_t b = 0; b < rows; ++b)
-    for (int64_t j = 0; j < k; ++j) {
-      const int64_t o = (b * k + j) * h;
-      pr[b * k + j] = LayerNormReluRow(pv + o, pn + o, pg + j * h, pb + j * h, h, eps);
-    }
+  HeadsLayerNormReluLoops(v.data_ptr<float>(), n.data_ptr<float>(), rstd.data_ptr<float>(), g.data_ptr<float>(),
+                          beta.data_ptr<float>(), rows, k, h, static_cast<float>(eps));
 }
 
 // Backward of HeadsLayerNormRelu: d [B, K*H] holds dLoss/d(ReLU output) and receives dLoss/dv; r is the ReLU
@@ -163,17 +205,9 @@ void HeadsLayerNormReluBackward(at::Tensor d, const at::Tensor& r, const at::Ten
     dg.zero_();
     db.zero_();
   }
-  float* pd = d.data_ptr<float>();
-  const float *pr = r.data_ptr<float>(), *pn = n.data_ptr<float>(), *ps = rstd.data_ptr<float>(),
-              *pg = g.data_ptr<float>();
-  float* pdg = params ? dg.data_ptr<float>() : nullptr;
-  float* pdb = params ? db.data_ptr<float>() : nullptr;
-  for (int64_t b = 0; b < rows; ++b)
-    for (int64_t j = 0; j < k; ++j) {
-      const int64_t o = (b * k + j) * h;
-      LayerNormReluRowBackward(pd + o, pr + o, pn + o, ps[b * k + j], pg + j * h, params ? pdg + j * h : nullptr,
-                               params ? pdb + j * h : nullptr, h);
-    }
+  HeadsLayerNormReluBackwardLoops(d.data_ptr<float>(), r.data_ptr<float>(), n.data_ptr<float>(),
+                                  rstd.data_ptr<float>(), g.data_ptr<float>(), params ? dg.data_ptr<float>() : nullptr,
+                                  params ? db.data_ptr<float>() : nullptr, rows, k, h);
 }
 
 }  // namespace

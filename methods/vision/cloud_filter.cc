@@ -1,6 +1,5 @@
 #include "methods/vision/cloud_filter.h"
 
-#include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -9,6 +8,8 @@
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include "methods/vision/point_index.h"
 
 namespace vision {
 namespace {
@@ -51,13 +52,9 @@ Points VoxelDownsample(const Points& points, double voxel_m) {
 Points RemoveStatisticalOutliers(const Points& points, int k, double std_mul) {
   if (k < 1) throw std::invalid_argument(fmt::format("vision::RemoveStatisticalOutliers: k = {} must be >= 1", k));
   if (static_cast<int>(points.size()) <= k) return points;
-  pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
-  sor.setInputCloud(ToPcl(points));
-  sor.setMeanK(k);
-  sor.setStddevMulThresh(std_mul);
-  pcl::PointCloud<pcl::PointXYZ> out;
-  sor.filter(out);
-  return FromPcl(out);
+  Points out;
+  for (int i : StatisticalInliers(points, k, std_mul)) out.push_back(points[i]);
+  return out;
 }
 
 Points FilterCloud(const Points& points, const CloudFilterConfig& config) {

@@ -65,9 +65,16 @@ Mask MaskOfId(const std::vector<int32_t>& seg, int width, int height, int32_t id
 }
 
 Mask CleanMask(const Mask& mask, double max_hole_fraction) {
-  cv::Mat mat = ToMat(mask);
-  if (cv::countNonZero(mat) == 0) return mask;
-  return FromMat(LargestComponent(FillHoles(mat, max_hole_fraction)));
+  // Only the mask's bounding box grown by one pixel is processed: outside it everything is background that a
+  // straight line joins to the border, so holes and components inside come out as on the whole image.
+  const cv::Mat mat = ToMat(mask);
+  const cv::Rect box = cv::boundingRect(mat);
+  if (box.area() == 0) return mask;
+  const cv::Rect roi = (box + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, mat.cols, mat.rows);
+  const cv::Mat cleaned = LargestComponent(FillHoles(mat(roi).clone(), max_hole_fraction));
+  cv::Mat out = cv::Mat::zeros(mat.size(), CV_8UC1);
+  cleaned.copyTo(out(roi));
+  return FromMat(out);
 }
 
 Mask DilateMask(const Mask& mask, int radius_px) {

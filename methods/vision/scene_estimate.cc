@@ -3,14 +3,12 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <map>
-#include <pcl/filters/statistical_outlier_removal.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "methods/vision/mask_clean.h"
+#include "methods/vision/point_index.h"
 
 namespace vision {
 namespace {
@@ -53,16 +51,8 @@ void AddFramePoints(const envs::Frame& frame, int num_objects, const VisionConfi
 // Statistical outlier removal over the whole labelled cloud, keeping the labels of the survivors.
 LabelledCloud RemoveOutliersLabelled(const LabelledCloud& in, const CloudFilterConfig& config) {
   if (static_cast<int>(in.points.size()) <= config.sor_neighbours) return in;
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const Eigen::Vector3d& p : in.points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
-  sor.setInputCloud(cloud);
-  sor.setMeanK(config.sor_neighbours);
-  sor.setStddevMulThresh(config.sor_std);
-  pcl::Indices kept;
-  sor.filter(kept);
   LabelledCloud out;
-  for (int i : kept) {
+  for (int i : StatisticalInliers(in.points, config.sor_neighbours, config.sor_std)) {
     out.points.push_back(in.points[i]);
     out.labels.push_back(in.labels[i]);
   }

@@ -32,6 +32,26 @@ TEST(MaskClean, LargeOpeningsStayOpen) {
   EXPECT_EQ(clean.Count(), ring.Count());
 }
 
+// CleanMask works on the mask's bounding box: the answer must not depend on where the mask sits in the image,
+// also when it touches the image border (random speckled blobs, holes and fragments, embedded at two offsets).
+TEST(MaskClean, ResultDoesNotDependOnThePositionInTheImage) {
+  std::mt19937_64 rng(11);
+  std::bernoulli_distribution speck(0.08);
+  for (int trial = 0; trial < 20; ++trial) {
+    vision::Mask small = Empty(24, 20);
+    Fill(&small, 2, 2, 18, 16, 1);
+    Fill(&small, 20, 1, 23, 4, 1);  // a fragment at the edge
+    for (uint8_t& p : small.pixels) if (speck(rng)) p = !p;
+    vision::Mask big = Empty(64, 48);
+    for (int v = 0; v < 20; ++v)
+      for (int u = 0; u < 24; ++u) big.pixels[(v + 13) * 64 + u + 29] = small.pixels[v * 24 + u];
+    const vision::Mask a = vision::CleanMask(small), b = vision::CleanMask(big);
+    ASSERT_EQ(a.Count(), b.Count()) << "trial " << trial;
+    for (int v = 0; v < 20; ++v)
+      for (int u = 0; u < 24; ++u) ASSERT_EQ(a.pixels[v * 24 + u], b.pixels[(v + 13) * 64 + u + 29]) << trial;
+  }
+}
+
 TEST(MaskClean, EmptyMaskStaysEmpty) { EXPECT_EQ(vision::CleanMask(Empty(8, 8)).Count(), 0); }
 
 TEST(MaskClean, DilationGrowsBySquareRadius) {
