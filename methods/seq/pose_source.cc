@@ -35,6 +35,15 @@ SceneSnapshot SnapshotFromFrames(const envs::Env& env, const std::vector<envs::F
   return {std::move(estimate.object_pos_w), std::move(estimate.scene)};
 }
 
+std::optional<Eigen::Vector3d> ObjectFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames,
+                                                const VisionViews& views, int object) {
+  std::optional<Eigen::Vector3d> p = vision::EstimateObject(frames, object, views.estimate);
+  if (p && views.model_center_offset && views.estimate.estimator == vision::PositionEstimator::kBoxCenter &&
+      ObjectMoves(env, object))
+    *p -= ShapeCenterOffset(env, object);
+  return p;
+}
+
 SceneSnapshot OracleSnapshot(const envs::Env& env) {
   SceneSnapshot snap;
   for (size_t i = 0; i < env.task().objects.size(); ++i) snap.object_pos_w.push_back(BodyPosition(env, static_cast<int>(i)));

@@ -142,10 +142,6 @@ int Sequencer::StageObject() const {
   return step.object;
 }
 
-SceneSnapshot Sequencer::Snapshot(const VisionViews& views) const {
-  return config_.pose == PoseSource::kVision ? VisionSnapshot(*env_, views) : OracleSnapshot(*env_);
-}
-
 std::optional<Eigen::Vector3d> Sequencer::ObjectPosition(const SceneSnapshot& snap, int object) {
   if (object < 0) return std::nullopt;
   if (snap.object_pos_w[object]) cached_pos_[object] = snap.object_pos_w[object];
@@ -289,7 +285,10 @@ std::optional<Eigen::Vector3d> Sequencer::ConditionPosition(int object) {
   // (only the arm's occlusion changes, and the estimate's own spread is a few mm).
   const Eigen::Vector3d body = BodyPosition(*env_, object);
   if (view_object_ == object && (body - view_body_w_).norm() < kViewStillM) return view_pos_;
-  view_pos_ = ObjectPosition(Snapshot(condition_views_), object);
+  // Only this object's points (vision::EstimateObject); unseen: its last estimate (occlusion).
+  if (auto p = ObjectFromFrames(*env_, RenderViews(*env_, condition_views_), condition_views_, object))
+    cached_pos_[object] = p;
+  view_pos_ = cached_pos_[object];
   view_object_ = object;
   view_body_w_ = body;
   return view_pos_;

@@ -115,8 +115,6 @@ class Sequencer {
   // IK to target_ whose solution `checker` accepts (any when null); a held object raises the place pre-pose when
   // no goal is free (kPlaceRaiseStep, moves target_, records st->target_raise_m).
   envs::IkResult SolveStageIk(const planning::CollisionChecker* checker, bool holding, StageStats* st);
-  // The scene as seq.pose sees it: sim state, or the given views (vision).
-  SceneSnapshot Snapshot(const VisionViews& views) const;
   std::optional<Eigen::Vector3d> ObjectPosition(const SceneSnapshot& snap, int object);
   Eigen::Vector3d StageTargetPosition(const SeqStep& step, const SceneSnapshot& snap);
   StageView MakeView(const envs::Obs& obs);

@@ -15,13 +15,18 @@ namespace {
 
 constexpr int kLabelRobot = -2;  // internal: dropped before anything leaves this file
 
+// The segmentation of `frame`, checked.
+void CheckSegmentation(const envs::Frame& frame) {
+  if (static_cast<int>(frame.seg.size()) != frame.width * frame.height)
+    throw std::invalid_argument(fmt::format(
+        "vision::EstimateScene: camera '{}' frame has {} segmentation pixels, expected {}x{} (request seg=true)",
+        frame.camera, frame.seg.size(), frame.width, frame.height));
+}
+
 // Per-pixel label of one frame: cleaned object masks win over the scene; the dilated robot mask wins over all.
 std::vector<int> PixelLabels(const envs::Frame& frame, int num_objects, const VisionConfig& config) {
   const int w = frame.width, h = frame.height;
-  if (static_cast<int>(frame.seg.size()) != w * h)
-    throw std::invalid_argument(fmt::format(
-        "vision::EstimateScene: camera '{}' frame has {} segmentation pixels, expected {}x{} (request seg=true)",
-        frame.camera, frame.seg.size(), w, h));
+  CheckSegmentation(frame);
   std::vector<int> labels(w * h, kLabelScene);
   for (int i = 0; i < num_objects; ++i) {
     const Mask mask = CleanMask(MaskOfId(frame.seg, w, h, i));
@@ -73,6 +78,25 @@ Eigen::Vector3d BoxCenter(const Points& points) {
 }
 
 }  // namespace
+
+std::optional<Eigen::Vector3d> EstimateObject(const std::vector<envs::Frame>& frames, int object,
+                                              const VisionConfig& config) {
+  Points points;
+  for (const envs::Frame& frame : frames) {
+    CheckSegmentation(frame);
+    Mask mask = CleanMask(MaskOfId(frame.seg, frame.width, frame.height, object));
+    if (mask.Count() == 0) continue;
+    const Mask robot = DilateMask(MaskOfId(frame.seg, frame.width, frame.height, envs::kSegRobot), config.robot_dilate_px);
+    for (size_t p = 0; p < mask.pixels.size(); ++p) mask.pixels[p] = mask.pixels[p] && !robot.pixels[p];
+    const Points seen = CropToBox(BackProject(frame, &mask), config.filter.workspace);
+    points.insert(points.end(), seen.begin(), seen.end());
+  }
+  points = VoxelDownsample(points, config.filter.voxel_m);
+  if (static_cast<int>(points.size()) > config.filter.sor_neighbours)
+    points = RemoveStatisticalOutliers(points, config.filter.sor_neighbours, config.filter.sor_std);
+  if (static_cast<int>(points.size()) < config.min_object_points) return std::nullopt;
+  return config.estimator == PositionEstimator::kMean ? Centroid(points) : BoxCenter(points);
+}
 
 Points LabelledCloud::PointsWithLabel(int label) const {
   Points out;

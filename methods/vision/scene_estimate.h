@@ -52,4 +52,13 @@ struct SceneEstimate {
 // size of TaskInfo::objects. Throws std::invalid_argument when a frame lacks depth or segmentation.
 SceneEstimate EstimateScene(const std::vector<envs::Frame>& frames, int num_objects, const VisionConfig& config);
 
+// One object's position alone (the Sequencer's per-step stage checks): its cleaned mask minus the dilated robot
+// mask, back-projected, cropped, voxelized and cleaned of outliers among its own points, then `config.estimator`.
+// Cheaper than EstimateScene (no other masks, no scene cloud). It differs from EstimateScene's estimate of the
+// same object where other objects' masks or the scene's points change the outlier test; against the sim it is as
+// accurate (tests/seq/vision_render_test.cc). nullopt when fewer than min_object_points remain. Throws
+// std::invalid_argument as EstimateScene.
+std::optional<Eigen::Vector3d> EstimateObject(const std::vector<envs::Frame>& frames, int object,
+                                              const VisionConfig& config);
+
 }  // namespace vision

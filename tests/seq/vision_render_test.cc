@@ -2,6 +2,8 @@
 // (envs/core/renderer.cc): its depth must be the colour pass's, pixel for pixel, on every view Seq renders.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "envs/registry.h"
 #include "methods/seq/pose_source.h"
 
@@ -20,6 +22,37 @@ TEST(VisionRender, DepthFromTheSegmentationPassEqualsTheColourPass) {
         for (size_t p = 0; p < colour.depth_m.size(); ++p) differ += seg_only.depth_m[p] != colour.depth_m[p];
         EXPECT_EQ(differ, 0u) << task << " " << camera << " " << size;
         EXPECT_EQ(seg_only.seg, colour.seg) << task << " " << camera << " " << size;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The per-step stage checks estimate one object alone (vision::EstimateObject, the Sequencer's condition views at
+// 128 px). Against the sim it is as good as the whole-scene estimate on the same frames: within 1 cm, or within
+// 2 mm of the scene estimate's own error (at 128 px the scene's outlier test trims small objects next to their
+// neighbours: up to 1.6 cm off on RS-CanBread where the one-object estimate is 2-5 mm off), and it sees what the
+// scene estimate sees.
+TEST(VisionRender, OneObjectEstimateAgreesWithTheSceneEstimate) {
+  for (const char* task : {"RS-Can", "RS-CanBread", "RS-CerealMilk", "RS-NutAssembly"}) {
+    const auto env = envs::MakeEnv(task);
+    methods::seq::VisionViews views;
+    views.width = views.height = 128;
+    for (uint64_t seed = 0; seed < 4; ++seed) {
+      env->Reset(seed);
+      const std::vector<envs::Frame> frames = methods::seq::RenderViews(*env, views);
+      const methods::seq::SceneSnapshot scene = methods::seq::SnapshotFromFrames(*env, frames, views);
+      for (int i = 0; i < static_cast<int>(env->task().objects.size()); ++i) {
+        if (!methods::seq::ObjectMoves(*env, i)) continue;
+        const std::optional<Eigen::Vector3d> one = methods::seq::ObjectFromFrames(*env, frames, views, i);
+        if (scene.object_pos_w[i]) ASSERT_TRUE(one.has_value()) << task << " seed " << seed << " object " << i;
+        if (!one) continue;
+        const Eigen::Vector3d truth = methods::seq::BodyPosition(*env, i);
+        const double scene_error = scene.object_pos_w[i] ? (*scene.object_pos_w[i] - truth).norm() : 0.015;
+        EXPECT_LE((*one - truth).norm(), std::max(0.01, scene_error + 0.002)) << task << " seed " << seed << " object " << i;
       }
     }
   }
