@@ -1,5 +1,6 @@
 // `psl-harness bench all [--json] [--quick] [--no-peer]`: every speed figure the performance work is judged by
-// (methods/rl/README.md "The update", envs/robosuite/README.md physics cost, harness/README.md "Benchmarks"), in
+// (methods/rl/README.md "The update", envs/robosuite/README.md physics cost, methods/seq/README.md "Cost",
+// harness/README.md "Benchmarks"), in
 // one command, so the next reader compares like with like on their machine. Each figure comes from the bench
 // subcommand that owns it, run as a child process of this binary with --json (a crash or a missing PyTorch in one
 // bench is reported and the others still run); this file only chooses the arguments and collects the answers.
@@ -92,6 +93,7 @@ std::vector<BenchStep> Steps(const AllBenchArgs& a) {
     steps.push_back({fmt::format("env_{}", task), {"env", "--task", task, "--steps", env_steps, "--json"}});
   steps.push_back({"plan_RS-Can", {"plan", "--task", "RS-Can", "--queries", plan_queries, "--json"}});
   steps.push_back({"pose_RS-Can", {"pose", "--task", "RS-Can", "--resets", pose_resets, "--json"}});
+  steps.push_back({"seq", {"seq", "--task", "RS-CanBread", "--task", "RS-Can", "--episodes", a.quick ? "1" : "5", "--json"}});
   return steps;
 }
 
@@ -133,6 +135,9 @@ void PrintSummary(const nlohmann::json& runs) {
       {"plan RS-Can (AIT*, point cloud): solved fraction", "plan_RS-Can", {"/solved_fraction"}},
       {"  collision-free fraction of solved", "plan_RS-Can", {"/collision_free_fraction"}},
       {"  median planning time, s", "plan_RS-Can", {"/plan_time_median_s"}},
+      {"full Seq overhead over teleport, RS-CanBread (4 stages), CPU s per episode", "seq",
+       {"/tasks/RS-CanBread/overhead_mean_s"}},
+      {"full Seq overhead over teleport, RS-Can (2 stages), CPU s per episode", "seq", {"/tasks/RS-Can/overhead_mean_s"}},
   };
   for (const Row& row : rows) {
     const nlohmann::json& step = runs.contains(row.step) ? runs.at(row.step) : nlohmann::json();
@@ -180,7 +185,7 @@ void RunAllBench(const AllBenchArgs& args) {
 
 void AddBenchAllCommand(CLI::App& bench) {
   auto args = std::make_shared<AllBenchArgs>();
-  CLI::App* cmd = bench.add_subcommand("all", "every speed figure at once (learn with the PyTorch peer, env, plan, pose)");
+  CLI::App* cmd = bench.add_subcommand("all", "every speed figure at once (learn with the PyTorch peer, env, plan, pose, seq)");
   cmd->add_flag("--json", args->json, "print one JSON object: each bench's command, exit code, wall time and JSON");
   cmd->add_flag("--quick", args->quick, "small counts: checks that every bench runs (numbers not for reporting)");
   cmd->add_flag("--no-peer", args->no_peer, "skip the PyTorch reference (needs /usr/bin/python3 with python3-torch)");

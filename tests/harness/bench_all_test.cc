@@ -1,4 +1,4 @@
-// `psl-harness bench all --quick --no-peer --json` runs every bench subcommand (env, learn, plan, pose) as a child
+// `psl-harness bench all --quick --no-peer --json` runs every bench subcommand (env, learn, plan, pose, seq) as a child
 // process and collects their JSON: each must exit 0 and report the figures `bench all` summarises. No timing is
 // asserted (speed depends on the machine); this checks that every bench runs and says what it measured.
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@ TEST(BenchAll, EveryBenchRunsAndReportsItsFigures) {
   const nlohmann::json j = nlohmann::json::parse(out);
   const nlohmann::json& runs = j.at("runs");
   for (const char* name : {"learn_state", "learn_pixel", "env_RS-Lift", "env_RS-Can", "env_RS-NutAssembly", "plan_RS-Can",
-                           "pose_RS-Can"}) {
+                           "pose_RS-Can", "seq"}) {
     ASSERT_TRUE(runs.contains(name)) << name;
     EXPECT_EQ(runs[name]["exit_code"], 0) << name << ": " << runs[name]["error"];
     EXPECT_TRUE(runs[name]["result"].is_object()) << name;
@@ -36,6 +36,13 @@ TEST(BenchAll, EveryBenchRunsAndReportsItsFigures) {
   EXPECT_GE(solved, 0);
   EXPECT_LE(solved, 1);
   EXPECT_EQ(runs["pose_RS-Can"]["result"]["objects"].size(), 5u);  // the can and the bin's four compartments
+  // bench seq: the 4-stage task's parts, and its stage moves reached their targets (not all asserted: timing).
+  const nlohmann::json& canbread = runs["seq"]["result"]["tasks"]["RS-CanBread"];
+  EXPECT_EQ(canbread["full"]["stages"], 4);
+  for (const char* part : {"render", "estimate", "checker", "plan", "exec", "condition", "total"})
+    EXPECT_GE(canbread["full"]["parts"][part]["mean_s"].get<double>(), 0) << part;
+  EXPECT_GT(canbread["full"]["parts"]["plan"]["mean_s"].get<double>(), 0);
+  EXPECT_GT(canbread["full"]["reached_fraction"].get<double>(), 0.0);
   EXPECT_EQ(j["quick"], true);
 }
 
