@@ -61,6 +61,7 @@ std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionC
     return label >= 0 && (label == c.held_object || label == c.target_object);
   };
   std::vector<Eigen::Vector3d> scene;
+  scene.reserve(c.cloud->points.size());
   for (size_t i = 0; i < c.cloud->points.size(); ++i)
     if (!leaves(c.cloud->labels[i])) scene.push_back(c.cloud->points[i]);
   // The support the scene stands on is an obstacle beyond its visible edges too, and what stands on it is solid

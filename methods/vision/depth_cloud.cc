@@ -13,28 +13,35 @@ Eigen::Vector3d PixelToCamera(const Eigen::Matrix3d& K, double u, double v, doub
   return {x * z, y * z, z};
 }
 
-Points BackProject(const envs::Frame& frame, const Mask* mask, double max_depth_m) {
-  const int w = frame.width, h = frame.height;
+void RequireDepth(const envs::Frame& frame) {
   if (frame.depth_m.empty())
     throw std::invalid_argument(fmt::format("vision::BackProject: camera '{}' frame has no depth (request depth=true)",
                                             frame.camera));
-  if (static_cast<int>(frame.depth_m.size()) != w * h)
+  if (static_cast<int>(frame.depth_m.size()) != frame.width * frame.height)
     throw std::invalid_argument(fmt::format("vision::BackProject: camera '{}' depth has {} pixels, expected {}x{}",
-                                            frame.camera, frame.depth_m.size(), w, h));
+                                            frame.camera, frame.depth_m.size(), frame.width, frame.height));
+}
+
+Points BackProject(const envs::Frame& frame, const Mask* mask, double max_depth_m) {
+  const int w = frame.width, h = frame.height;
+  RequireDepth(frame);
   if (mask && (mask->width != w || mask->height != h))
     throw std::invalid_argument(fmt::format("vision::BackProject: mask is {}x{}, camera '{}' frame is {}x{}",
                                             mask->width, mask->height, frame.camera, w, h));
   Points points;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
-      const int i = v * w + u;
-      if (mask && !mask->pixels[i]) continue;
-      const double z = frame.depth_m[i];
-      if (!std::isfinite(z) || z <= 0 || z >= max_depth_m) continue;
-      points.push_back(frame.T_world_cam * PixelToCamera(frame.K, u, v, z));
+      if (mask && !mask->pixels[v * w + u]) continue;
+      if (const std::optional<Eigen::Vector3d> p = PixelPoint(frame, u, v, max_depth_m)) points.push_back(*p);
     }
   }
   return points;
+}
+
+std::optional<Eigen::Vector3d> PixelPoint(const envs::Frame& frame, int u, int v, double max_depth_m) {
+  const double z = frame.depth_m[static_cast<size_t>(v) * frame.width + u];
+  if (!std::isfinite(z) || z <= 0 || z >= max_depth_m) return std::nullopt;
+  return frame.T_world_cam * PixelToCamera(frame.K, u, v, z);
 }
 
 Eigen::Vector3d Centroid(const Points& points) {

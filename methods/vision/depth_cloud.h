@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "envs/env.h"
@@ -19,6 +20,12 @@ using Points = std::vector<Eigen::Vector3d>;
 // Returns the world point of every pixel with finite depth in (0, max_depth_m) and, when `mask` is given, a
 // nonzero mask value. Throws std::invalid_argument when the frame has no depth or sizes disagree.
 Points BackProject(const envs::Frame& frame, const Mask* mask = nullptr, double max_depth_m = 10.0);
+
+// Throws std::invalid_argument when the frame has no depth or its size disagrees with width x height.
+void RequireDepth(const envs::Frame& frame);
+// The world point of pixel (u, v) when its depth is finite and in (0, max_depth_m); the frame's depth must be
+// there (RequireDepth).
+std::optional<Eigen::Vector3d> PixelPoint(const envs::Frame& frame, int u, int v, double max_depth_m = 10.0);
 
 // The camera-frame point of one pixel centre at depth z (the inverse of K).
 Eigen::Vector3d PixelToCamera(const Eigen::Matrix3d& K, double u, double v, double z);

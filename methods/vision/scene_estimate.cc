@@ -39,18 +39,20 @@ std::vector<int> PixelLabels(const envs::Frame& frame, int num_objects, const Vi
   return labels;
 }
 
-// Back-projects every non-robot pixel inside the workspace, grouped by label.
+// Back-projects every non-robot pixel inside the workspace, grouped by label (in pixel order per label).
 void AddFramePoints(const envs::Frame& frame, int num_objects, const VisionConfig& config,
                     std::map<int, Points>* by_label) {
   const std::vector<int> labels = PixelLabels(frame, num_objects, config);
-  for (int label = kLabelScene; label < num_objects; ++label) {
-    Mask mask{frame.width, frame.height, std::vector<uint8_t>(labels.size())};
-    for (size_t p = 0; p < labels.size(); ++p) mask.pixels[p] = labels[p] == label;
-    if (mask.Count() == 0) continue;
-    Points points = CropToBox(BackProject(frame, &mask), config.filter.workspace);
-    Points& dst = (*by_label)[label];
-    dst.insert(dst.end(), points.begin(), points.end());
-  }
+  RequireDepth(frame);
+  std::vector<Points*> dst(num_objects + 1, nullptr);  // by label + 1
+  for (int label = kLabelScene; label < num_objects; ++label) dst[label + 1] = &(*by_label)[label];
+  for (int v = 0; v < frame.height; ++v)
+    for (int u = 0; u < frame.width; ++u) {
+      const int label = labels[v * frame.width + u];
+      if (label == kLabelRobot) continue;
+      if (const std::optional<Eigen::Vector3d> p = PixelPoint(frame, u, v))
+        if (config.filter.workspace.contains(*p)) dst[label + 1]->push_back(*p);
+    }
 }
 
 // Statistical outlier removal over the whole labelled cloud, keeping the labels of the survivors.
