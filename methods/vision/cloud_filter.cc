@@ -79,12 +79,7 @@ std::optional<double> EstimateSupportHeight(const Points& points, double slab_m,
 
 Points FillBelow(const Points& points, double floor_z, double step_m) {
   if (!(step_m > 0)) throw std::invalid_argument(fmt::format("vision::FillBelow: step {} must be > 0", step_m));
-  size_t n = points.size();  // sized first: the filled cloud is several times the input
-  for (const Eigen::Vector3d& p : points)
-    for (double z = p.z() - step_m; z > floor_z + 1e-9; z -= step_m) ++n;
-  Points out;
-  out.reserve(n);
-  out.insert(out.end(), points.begin(), points.end());
+  Points out = points;
   for (const Eigen::Vector3d& p : points)
     for (double z = p.z() - step_m; z > floor_z + 1e-9; z -= step_m) out.emplace_back(p.x(), p.y(), z);
   return out;
