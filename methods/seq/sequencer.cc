@@ -117,7 +117,10 @@ envs::StepResult Sequencer::Step(const Eigen::VectorXd& action) {
   ++stage_steps_;
   StageStats& st = stats_[stage_];
   ++st.steps;
+  const double t = CpuSeconds();
   const StageView view = MakeView(r.obs);
+  times_.condition_s += (CpuSeconds() - t);
+  ++times_.steps;
   const bool condition = mode_ == StageEndMode::kConditionOrTimeout &&
                          ConditionEnd(plan_[stage_].condition, thresholds_)(view);
   const bool timeout = Timeout(config_.stage_timeout)(view);
@@ -139,10 +142,6 @@ int Sequencer::StageObject() const {
   const SeqStep& step = plan_[stage_];
   if (step.condition == Condition::kPlace && last_grasped_ >= 0) return last_grasped_;
   return step.object;
-}
-
-SceneSnapshot Sequencer::Snapshot(const VisionViews& views) const {
-  return config_.pose == PoseSource::kVision ? VisionSnapshot(*env_, views) : OracleSnapshot(*env_);
 }
 
 std::optional<Eigen::Vector3d> Sequencer::ObjectPosition(const SceneSnapshot& snap, int object) {
@@ -173,13 +172,27 @@ Eigen::Vector3d Sequencer::StageTargetPosition(const SeqStep& step, const SceneS
   return p;
 }
 
+SceneSnapshot Sequencer::TimedSnapshot(const VisionViews& views, bool vision) {
+  if (!vision) return OracleSnapshot(*env_);
+  double t = CpuSeconds();
+  const std::vector<envs::Frame> frames = RenderViews(*env_, views);
+  times_.render_s += (CpuSeconds() - t);
+  t = CpuSeconds();
+  SceneSnapshot snap = SnapshotFromFrames(*env_, frames, views);
+  times_.estimate_s += (CpuSeconds() - t);
+  return snap;
+}
+
 void Sequencer::BeginStage(envs::StepResult* fold) {
+  const double t_stage = CpuSeconds();
+  const double parts_before = times_.StageTotal();
   const SeqStep& step = plan_[stage_];
   StageStats& st = stats_[stage_];
   stage_steps_ = 0;
+  view_object_ = -1;  // the motion moved the arm (and maybe the object): the condition views start afresh
   const bool need_cloud =
       config_.pose == PoseSource::kVision || (config_.motion_plan && config_.collision == Collision::kPointcloud);
-  SceneSnapshot snap = need_cloud ? VisionSnapshot(*env_, views_) : OracleSnapshot(*env_);
+  SceneSnapshot snap = TimedSnapshot(views_, need_cloud);
   // The table, bins and pegs don't move: the first cloud's scene points stay in the planner's scene, so that
   // what the arm hides later is still an obstacle.
   if (need_cloud && static_scene_.empty()) static_scene_ = snap.cloud.PointsWithLabel(vision::kLabelScene);
@@ -199,34 +212,23 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   context.held_object = carries && last_grasped_ >= 0 && env_->IsGrasped(last_grasped_) ? last_grasped_ : -1;
   context.target_object = step.condition == Condition::kGrasp ? step.object : -1;
   context.cloud = &snap.cloud;
+  double t = CpuSeconds();
   const std::unique_ptr<planning::CollisionChecker> checker =
       config_.motion_plan ? motion_->MakeChecker(context) : nullptr;
-  const auto collision_free = [&](const Eigen::VectorXd& q) { return !checker || checker->IsValid(q); };
-  const envs::IkOptions ik_options = SeqIkOptions();
-  envs::Rng ik_rng = IkRng(episode_seed_, stage_, 0);
-  envs::IkResult ik = ik_->Solve({target_.pos_w, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
-                                 collision_free);
-  // A held object that hangs far below the hand (a tall box grasped by its top) can put the fixed place pre-pose
-  // into the bin floor: raise the pre-pose until a collision-free goal exists (the official pose is kept
-  // whenever it is collision-free, so learners that grasp near the centre see no change).
-  int raise_step = 0;
-  for (double raise = kPlaceRaiseStep; !ik && context.held_object >= 0 && raise <= kPlaceRaiseMax + 1e-9;
-       raise += kPlaceRaiseStep) {
-    const Eigen::Vector3d raised = target_.pos_w + Eigen::Vector3d(0, 0, raise);
-    ik_rng = IkRng(episode_seed_, stage_, ++raise_step);
-    envs::IkResult again = ik_->Solve({raised, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
-                                      collision_free);
-    if (!again) continue;
-    ik = std::move(again);
-    target_.pos_w = raised;  // only a raise that worked moves the target (a failure reports the planned pose)
-    st.target_raise_m = raise;
-  }
+  times_.checker_s += (CpuSeconds() - t);
+  t = CpuSeconds();
+  const envs::IkResult ik = SolveStageIk(checker.get(), context.held_object >= 0, &st);
+  times_.ik_s += (CpuSeconds() - t);
   if (!ik) {
     st.ik_failures = 1;
     st.failure = planning::AsString(planning::PlanStatus::kNoIk);
   } else {
-    // Move, and fold the motion's env steps into the caller's result.
-    const MotionOutcome m = motion_->MoveTo(ik.q, context);
+    // Move (with the checker the IK used: same context, same state), and fold the motion's env steps into the
+    // caller's result.
+    t = CpuSeconds();
+    const MotionOutcome m = motion_->MoveTo(ik.q, context, checker.get());
+    times_.exec_s += m.exec_cpu_s;
+    times_.plan_s += (CpuSeconds() - t) - m.exec_cpu_s;
     st.plan_time_s = m.plan_time_s;
     st.motion_steps = m.env_steps;
     if (m.status != planning::PlanStatus::kSolved) {
@@ -242,11 +244,56 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   }
   st.reach_error_m = (fold->obs.ee_pos_w - target_.pos_w).norm();
   st.reached = st.failure.empty() && st.reach_error_m < kReachTolerance;
-  // The stage's reference state for its condition.
+  // The stage's reference state for its condition: the object's position where the condition compares with it
+  // (grasp: risen, push: moved), from the same views as the per-step checks.
   const int object = StageObject();
-  const SceneSnapshot now = Snapshot(views_);
-  if (auto p = ObjectPosition(now, object)) object_start_w_ = *p;
+  const bool reads_start = step.condition == Condition::kGrasp || step.condition == Condition::kPush;
+  if (object >= 0 && reads_start && mode_ == StageEndMode::kConditionOrTimeout) {
+    t = CpuSeconds();
+    if (auto p = ConditionPosition(object)) object_start_w_ = *p;
+    times_.reference_s += CpuSeconds() - t;
+  }
   joint_start_ = FirstJointReading(*env_);
+  ++times_.transitions;
+  times_.stage_other_s += (CpuSeconds() - t_stage) - (times_.StageTotal() - parts_before);
+}
+
+envs::IkResult Sequencer::SolveStageIk(const planning::CollisionChecker* checker, bool holding, StageStats* st) {
+  const auto collision_free = [&](const Eigen::VectorXd& q) { return !checker || checker->IsValid(q); };
+  const envs::IkOptions ik_options = SeqIkOptions();
+  envs::Rng ik_rng = IkRng(episode_seed_, stage_, 0);
+  envs::IkResult ik = ik_->Solve({target_.pos_w, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
+                                 collision_free);
+  // A held object that hangs far below the hand (a tall box grasped by its top) can put the fixed place pre-pose
+  // into the bin floor: raise the pre-pose until a collision-free goal exists (the official pose is kept
+  // whenever it is collision-free, so learners that grasp near the centre see no change).
+  int raise_step = 0;
+  for (double raise = kPlaceRaiseStep; !ik && holding && raise <= kPlaceRaiseMax + 1e-9; raise += kPlaceRaiseStep) {
+    const Eigen::Vector3d raised = target_.pos_w + Eigen::Vector3d(0, 0, raise);
+    ik_rng = IkRng(episode_seed_, stage_, ++raise_step);
+    envs::IkResult again = ik_->Solve({raised, target_.quat_w}, reset_q_, env_->data(), &ik_rng, ik_options,
+                                      collision_free);
+    if (!again) continue;
+    ik = std::move(again);
+    target_.pos_w = raised;  // only a raise that worked moves the target (a failure reports the planned pose)
+    st->target_raise_m = raise;
+  }
+  return ik;
+}
+
+std::optional<Eigen::Vector3d> Sequencer::ConditionPosition(int object) {
+  if (config_.pose != PoseSource::kVision) return ObjectPosition(OracleSnapshot(*env_), object);
+  // The views are rendered again only once the object has moved: until then they would show the same object
+  // (only the arm's occlusion changes, and the estimate's own spread is a few mm).
+  const Eigen::Vector3d body = BodyPosition(*env_, object);
+  if (view_object_ == object && (body - view_body_w_).norm() < kViewStillM) return view_pos_;
+  // Only this object's points (vision::EstimateObject); unseen: its last estimate (occlusion).
+  if (auto p = ObjectFromFrames(*env_, RenderViews(*env_, condition_views_), condition_views_, object))
+    cached_pos_[object] = p;
+  view_pos_ = cached_pos_[object];
+  view_object_ = object;
+  view_body_w_ = body;
+  return view_pos_;
 }
 
 StageView Sequencer::MakeView(const envs::Obs& obs) {
@@ -255,13 +302,19 @@ StageView Sequencer::MakeView(const envs::Obs& obs) {
   v.grip_pos_w = obs.ee_pos_w;
   const int object = StageObject();
   if (object >= 0) {
-    const SceneSnapshot snap = Snapshot(condition_views_);
-    const std::optional<Eigen::Vector3d> p = ObjectPosition(snap, object);
-    if (p) v.object_pos_w = *p;
     v.object_caged = env_->IsGrasped(object);
-    // A grasp's lift counts from where the object was when the fingers caged it: an object still settling when
-    // the stage began (MW-Hammer's hammer rises out of the table in its first steps) does not count as lifted.
-    if (p && !v.object_caged && plan_[stage_].condition == Condition::kGrasp) object_start_w_ = *p;
+    // The views are rendered only when the condition needs the position (timeout-only stages never do): a grasp
+    // not yet caged for its reference, since its lift counts from where the object was when the fingers caged it
+    // (an object still settling when the stage began, MW-Hammer's hammer rising out of the table, does not count
+    // as lifted); a caged grasp, a released place and a push for their test.
+    const Condition c = plan_[stage_].condition;
+    if (mode_ == StageEndMode::kConditionOrTimeout) {
+      if (c == Condition::kGrasp && !v.object_caged) {
+        if (auto p = ConditionPosition(object)) object_start_w_ = *p;
+      } else if (ConditionReadsObjectPosition(c, v.object_caged)) {
+        if (auto p = ConditionPosition(object)) v.object_pos_w = *p;
+      }
+    }
   }
   const SeqStep& step = plan_[stage_];
   v.object_start_w = object_start_w_;

@@ -24,6 +24,7 @@
 #include "methods/seq/motion.h"
 #include "methods/seq/config.h"
 #include "methods/seq/pose_source.h"
+#include "methods/seq/seq_times.h"
 #include "methods/seq/stage_end.h"
 #include "methods/seq/target.h"
 
@@ -73,6 +74,9 @@ class Sequencer {
   // kPlaceRaiseMax, m.
   static constexpr double kPlaceRaiseStep = 0.02;
   static constexpr double kPlaceRaiseMax = 0.12;
+  // The per-step condition views are rendered again once the stage's object has moved this far, m (the vision
+  // estimate's own median error is 3-5 mm: methods/vision/README.md).
+  static constexpr double kViewStillM = 0.001;
 
   // env must outlive the sequencer. plan must be non-empty (std::invalid_argument otherwise).
   Sequencer(envs::Env* env, std::vector<SeqStep> plan, SeqConfig config,
@@ -100,14 +104,23 @@ class Sequencer {
   // seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
   std::map<std::string, double> Metrics() const;
   envs::Env& env() { return *env_; }
+  // Wall time per part since construction or the last ClearTimes() (bench seq).
+  const SeqTimes& times() const { return times_; }
+  void ClearTimes() { times_ = SeqTimes{}; }
 
  private:
   void BeginStage(envs::StepResult* fold);
-  // The scene as seq.pose sees it: sim state, or the given views (vision).
-  SceneSnapshot Snapshot(const VisionViews& views) const;
+  // Snapshot of the scene at stage transitions, vision (render + estimate timed apart) or oracle.
+  SceneSnapshot TimedSnapshot(const VisionViews& views, bool vision);
+  // IK to target_ whose solution `checker` accepts (any when null); a held object raises the place pre-pose when
+  // no goal is free (kPlaceRaiseStep, moves target_, records st->target_raise_m).
+  envs::IkResult SolveStageIk(const planning::CollisionChecker* checker, bool holding, StageStats* st);
   std::optional<Eigen::Vector3d> ObjectPosition(const SceneSnapshot& snap, int object);
   Eigen::Vector3d StageTargetPosition(const SeqStep& step, const SceneSnapshot& snap);
   StageView MakeView(const envs::Obs& obs);
+  // The object's position for the stage condition: vision on condition_views_ (rendered again only once the
+  // object's body moved kViewStillM since the last rendering in this stage), or the sim (oracle).
+  std::optional<Eigen::Vector3d> ConditionPosition(int object);
   int StageObject() const;
 
   envs::Env* env_;
@@ -134,6 +147,12 @@ class Sequencer {
                                  // occludes later (vision collision checking)
   std::vector<std::optional<Eigen::Vector3d>> cached_pos_;  // last seen estimate per object (vision occlusion)
   std::vector<StageStats> stats_;
+  SeqTimes times_;
+  // The condition views' last estimate in this stage (vision): of object view_object_ (-1: none yet), with the
+  // object's body at view_body_w_ then.
+  int view_object_ = -1;
+  std::optional<Eigen::Vector3d> view_pos_;
+  Eigen::Vector3d view_body_w_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace methods::seq

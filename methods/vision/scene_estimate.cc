@@ -3,27 +3,30 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <map>
-#include <pcl/filters/statistical_outlier_removal.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "methods/vision/mask_clean.h"
+#include "methods/vision/point_index.h"
 
 namespace vision {
 namespace {
 
 constexpr int kLabelRobot = -2;  // internal: dropped before anything leaves this file
 
+// The segmentation of `frame`, checked.
+void CheckSegmentation(const envs::Frame& frame) {
+  if (static_cast<int>(frame.seg.size()) != frame.width * frame.height)
+    throw std::invalid_argument(fmt::format(
+        "vision::EstimateScene: camera '{}' frame has {} segmentation pixels, expected {}x{} (request seg=true)",
+        frame.camera, frame.seg.size(), frame.width, frame.height));
+}
+
 // Per-pixel label of one frame: cleaned object masks win over the scene; the dilated robot mask wins over all.
 std::vector<int> PixelLabels(const envs::Frame& frame, int num_objects, const VisionConfig& config) {
   const int w = frame.width, h = frame.height;
-  if (static_cast<int>(frame.seg.size()) != w * h)
-    throw std::invalid_argument(fmt::format(
-        "vision::EstimateScene: camera '{}' frame has {} segmentation pixels, expected {}x{} (request seg=true)",
-        frame.camera, frame.seg.size(), w, h));
+  CheckSegmentation(frame);
   std::vector<int> labels(w * h, kLabelScene);
   for (int i = 0; i < num_objects; ++i) {
     const Mask mask = CleanMask(MaskOfId(frame.seg, w, h, i));
@@ -36,33 +39,27 @@ std::vector<int> PixelLabels(const envs::Frame& frame, int num_objects, const Vi
   return labels;
 }
 
-// Back-projects every non-robot pixel inside the workspace, grouped by label.
+// Back-projects every non-robot pixel inside the workspace, grouped by label (in pixel order per label).
 void AddFramePoints(const envs::Frame& frame, int num_objects, const VisionConfig& config,
                     std::map<int, Points>* by_label) {
   const std::vector<int> labels = PixelLabels(frame, num_objects, config);
-  for (int label = kLabelScene; label < num_objects; ++label) {
-    Mask mask{frame.width, frame.height, std::vector<uint8_t>(labels.size())};
-    for (size_t p = 0; p < labels.size(); ++p) mask.pixels[p] = labels[p] == label;
-    if (mask.Count() == 0) continue;
-    Points points = CropToBox(BackProject(frame, &mask), config.filter.workspace);
-    Points& dst = (*by_label)[label];
-    dst.insert(dst.end(), points.begin(), points.end());
-  }
+  RequireDepth(frame);
+  std::vector<Points*> dst(num_objects + 1, nullptr);  // by label + 1
+  for (int label = kLabelScene; label < num_objects; ++label) dst[label + 1] = &(*by_label)[label];
+  for (int v = 0; v < frame.height; ++v)
+    for (int u = 0; u < frame.width; ++u) {
+      const int label = labels[v * frame.width + u];
+      if (label == kLabelRobot) continue;
+      if (const std::optional<Eigen::Vector3d> p = PixelPoint(frame, u, v))
+        if (config.filter.workspace.contains(*p)) dst[label + 1]->push_back(*p);
+    }
 }
 
 // Statistical outlier removal over the whole labelled cloud, keeping the labels of the survivors.
 LabelledCloud RemoveOutliersLabelled(const LabelledCloud& in, const CloudFilterConfig& config) {
   if (static_cast<int>(in.points.size()) <= config.sor_neighbours) return in;
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const Eigen::Vector3d& p : in.points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
-  sor.setInputCloud(cloud);
-  sor.setMeanK(config.sor_neighbours);
-  sor.setStddevMulThresh(config.sor_std);
-  pcl::Indices kept;
-  sor.filter(kept);
   LabelledCloud out;
-  for (int i : kept) {
+  for (int i : StatisticalInliers(in.points, config.sor_neighbours, config.sor_std)) {
     out.points.push_back(in.points[i]);
     out.labels.push_back(in.labels[i]);
   }
@@ -83,6 +80,25 @@ Eigen::Vector3d BoxCenter(const Points& points) {
 }
 
 }  // namespace
+
+std::optional<Eigen::Vector3d> EstimateObject(const std::vector<envs::Frame>& frames, int object,
+                                              const VisionConfig& config) {
+  Points points;
+  for (const envs::Frame& frame : frames) {
+    CheckSegmentation(frame);
+    Mask mask = CleanMask(MaskOfId(frame.seg, frame.width, frame.height, object));
+    if (mask.Count() == 0) continue;
+    const Mask robot = DilateMask(MaskOfId(frame.seg, frame.width, frame.height, envs::kSegRobot), config.robot_dilate_px);
+    for (size_t p = 0; p < mask.pixels.size(); ++p) mask.pixels[p] = mask.pixels[p] && !robot.pixels[p];
+    const Points seen = CropToBox(BackProject(frame, &mask), config.filter.workspace);
+    points.insert(points.end(), seen.begin(), seen.end());
+  }
+  points = VoxelDownsample(points, config.filter.voxel_m);
+  if (static_cast<int>(points.size()) > config.filter.sor_neighbours)
+    points = RemoveStatisticalOutliers(points, config.filter.sor_neighbours, config.filter.sor_std);
+  if (static_cast<int>(points.size()) < config.min_object_points) return std::nullopt;
+  return config.estimator == PositionEstimator::kMean ? Centroid(points) : BoxCenter(points);
+}
 
 Points LabelledCloud::PointsWithLabel(int label) const {
   Points out;
