@@ -48,7 +48,9 @@ TEST(VisionRender, OneObjectEstimateAgreesWithTheSceneEstimate) {
       for (int i = 0; i < static_cast<int>(env->task().objects.size()); ++i) {
         if (!methods::seq::ObjectMoves(*env, i)) continue;
         const std::optional<Eigen::Vector3d> one = methods::seq::ObjectFromFrames(*env, frames, views, i);
-        if (scene.object_pos_w[i]) ASSERT_TRUE(one.has_value()) << task << " seed " << seed << " object " << i;
+        if (scene.object_pos_w[i]) {
+          ASSERT_TRUE(one.has_value()) << task << " seed " << seed << " object " << i;
+        }
         if (!one) continue;
         const Eigen::Vector3d truth = methods::seq::BodyPosition(*env, i);
         const double scene_error = scene.object_pos_w[i] ? (*scene.object_pos_w[i] - truth).norm() : 0.015;
