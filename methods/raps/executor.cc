@@ -46,8 +46,10 @@ void Executor::Goto(Eigen::Vector3d target, double gripper, int cap, PrimitiveRe
     if (!StepOnce(mp::PoseAction(before, obs_.ee_quat_w.toRotationMatrix(), target, hold_rot_, gripper), r)) return;
     if (!exit_.enabled) continue;
     const double moved = (obs_.ee_pos_w - before).norm();
-    if ((target - obs_.ee_pos_w).norm() < exit_.reached_m && moved < exit_.still_m) return;
-    stalled = k >= exit_.grace_steps && moved < exit_.stall_m ? stalled + 1 : 0;
+    const double error = (target - obs_.ee_pos_w).norm();
+    if (error < exit_.reached_m && moved < exit_.still_m) return;
+    const bool stalled_now = k >= exit_.grace_steps && moved < exit_.stall_m && error > exit_.stall_min_error_m;
+    stalled = stalled_now ? stalled + 1 : 0;
     if (stalled >= exit_.stall_steps) return;
   }
 }

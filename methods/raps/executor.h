@@ -12,15 +12,18 @@
 
 namespace methods::raps {
 
-// When a goto ends before its cap (RAPS always runs the cap; README "Departures"): within tolerance and
-// nearly still, or stalled against something.
+// When a goto ends before its cap (RAPS always runs the cap; README "Departures"): settled on the target, or
+// stalled against something away from it. The OSC overshoots a fast arrival by up to ~1 cm and settles over
+// ~1 s, creeping the last millimetres: a looser test (4 mm, or "stalled" wherever the hand creeps) stopped
+// gotos 2-4 mm short and left grasps off the object's axis (README "Measured").
 struct GotoExit {
   bool enabled = true;
-  double reached_m = 0.004;   // position error below this ...
-  double still_m = 0.001;     // ... and the last step moved less than this: reached
-  double stall_m = 0.0005;    // a step moving less than this counts as stalled
-  int stall_steps = 4;        // stalled steps in a row that end the goto
-  int grace_steps = 3;        // first steps (accelerating from rest) never count as stalled
+  double reached_m = 0.0015;         // position error below this ...
+  double still_m = 0.001;            // ... and the last step moved less than this: reached
+  double stall_m = 0.0005;           // a step moving less than this counts as stalled ...
+  double stall_min_error_m = 0.01;   // ... only while the error is above this (near the target it is settling)
+  int stall_steps = 4;               // stalled steps in a row that end the goto
+  int grace_steps = 3;               // first steps (accelerating from rest) never count as stalled
 };
 
 // What one primitive did.

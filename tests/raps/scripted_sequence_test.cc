@@ -17,9 +17,12 @@ using testing::ActionFor;
 using testing::Call;
 using testing::MakeCall;
 
-constexpr double kHover = 0.10;    // above the object's origin before top_grasp, m
+constexpr double kHover = 0.06;    // above the object's origin before top_grasp (a short descent drifts less), m
 constexpr double kCarryZ = 1.05;   // carry height: over the bin walls (0.90 m), near the shoulder's for reach, m
 constexpr double kInside = 0.04;   // the release point lies this far inside the region's walls, m
+constexpr double kCentred = 0.001; // align again while the hand is this far (xy) off the object's axis, m
+constexpr double kArrived = 0.01;  // carry again while the hand is this far (xy) from the release point, m
+constexpr int kMaxAligns = 2;      // extra moves over the object at most
 constexpr int kSeeds = 50;
 
 int ObjectNamed(const envs::TaskInfo& task, const std::string& label) {
@@ -46,26 +49,55 @@ Eigen::Vector2d NearestInside(const envs::RegionInfo& region, const Eigen::Vecto
   return from.cwiseMax(lo).cwiseMin(hi);
 }
 
-// The next call of the script: grasp the plan's first object from above (open, top_grasp, close once more for a
-// firm grip); lift; for a place stage carry it over the region and open. Closed loop: each call reads the pose the
-// previous one left.
-Call NextCall(RapsAgentEnv& env, int k) {
-  const envs::TaskInfo& task = env.env().task();
-  const Eigen::Vector3d ee = env.last_obs().ee_pos_w;
-  const Eigen::Vector3d obj = env.env().GetState().objects[ObjectNamed(task, task.plan[0].region)].pos_w;
-  switch (k) {
-    case 0: return MakeCall("move_delta_ee_pose", {obj.x() - ee.x(), obj.y() - ee.y(), obj.z() + kHover - ee.z()});
-    case 1: return MakeCall("open_gripper", {});
-    case 2: return MakeCall("top_grasp", {ee.z() - obj.z()});
-    case 3: return MakeCall("close_gripper", {});
-    case 4: return MakeCall("lift", {(task.plan.size() > 1 ? kCarryZ : ee.z() + 0.15) - ee.z()});
-    default: break;
+// The script, closed loop: each call reads the poses the previous one left. Grasp the plan's first object from
+// above: move over it (again while off its axis by more than kCentred: a grasp off the axis across the closing
+// direction lets the can squeeze out later), open, top_grasp, close once more for a firm grip, lift. For a place
+// stage: move over the region (again until within kArrived: one goto covers ~0.6 m within its cap), open. The
+// repeats use only the primitives the horizon has to spare.
+class PickPlaceScript {
+ public:
+  explicit PickPlaceScript(RapsAgentEnv& env)
+      : place_(env.env().task().plan.size() > 1), spare_(env.horizon() - (place_ ? 7 : 5)) {}
+
+  Call Next(RapsAgentEnv& env) {
+    const envs::TaskInfo& task = env.env().task();
+    const Eigen::Vector3d ee = env.last_obs().ee_pos_w;
+    const Eigen::Vector3d obj = env.env().GetState().objects[ObjectNamed(task, task.plan[0].region)].pos_w;
+    switch (phase_) {
+      case 0:
+        ++phase_;
+        return MakeCall("move_delta_ee_pose", {obj.x() - ee.x(), obj.y() - ee.y(), obj.z() + kHover - ee.z()});
+      case 1:
+        if ((obj - ee).head<2>().norm() > kCentred && aligns_ < kMaxAligns && Spare()) {
+          ++aligns_;
+          return MakeCall("move_delta_ee_pose", {obj.x() - ee.x(), obj.y() - ee.y(), 0.0});
+        }
+        ++phase_;
+        return MakeCall("open_gripper", {});
+      case 2: ++phase_; return MakeCall("top_grasp", {ee.z() - obj.z()});
+      case 3: ++phase_; return MakeCall("close_gripper", {});
+      case 4: ++phase_; return MakeCall("lift", {(place_ ? kCarryZ : ee.z() + 0.15) - ee.z()});
+      default: break;
+    }
+    if (!place_) return MakeCall("lift", {0.0});
+    const Eigen::Vector2d goal = NearestInside(RegionNamed(task, task.plan[1].region), ee.head<2>());
+    if (phase_ == 5 && ((goal - ee.head<2>()).norm() > kArrived && (!carried_ || Spare()))) {
+      carried_ = true;
+      return MakeCall("move_delta_ee_pose", {goal.x() - ee.x(), goal.y() - ee.y(), 0.0});
+    }
+    phase_ = 6;
+    return MakeCall("open_gripper", {});
   }
-  if (task.plan.size() < 2) return MakeCall("lift", {0.0});
-  const Eigen::Vector2d goal = NearestInside(RegionNamed(task, task.plan[1].region), ee.head<2>());
-  if (k == 5) return MakeCall("move_delta_ee_pose", {goal.x() - ee.x(), goal.y() - ee.y(), 0.0});
-  return MakeCall("open_gripper", {});
-}
+
+ private:
+  bool Spare() { return spare_-- > 0; }
+
+  bool place_;
+  int spare_;          // primitives beyond the minimal script (5 for a pick, 7 for a pick-place)
+  int phase_ = 0;
+  int aligns_ = 0;     // extra moves over the object so far
+  bool carried_ = false;
+};
 
 double ScriptedSuccessRate(const std::string& task_name) {
   RapsEnvOptions opt;
@@ -75,8 +107,9 @@ double ScriptedSuccessRate(const std::string& task_name) {
     env.Reset(1000 + seed);
     bool success = false;
     std::string trace;
+    PickPlaceScript script(env);
     for (int k = 0; k < env.horizon(); ++k) {
-      const Call c = NextCall(env, k);
+      const Call c = script.Next(env);
       const rl::AgentStep s = env.Step(ActionFor(c));
       const envs::TaskInfo& task = env.env().task();
       const int obj = ObjectNamed(task, task.plan[0].region);
@@ -98,12 +131,7 @@ double ScriptedSuccessRate(const std::string& task_name) {
 }
 
 TEST(ScriptedPrimitives, SolveRsLift) { EXPECT_GE(ScriptedSuccessRate("RS-Lift"), 0.9); }
-// Open: measured 27 of 50 (0.54) on 2026-12-18, short of the 0.9 (methods/raps/README.md, "Measured"). The
-// lost seeds: the hand lands 5-13 mm off the can's axis along the closing direction (the OSC lags during the
-// descent), so one finger pushes the can and the grasp is on its edge and slips on lift; or the can is shaken loose
-// by the 1 m/s carry. Enable once the script (or the goto) grasps centred; run it with
-// --gtest_also_run_disabled_tests (RAPS_TRACE=1 prints each lost seed's primitives).
-TEST(ScriptedPrimitives, DISABLED_SolveRsCan) { EXPECT_GE(ScriptedSuccessRate("RS-Can"), 0.9); }
+TEST(ScriptedPrimitives, SolveRsCan) { EXPECT_GE(ScriptedSuccessRate("RS-Can"), 0.9); }
 
 }  // namespace
 }  // namespace methods::raps
