@@ -1,6 +1,7 @@
-// Runs one RAPS primitive on an Env, closed loop on the end-effector pose and the gripper (Env::Step with
-// OSC_POSE delta actions from manipulation::PoseAction; no suite internals): reward summed and success OR-ed over
-// the low-level steps. The hand keeps the orientation it had at the episode's reset.
+// Runs one RAPS primitive on an Env, closed loop on the end-effector position and the gripper (Env::Step with the
+// library's controller: OSC_POSE deltas from manipulation::PoseAction, or Meta-World's 4-D mocap deltas; no suite
+// internals): reward summed and success OR-ed over the low-level steps. The hand keeps the orientation it had at
+// the episode's reset (the OSC holds it; the mocap controller keeps its own).
 #pragma once
 
 #include <Eigen/Core>
@@ -46,8 +47,11 @@ class Executor {
   const envs::Obs& obs() const { return obs_; }
 
  private:
+  // The controller's action that moves the hand toward `target` with gripper command `gripper` (+1 closes).
+  Eigen::VectorXd Command(const Eigen::Vector3d& target, double gripper) const;
   void Goto(Eigen::Vector3d target, double gripper, int cap, PrimitiveResult* r);
   void Gripper(double gripper, int steps, PrimitiveResult* r);
+  void TopXYGrasp(const Eigen::Vector3d& xyz, PrimitiveResult* r);
   bool StepOnce(const Eigen::VectorXd& action, PrimitiveResult* r);
 
   envs::Env& env_;
@@ -55,6 +59,8 @@ class Executor {
   GotoExit exit_;
   envs::Obs obs_;
   Eigen::Matrix3d hold_rot_ = Eigen::Matrix3d::Identity();
+  bool mocap_ = false;        // the library drives mocap_xyz (else osc_pose)
+  double gripper_cmd_ = -1;   // the episode's last gripper command (GotoGripper::kKeep); open after a reset
 };
 
 }  // namespace methods::raps

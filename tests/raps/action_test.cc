@@ -18,24 +18,47 @@ std::vector<int> All() {
   return all;
 }
 
-TEST(RobosuiteLibrary, HasTenPrimitivesOverTenArgSlots) {
-  const Library& lib = RobosuiteLibrary();
-  EXPECT_EQ(lib.num_primitives(), 10);
-  EXPECT_EQ(lib.arg_dim, 10);
+// Every arg slot belongs to exactly one primitive.
+void ExpectSlotsPartitioned(const Library& lib) {
   std::vector<int> owner(lib.arg_dim, -1);
   for (int i = 0; i < lib.num_primitives(); ++i) {
     const PrimitiveSpec& p = lib.primitives[i];
     for (int j = p.arg_offset; j < p.arg_offset + p.arg_count; ++j) {
-      ASSERT_LT(j, lib.arg_dim) << p.name;
-      EXPECT_EQ(owner[j], -1) << p.name << " shares slot " << j;
+      ASSERT_LT(j, lib.arg_dim) << lib.suite << " " << p.name;
+      EXPECT_EQ(owner[j], -1) << lib.suite << " " << p.name << " shares slot " << j;
       owner[j] = i;
     }
   }
-  for (int j = 0; j < lib.arg_dim; ++j) EXPECT_GE(owner[j], 0) << "slot " << j << " unused";
+  for (int j = 0; j < lib.arg_dim; ++j) EXPECT_GE(owner[j], 0) << lib.suite << " slot " << j << " unused";
+}
+
+TEST(RobosuiteLibrary, HasTenPrimitivesOverTenArgSlots) {
+  const Library& lib = RobosuiteLibrary();
+  EXPECT_EQ(lib.num_primitives(), 10);
+  EXPECT_EQ(lib.arg_dim, 10);
+  ExpectSlotsPartitioned(lib);
   EXPECT_EQ(lib.primitives[Index("move_delta_ee_pose")].arg_count, 3);
   EXPECT_EQ(lib.primitives[Index("lift")].arg_offset, 4);
   EXPECT_EQ(LibraryForSuite("robosuite"), &lib);
   EXPECT_EQ(LibraryForSuite("kitchen"), nullptr);
+}
+
+TEST(MetaWorldLibrary, HasTenPrimitivesOverTwelveArgSlots) {
+  const Library& lib = MetaWorldLibrary();
+  EXPECT_EQ(lib.num_primitives(), 10);
+  EXPECT_EQ(lib.arg_dim, 12);
+  ExpectSlotsPartitioned(lib);
+  const std::vector<std::pair<std::string, int>> offsets = {
+      {"move_delta_ee_pose", 0}, {"top_x_y_grasp", 3}, {"lift", 6},          {"drop", 7},
+      {"move_left", 8},          {"move_right", 9},    {"move_forward", 10}, {"move_backward", 11}};
+  for (const auto& [name, offset] : offsets) EXPECT_EQ(lib.primitives[Index(name, lib)].arg_offset, offset) << name;
+  EXPECT_EQ(lib.primitives[Index("top_x_y_grasp", lib)].arg_count, 3);
+  EXPECT_EQ(lib.primitives[Index("open_gripper", lib)].arg_count, 0);
+  EXPECT_EQ(LibraryForSuite("metaworld"), &lib);
+  // RAPS's step budgets: 300 sim steps per goto and close, 200 per open, 5 sim steps per env step.
+  EXPECT_EQ(lib.caps.goto_steps, 60);
+  EXPECT_EQ(lib.caps.close_steps, 60);
+  EXPECT_EQ(lib.caps.open_steps, 40);
 }
 
 TEST(DecodeAction, ArgmaxPicksThePrimitiveAndItsSlice) {

@@ -9,6 +9,7 @@
 
 #include "harness/api/errors.h"
 #include "harness/grid/grid.h"
+#include "methods/raps/raps_env.h"
 
 namespace methods::raps {
 namespace {
@@ -53,12 +54,39 @@ TEST(RapsGridCheck, AWrongArgumentCountNamesTheKey) {
       << msg;
 }
 
-TEST(RapsGridCheck, ATaskWithoutALibraryFailsUnlessItsCellsAreExcluded) {
-  const std::string grid = std::string(kHead) + "grid:\n  method: [raps, random]\n  task: [RS-Lift, MW-BinPick]\n";
-  EXPECT_NE(LoadError(grid).find("raps on task MW-BinPick: MW-BinPick is a metaworld task"), std::string::npos)
+TEST(RapsGridCheck, MetaWorldCellsAreCheckedAgainstTheMetaWorldLibrary) {
+  EXPECT_EQ(LoadError(std::string(kHead) + "fixed: {method: raps, task: MW-BinPick, raps.primitives: 'top_x_y_grasp:3,lift'}\n"),
+            "");
+  const std::string robosuite_name = LoadError(std::string(kHead) +
+                                               "fixed: {method: raps, task: MW-BinPick}\n"
+                                               "grid:\n"
+                                               "  raps.primitives: ['top_grasp,lift']\n");
+  EXPECT_TRUE(std::regex_search(
+      robosuite_name, std::regex(R"(^exp/raps\.yaml:5: grid\.raps\.primitives: raps on task MW-BinPick: unknown metaworld primitive 'top_grasp'; valid: all, or a list of move_delta_ee_pose, top_x_y_grasp)")))
+      << robosuite_name;
+  const std::string count = LoadError(std::string(kHead) + "fixed: {method: raps, task: MW-Assembly, raps.primitives: 'top_x_y_grasp:1'}\n");
+  EXPECT_TRUE(std::regex_search(
+      count, std::regex(R"(^exp/raps\.yaml:3: fixed\.raps\.primitives: raps on task MW-Assembly: metaworld primitive 'top_x_y_grasp' takes 3 argument\(s\), not '1')")))
+      << count;
+}
+
+TEST(RapsGridCheck, ABadListFailsUnlessItsCellsAreExcluded) {
+  const std::string grid = std::string(kHead) +
+                           "grid:\n  method: [raps, random]\n  task: [RS-Lift, MW-BinPick]\n"
+                           "methods:\n  raps: {raps.primitives: 'top_grasp'}\n";
+  EXPECT_NE(LoadError(grid).find("raps on task MW-BinPick: unknown metaworld primitive 'top_grasp'"), std::string::npos)
       << LoadError(grid);
-  // The smoke grid's shape: the excluded combination is never checked.
   EXPECT_EQ(LoadError(grid + "exclude:\n  - {method: raps, task: MW-BinPick}\n"), "");
+}
+
+// No registered task lacks a library now (kitchen has no tasks yet): the check itself, on a kitchen suite.
+TEST(RapsGridCheck, ASuiteWithoutALibraryNamesTheTaskKey) {
+  const Selection s = SelectPrimitives("K-MS-3", "kitchen", "all");
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.key, "task");
+  EXPECT_NE(s.error.find("K-MS-3 is a kitchen task and raps has no kitchen primitive library; libraries: robosuite, metaworld"),
+            std::string::npos)
+      << s.error;
 }
 
 TEST(RapsGridCheck, TheCliExitsTwoAndRunsNothing) {

@@ -46,8 +46,8 @@ class RecordingEnv final : public envs::Env {
   std::unique_ptr<envs::Env> inner_;
 };
 
-inline int Index(const std::string& name) {
-  const int i = RobosuiteLibrary().Find(name);
+inline int Index(const std::string& name, const Library& lib = RobosuiteLibrary()) {
+  const int i = lib.Find(name);
   EXPECT_GE(i, 0) << name;
   return i;
 }
@@ -57,17 +57,15 @@ struct Call {
   int primitive;
   Eigen::VectorXd args;
 };
-inline Call MakeCall(const std::string& name, std::vector<double> values) {
-  const Library& lib = RobosuiteLibrary();
-  const PrimitiveSpec& p = lib.primitives[Index(name)];
-  Call c{Index(name), Eigen::VectorXd::Zero(lib.arg_dim)};
+inline Call MakeCall(const std::string& name, std::vector<double> values, const Library& lib = RobosuiteLibrary()) {
+  const PrimitiveSpec& p = lib.primitives[Index(name, lib)];
+  Call c{Index(name, lib), Eigen::VectorXd::Zero(lib.arg_dim)};
   for (size_t i = 0; i < values.size(); ++i) c.args[p.arg_offset + static_cast<int>(i)] = values[i];
   return c;
 }
 
 // The flat agent action [K scores | D args] that picks `c` (scores: +1 for it, -1 else).
-inline std::vector<float> ActionFor(const Call& c) {
-  const Library& lib = RobosuiteLibrary();
+inline std::vector<float> ActionFor(const Call& c, const Library& lib = RobosuiteLibrary()) {
   std::vector<float> a(lib.action_dim(), -1.0f);
   a[c.primitive] = 1.0f;
   for (int j = 0; j < lib.arg_dim; ++j) a[lib.num_primitives() + j] = static_cast<float>(c.args[j]);

@@ -1,5 +1,6 @@
-// The robosuite library can express RS-Lift and RS-Can: a scripted primitive sequence (from privileged object and
-// region poses) solves each on >= 90% of 50 seeds, run through the RAPS env wrapper (horizon in primitives).
+// The libraries can express the pick tasks: a scripted primitive sequence (from privileged object and region poses)
+// solves RS-Lift, RS-Can (robosuite library) and MW-BinPick (Meta-World library) on >= 90% of 50 seeds, run through
+// the RAPS env wrapper (horizon in primitives).
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -22,7 +23,14 @@ constexpr double kCarryZ = 1.05;   // carry height: over the bin walls (0.90 m),
 constexpr double kInside = 0.04;   // the release point lies this far inside the region's walls, m
 constexpr double kCentred = 0.001; // align again while the hand is this far (xy) off the object's axis, m
 constexpr double kArrived = 0.01;  // carry again while the hand is this far (xy) from the release point, m
-constexpr int kMaxAligns = 2;      // extra moves over the object at most
+constexpr int kMaxAligns = 2;
+// MW-BinPick (envs/metaworld/README.md, "Bin picking"): the grasp point's box inside the red bin, the carry height
+// over the 6 cm walls with the 4 cm cube held at the fingertips, the cube's half size.
+const Eigen::Vector2d kMwGraspLo(-0.19, 0.67), kMwGraspHi(-0.05, 0.73);
+constexpr double kMwCarryZ = 0.15;
+constexpr double kMwCubeHalf = 0.02;
+// MW-Assembly: the wrench handle's centre lies this far from the ring's centre along the wrench's local -y, m.
+constexpr double kWrenchHandle = 0.13;      // extra moves over the object at most
 constexpr int kSeeds = 50;
 
 int ObjectNamed(const envs::TaskInfo& task, const std::string& label) {
@@ -99,6 +107,76 @@ class PickPlaceScript {
   bool carried_ = false;
 };
 
+// Meta-World's pick and place, closed loop as above, with the Meta-World library (RAPS's top_x_y_grasp: open, move
+// y, move x, move z, close): grasp, lift the object to its carry height, carry it over the place point (again
+// while more than 1 cm off), lower it, open. The held object, not the hand, is aimed (its offset from the hand is
+// re-read). MW-BinPick: the grasp point is clamped into the red bin's middle (the open claws then clear its walls,
+// as Meta-World's own policy does); the cube is carried over the walls and lowered onto the blue bin's floor.
+// MW-Assembly: the wrench is grasped 1 cm behind its handle's centre toward the ring, the ring is carried 3 cm over
+// the peg's top, centred on the peg and lowered to 8 cm below the top.
+class MetaWorldPickPlaceScript {
+ public:
+  explicit MetaWorldPickPlaceScript(RapsAgentEnv& env)
+      : assembly_(env.env().task().name == "MW-Assembly"), spare_(env.horizon() - 5) {}
+
+  Call Next(RapsAgentEnv& env) {
+    const Library& lib = MetaWorldLibrary();
+    const envs::TaskInfo& task = env.env().task();
+    const envs::State state = env.env().GetState();
+    const Eigen::Vector3d ee = env.last_obs().ee_pos_w;
+    const envs::ObjectState& obj = state.objects[ObjectNamed(task, task.plan[0].region)];
+    const Eigen::Vector3d held = ee - obj.pos_w;  // the hand's offset from the object while it holds it
+    const Eigen::Vector3d place = PlacePoint(task, state);
+    switch (phase_) {
+      case 0: {
+        ++phase_;
+        const Eigen::Vector3d at = GraspPoint(obj);
+        return MakeCall("top_x_y_grasp", {at.x() - ee.x(), at.y() - ee.y(), at.z() - ee.z()}, lib);
+      }
+      case 1: ++phase_; return MakeCall("lift", {CarryZ(place) + held.z() - ee.z()}, lib);
+      case 2: {
+        const Eigen::Vector2d goal = place.head<2>() + held.head<2>();
+        if ((goal - ee.head<2>()).norm() > kArrived && (!carried_ || Spare())) {
+          carried_ = true;
+          return MakeCall("move_delta_ee_pose", {goal.x() - ee.x(), goal.y() - ee.y(), 0.0}, lib);
+        }
+        ++phase_;
+        return MakeCall("drop", {obj.pos_w.z() - LowerZ(place)}, lib);
+      }
+      default: return MakeCall("open_gripper", {}, lib);
+    }
+  }
+
+ private:
+  bool Spare() { return spare_-- > 0; }
+  // Where the fingertips close.
+  Eigen::Vector3d GraspPoint(const envs::ObjectState& obj) const {
+    if (!assembly_) {
+      Eigen::Vector3d at = obj.pos_w;
+      at.head<2>() = at.head<2>().cwiseMax(kMwGraspLo).cwiseMin(kMwGraspHi);
+      return at;
+    }
+    return obj.pos_w + obj.quat_w * Eigen::Vector3d(0, -(kWrenchHandle - 0.01), 0);
+  }
+  // The place point: the blue bin's centre on its floor, or the peg's top.
+  Eigen::Vector3d PlacePoint(const envs::TaskInfo& task, const envs::State& state) const {
+    const envs::RegionInfo& region = RegionNamed(task, task.plan[1].region);
+    if (!assembly_) return {region.center_w.x(), region.center_w.y(), region.support_z};
+    return state.objects[region.object_index].pos_w + Eigen::Vector3d(0, 0, region.half_extent.z());
+  }
+  // The object's height for the carry and its height after the drop, m.
+  double CarryZ(const Eigen::Vector3d& place) const { return assembly_ ? place.z() + 0.03 : kMwCarryZ; }
+  double LowerZ(const Eigen::Vector3d& place) const {
+    return assembly_ ? place.z() - 0.08 : place.z() + kMwCubeHalf + 0.005;
+  }
+
+  bool assembly_;
+  int spare_;  // primitives beyond the minimal script (5)
+  int phase_ = 0;
+  bool carried_ = false;
+};
+
+template <class Script>
 double ScriptedSuccessRate(const std::string& task_name) {
   RapsEnvOptions opt;
   RapsAgentEnv env(envs::MakeEnv(task_name), opt);
@@ -107,14 +185,15 @@ double ScriptedSuccessRate(const std::string& task_name) {
     env.Reset(1000 + seed);
     bool success = false;
     std::string trace;
-    PickPlaceScript script(env);
+    Script script(env);
+    const Library& lib = *env.selection().library;
     for (int k = 0; k < env.horizon(); ++k) {
       const Call c = script.Next(env);
-      const rl::AgentStep s = env.Step(ActionFor(c));
+      const rl::AgentStep s = env.Step(ActionFor(c, lib));
       const envs::TaskInfo& task = env.env().task();
       const int obj = ObjectNamed(task, task.plan[0].region);
       trace += fmt::format(" {}:{}(ee {:.3f} {:.3f} {:.3f} obj {:.3f} {:.3f} {:.3f} held {})", k,
-                           RobosuiteLibrary().primitives[c.primitive].name, env.last_obs().ee_pos_w.x(),
+                           lib.primitives[c.primitive].name, env.last_obs().ee_pos_w.x(),
                            env.last_obs().ee_pos_w.y(), env.last_obs().ee_pos_w.z(),
                            env.env().GetState().objects[obj].pos_w.x(), env.env().GetState().objects[obj].pos_w.y(),
                            env.env().GetState().objects[obj].pos_w.z(), env.env().IsGrasped(obj));
@@ -130,8 +209,14 @@ double ScriptedSuccessRate(const std::string& task_name) {
   return rate;
 }
 
-TEST(ScriptedPrimitives, SolveRsLift) { EXPECT_GE(ScriptedSuccessRate("RS-Lift"), 0.9); }
-TEST(ScriptedPrimitives, SolveRsCan) { EXPECT_GE(ScriptedSuccessRate("RS-Can"), 0.9); }
+TEST(ScriptedPrimitives, SolveRsLift) { EXPECT_GE(ScriptedSuccessRate<PickPlaceScript>("RS-Lift"), 0.9); }
+TEST(ScriptedPrimitives, SolveRsCan) { EXPECT_GE(ScriptedSuccessRate<PickPlaceScript>("RS-Can"), 0.9); }
+TEST(ScriptedPrimitives, SolveMwBinPick) {
+  EXPECT_GE(ScriptedSuccessRate<MetaWorldPickPlaceScript>("MW-BinPick"), 0.9);
+}
+TEST(ScriptedPrimitives, SolveMwAssembly) {
+  EXPECT_GE(ScriptedSuccessRate<MetaWorldPickPlaceScript>("MW-Assembly"), 0.9);
+}
 
 }  // namespace
 }  // namespace methods::raps
