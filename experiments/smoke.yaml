@@ -11,4 +11,4 @@ grid:
 exclude:
   - {method: tamp, task: RS-Door}   # tamp has no door problem yet (methods/tamp/README.md)
   - {method: tamp, task: MW-BinPick}   # not on the Sawyer yet (envs/metaworld/README.md, "Methods")
-  - {method: raps, task: [RS-Door, RS-Can, MW-BinPick]}   # one robosuite task is enough for raps's pipeline
+  - {method: raps, task: [RS-Door, RS-Can]}   # one task per raps library (robosuite, Meta-World)

@@ -4,13 +4,15 @@
 # The paper's rows: E2E (e2e), RAPS (raps), TAMP (tamp), SayCan (saycan), PSL (psl). This grid lists the methods
 # that run on the Sawyer today (envs/metaworld/README.md, "Methods"): tamp has no Meta-World problems yet and shows
 # as "not run"; scripted is our oracle reference row. Add them here when they land.
+# raps: RL over RAPS's Meta-World primitives with DrQ-v2 on state_global (raps.learner drqv2), not the paper's
+# DreamerV2 on the camera; horizon 15 primitives for these two-stage tasks (methods/raps/README.md).
 name: tableC2
 description: "Table C.2: two-stage Meta-World tasks (MW-BinPick, MW-Assembly, MW-Hammer)"
 budget: quick
 fixed:
   rl.stddev_schedule: "linear(1.0,0.1,50%)"
 grid:
-  method: [e2e, psl, saycan, scripted]
+  method: [e2e, psl, saycan, scripted, raps]
   task: [MW-BinPick, MW-Assembly, MW-Hammer]
   seed: budget
 # PSL runs Meta-World with action repeat 2 (200 env steps, 100 decisions; e2e's default is already 2). The
