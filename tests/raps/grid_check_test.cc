@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <string>
+
+#include <unistd.h>
 
 #include "harness/api/errors.h"
 #include "harness/grid/grid.h"
@@ -91,7 +94,8 @@ TEST(RapsGridCheck, ASuiteWithoutALibraryNamesTheTaskKey) {
 
 TEST(RapsGridCheck, TheCliExitsTwoAndRunsNothing) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "psl_raps_grid_check";
+  // One folder per process: two test runs at once (two build folders) must not share it.
+  const fs::path dir = fs::temp_directory_path() / ("psl_raps_grid_check_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "budgets.yaml") << kBudgets;
@@ -106,6 +110,7 @@ TEST(RapsGridCheck, TheCliExitsTwoAndRunsNothing) {
   EXPECT_NE(text.find("fixed.raps.primitives: raps on task RS-Lift: robosuite primitive 'lift' takes 1 argument(s), not '3'"),
             std::string::npos) << text;
   EXPECT_FALSE(fs::exists(dir / "x.db")) << "nothing is written on bad input";
+  fs::remove_all(dir);
 }
 
 }  // namespace
