@@ -10,4 +10,4 @@ grid:
   seed: [0]
 exclude:
   - {method: tamp, task: RS-Door}   # tamp has no door problem yet (methods/tamp/README.md)
-  - {method: raps, task: [RS-Door, RS-Can, MW-BinPick]}   # one robosuite task is enough for raps's pipeline
+  - {method: raps, task: [RS-Door, RS-Can]}   # one task per raps library (robosuite, Meta-World)

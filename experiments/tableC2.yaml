@@ -5,13 +5,15 @@
 # that run on the Sawyer today (envs/metaworld/README.md, "Methods"); scripted is our oracle reference row. tamp has
 # no MW-Hammer problem (a tool push): its Hammer cells record fail.no_problem for every episode (success 0; the
 # paper's TAMP also reads 0.0 there).
+# raps: RL over RAPS's Meta-World primitives with DrQ-v2 on state_global (raps.learner drqv2), not the paper's
+# DreamerV2 on the camera; horizon 15 primitives for these two-stage tasks (methods/raps/README.md).
 name: tableC2
 description: "Table C.2: two-stage Meta-World tasks (MW-BinPick, MW-Assembly, MW-Hammer)"
 budget: quick
 fixed:
   rl.stddev_schedule: "linear(1.0,0.1,50%)"
 grid:
-  method: [e2e, psl, saycan, scripted, tamp]
+  method: [e2e, psl, saycan, scripted, tamp, raps]
   task: [MW-BinPick, MW-Assembly, MW-Hammer]
   seed: budget
 # PSL runs Meta-World with action repeat 2 (200 env steps, 100 decisions; e2e's default is already 2). The
