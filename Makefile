@@ -14,7 +14,7 @@ DEB_PACKAGES := \
   build-essential cmake pkg-config ccache git sqlite3 \
   libmujoco-dev libosmesa6-dev libompl-dev libpcl-dev libopencv-dev libtorch-dev libdnnl-dev \
   libopenblas0-openmp libeigen3-dev libcli11-dev libfmt-dev libyaml-cpp-dev \
-  libsqlite3-dev libgtest-dev libssl-dev nlohmann-json3-dev libcpp-httplib-dev \
+  libsqlite3-dev libnanoflann-dev libgtest-dev libssl-dev nlohmann-json3-dev libcpp-httplib-dev \
   python3-matplotlib python3-numpy
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)

@@ -16,8 +16,9 @@ grid:
 # psl with state_local observations, oracle target poses, teleport between stages and no motion planning (the official
 # code's training setup: methods/psl/README.md, "What the official code does"), and DrQ-v2's "easy" exploration
 # schedule (std 1.0 -> 0.1 over the first half of the cell's agent steps, `50%`; methods/rl/README.md "Learning
-# stability"). Measured at smoke: the full Seq pipeline (motion planning against the point-cloud checker at every
-# stage transition) adds ~1.8 s per 4-stage episode, ~1 h per 2000-episode cell.
+# stability"). Measured with `psl-harness bench seq`: the full Seq pipeline (motion planning against the
+# point-cloud checker at every stage transition) adds ~0.3 CPU s per 4-stage episode, ~10 min per 2000-episode
+# cell (methods/seq/README.md, "Cost").
 # For the paper budget on a GPU, use the paper's settings instead: delete these overrides and the `fixed:`
 # schedule (medium: linear(1.0,0.1,500000)) and set psl.obs: wrist.
 methods:

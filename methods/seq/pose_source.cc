@@ -35,6 +35,19 @@ SceneSnapshot SnapshotFromFrames(const envs::Env& env, const std::vector<envs::F
   return {std::move(estimate.object_pos_w), std::move(estimate.scene)};
 }
 
+SceneSnapshot MovingObjectsFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames,
+                                      const VisionViews& views) {
+  const int n = static_cast<int>(env.task().objects.size());
+  std::vector<int> moving;
+  for (int i = 0; i < n; ++i)
+    if (ObjectMoves(env, i)) moving.push_back(i);
+  vision::SceneEstimate estimate = vision::EstimateObjects(frames, n, moving, views.estimate);
+  if (views.model_center_offset && views.estimate.estimator == vision::PositionEstimator::kBoxCenter)
+    for (const int i : moving)
+      if (estimate.object_pos_w[i]) *estimate.object_pos_w[i] -= ShapeCenterOffset(env, i);
+  return {std::move(estimate.object_pos_w), std::move(estimate.scene)};
+}
+
 std::optional<Eigen::Vector3d> ObjectFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames,
                                                 const VisionViews& views, int object) {
   std::optional<Eigen::Vector3d> p = vision::EstimateObject(frames, object, views.estimate);

@@ -48,6 +48,10 @@ SceneSnapshot VisionSnapshot(envs::Env& env, const VisionViews& views);
 std::vector<envs::Frame> RenderViews(envs::Env& env, const VisionViews& views);
 // Every object's position (and the robot-free cloud) from frames RenderViews made for `views` at the env's state.
 SceneSnapshot SnapshotFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames, const VisionViews& views);
+// Only the objects that move (ObjectMoves), each from its own points (vision::EstimateObjects + the model offset):
+// positions (nullopt for fixed objects and the unseen) and a cloud of their points, labelled, without the scene.
+SceneSnapshot MovingObjectsFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames,
+                                      const VisionViews& views);
 // One object's position from frames RenderViews made for `views` (vision::EstimateObject + the model offset);
 // nullopt when it is not seen.
 std::optional<Eigen::Vector3d> ObjectFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames,

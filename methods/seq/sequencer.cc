@@ -107,7 +107,8 @@ envs::Obs Sequencer::Reset(uint64_t seed) {
   reset_ee_quat_ = fold.obs.ee_quat_w;
   cached_pos_.assign(env_->task().objects.size(), std::nullopt);
   stats_.assign(plan_.size(), StageStats{});
-  static_scene_.clear();
+  static_cloud_ = {};
+  have_static_cloud_ = false;
   BeginStage(&fold);
   return fold.obs;
 }
@@ -172,13 +173,13 @@ Eigen::Vector3d Sequencer::StageTargetPosition(const SeqStep& step, const SceneS
   return p;
 }
 
-SceneSnapshot Sequencer::TimedSnapshot(const VisionViews& views, bool vision) {
+SceneSnapshot Sequencer::TimedSnapshot(const VisionViews& views, bool vision, bool moving_only) {
   if (!vision) return OracleSnapshot(*env_);
   double t = CpuSeconds();
   const std::vector<envs::Frame> frames = RenderViews(*env_, views);
   times_.render_s += (CpuSeconds() - t);
   t = CpuSeconds();
-  SceneSnapshot snap = SnapshotFromFrames(*env_, frames, views);
+  SceneSnapshot snap = moving_only ? MovingObjectsFromFrames(*env_, frames, views) : SnapshotFromFrames(*env_, frames, views);
   times_.estimate_s += (CpuSeconds() - t);
   return snap;
 }
@@ -192,13 +193,22 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   view_object_ = -1;  // the motion moved the arm (and maybe the object): the condition views start afresh
   const bool need_cloud =
       config_.pose == PoseSource::kVision || (config_.motion_plan && config_.collision == Collision::kPointcloud);
-  SceneSnapshot snap = TimedSnapshot(views_, need_cloud);
-  // The table, bins and pegs don't move: the first cloud's scene points stay in the planner's scene, so that
-  // what the arm hides later is still an obstacle.
-  if (need_cloud && static_scene_.empty()) static_scene_ = snap.cloud.PointsWithLabel(vision::kLabelScene);
-  for (const Eigen::Vector3d& p : static_scene_) {
-    snap.cloud.points.push_back(p);
-    snap.cloud.labels.push_back(vision::kLabelScene);
+  // The table, bins and pegs don't move: the reset's full estimate keeps them (and the fixed objects'
+  // positions); later moves look again only at what moves, then add them back (methods/seq/README.md, "Cost").
+  SceneSnapshot snap = TimedSnapshot(views_, need_cloud, /*moving_only=*/have_static_cloud_);
+  if (need_cloud && !have_static_cloud_) {
+    for (size_t i = 0; i < snap.cloud.points.size(); ++i) {
+      const int label = snap.cloud.labels[i];
+      if (label != vision::kLabelScene && ObjectMoves(*env_, label)) continue;
+      static_cloud_.points.push_back(snap.cloud.points[i]);
+      static_cloud_.labels.push_back(label);
+    }
+    for (size_t i = 0; i < snap.object_pos_w.size(); ++i)
+      if (!ObjectMoves(*env_, static_cast<int>(i)) && snap.object_pos_w[i]) cached_pos_[i] = snap.object_pos_w[i];
+    have_static_cloud_ = true;
+  } else if (need_cloud) {
+    snap.cloud.points.insert(snap.cloud.points.end(), static_cloud_.points.begin(), static_cloud_.points.end());
+    snap.cloud.labels.insert(snap.cloud.labels.end(), static_cloud_.labels.begin(), static_cloud_.labels.end());
   }
   // Target: position (+ noise layer) -> approach rule -> IK from the reset configuration.
   const Eigen::Vector3d clean = StageTargetPosition(step, snap);

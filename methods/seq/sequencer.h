@@ -110,8 +110,9 @@ class Sequencer {
 
  private:
   void BeginStage(envs::StepResult* fold);
-  // Snapshot of the scene at stage transitions, vision (render + estimate timed apart) or oracle.
-  SceneSnapshot TimedSnapshot(const VisionViews& views, bool vision);
+  // Snapshot of the scene at stage transitions, vision (render + estimate timed apart) or oracle; with
+  // moving_only, vision estimates only the objects that move (MovingObjectsFromFrames).
+  SceneSnapshot TimedSnapshot(const VisionViews& views, bool vision, bool moving_only);
   // IK to target_ whose solution `checker` accepts (any when null); a held object raises the place pre-pose when
   // no goal is free (kPlaceRaiseStep, moves target_, records st->target_raise_m).
   envs::IkResult SolveStageIk(const planning::CollisionChecker* checker, bool holding, StageStats* st);
@@ -143,8 +144,12 @@ class Sequencer {
   TargetPose target_;
   Eigen::Vector3d object_start_w_ = Eigen::Vector3d::Zero();
   double joint_start_ = 0;
-  vision::Points static_scene_;  // scene (non-object) points seen at reset, before the arm moved: fills what the arm
-                                 // occludes later (vision collision checking)
+  // What does not move, as the reset's full estimate saw it before the arm moved (vision): the scene points and
+  // the fixed objects' (bins, pegs) points, labelled. Later stage moves estimate only what moves and add this
+  // cloud back, so what the arm occludes later is still an obstacle; the fixed objects' positions stay in
+  // cached_pos_.
+  vision::LabelledCloud static_cloud_;
+  bool have_static_cloud_ = false;
   std::vector<std::optional<Eigen::Vector3d>> cached_pos_;  // last seen estimate per object (vision occlusion)
   std::vector<StageStats> stats_;
   SeqTimes times_;

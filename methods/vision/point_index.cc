@@ -4,6 +4,7 @@
 #include <flann/algorithms/kdtree_single_index.h>
 #include <flann/util/matrix.h>
 #include <flann/util/result_set.h>
+#include <nanoflann.hpp>
 
 #include <cmath>
 #include <stdexcept>
@@ -43,6 +44,15 @@ class WithinResultSet final : public flann::ResultSet<float> {
  private:
   float radius_sq_;
   std::vector<size_t>* out_;
+};
+
+// The cloud as nanoflann reads it: float rows of 3.
+struct FloatRows {
+  const std::vector<float>* xyz;
+  size_t kdtree_get_point_count() const { return xyz->size() / 3; }
+  float kdtree_get_pt(size_t i, size_t dim) const { return (*xyz)[3 * i + dim]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const { return false; }
 };
 
 }  // namespace
@@ -100,13 +110,27 @@ std::vector<int> StatisticalInliers(const Points& points, int k, double std_mul)
     return kept;
   }
   // PCL's two passes: mean distance to the k neighbours (the query itself is the nearest, skipped), then the
-  // cloud's mean and sample standard deviation of those means.
-  const PointIndex index(points);
-  std::vector<float> distances(points.size()), d2;
+  // cloud's mean and sample standard deviation of those means. The k nearest of every point come from
+  // nanoflann's k-d tree: the same exact distances as FLANN's (the squared sum in float, in the same order), but
+  // its search is a template over the result set where FLANN's calls it through virtual functions, and one query
+  // per point of a 10-20k point scene made this search the largest part of the Sequencing Module's vision
+  // estimate (methods/seq/README.md, "Cost").
+  std::vector<float> xyz;
+  xyz.reserve(3 * points.size());
+  for (const Eigen::Vector3d& p : points)
+    for (int d = 0; d < 3; ++d) xyz.push_back(static_cast<float>(p[d]));
+  using Metric = nanoflann::L2_Simple_Adaptor<float, FloatRows>;
+  const FloatRows rows{&xyz};
+  nanoflann::KDTreeSingleIndexAdaptor<Metric, FloatRows, 3, uint32_t> tree(3, rows,
+                                                                         nanoflann::KDTreeSingleIndexAdaptorParams(15));  // built here
+  std::vector<float> distances(points.size()), d2(k + 1);
+  std::vector<uint32_t> idx(k + 1);
   for (size_t i = 0; i < points.size(); ++i) {
-    index.NearestSquaredDistances(i, k + 1, &d2);
+    nanoflann::KNNResultSet<float, uint32_t> result(k + 1);
+    result.init(idx.data(), d2.data());
+    tree.findNeighbors(result, xyz.data() + 3 * i, nanoflann::SearchParams());
     double sum = 0.0;
-    for (size_t j = 1; j < d2.size(); ++j) sum += std::sqrt(d2[j]);
+    for (size_t j = 1; j < result.size(); ++j) sum += std::sqrt(d2[j]);
     distances[i] = static_cast<float>(sum / k);
   }
   double sum = 0, sq_sum = 0;

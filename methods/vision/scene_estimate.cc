@@ -81,23 +81,67 @@ Eigen::Vector3d BoxCenter(const Points& points) {
 
 }  // namespace
 
-std::optional<Eigen::Vector3d> EstimateObject(const std::vector<envs::Frame>& frames, int object,
-                                              const VisionConfig& config) {
-  Points points;
+namespace {
+
+// The dilated robot mask of each frame (checked), which every object's mask loses.
+std::vector<Mask> RobotMasks(const std::vector<envs::Frame>& frames, const VisionConfig& config) {
+  std::vector<Mask> robots;
   for (const envs::Frame& frame : frames) {
     CheckSegmentation(frame);
+    robots.push_back(DilateMask(MaskOfId(frame.seg, frame.width, frame.height, envs::kSegRobot), config.robot_dilate_px));
+  }
+  return robots;
+}
+
+// One object's filtered points from its own masks: cleaned mask minus the robot, back-projected, cropped,
+// voxelized, outliers removed among its own points.
+Points OwnPoints(const std::vector<envs::Frame>& frames, const std::vector<Mask>& robots, int object,
+                 const VisionConfig& config) {
+  Points points;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const envs::Frame& frame = frames[f];
     Mask mask = CleanMask(MaskOfId(frame.seg, frame.width, frame.height, object));
     if (mask.Count() == 0) continue;
-    const Mask robot = DilateMask(MaskOfId(frame.seg, frame.width, frame.height, envs::kSegRobot), config.robot_dilate_px);
-    for (size_t p = 0; p < mask.pixels.size(); ++p) mask.pixels[p] = mask.pixels[p] && !robot.pixels[p];
+    for (size_t p = 0; p < mask.pixels.size(); ++p) mask.pixels[p] = mask.pixels[p] && !robots[f].pixels[p];
     const Points seen = CropToBox(BackProject(frame, &mask), config.filter.workspace);
     points.insert(points.end(), seen.begin(), seen.end());
   }
   points = VoxelDownsample(points, config.filter.voxel_m);
   if (static_cast<int>(points.size()) > config.filter.sor_neighbours)
     points = RemoveStatisticalOutliers(points, config.filter.sor_neighbours, config.filter.sor_std);
+  return points;
+}
+
+std::optional<Eigen::Vector3d> PositionOf(const Points& points, const VisionConfig& config) {
   if (static_cast<int>(points.size()) < config.min_object_points) return std::nullopt;
   return config.estimator == PositionEstimator::kMean ? Centroid(points) : BoxCenter(points);
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> EstimateObject(const std::vector<envs::Frame>& frames, int object,
+                                              const VisionConfig& config) {
+  return PositionOf(OwnPoints(frames, RobotMasks(frames, config), object, config), config);
+}
+
+SceneEstimate EstimateObjects(const std::vector<envs::Frame>& frames, int num_objects, const std::vector<int>& objects,
+                              const VisionConfig& config) {
+  const std::vector<Mask> robots = RobotMasks(frames, config);
+  SceneEstimate estimate;
+  estimate.object_pos_w.assign(num_objects, std::nullopt);
+  estimate.object_num_points.assign(num_objects, 0);
+  for (const int i : objects) {
+    if (i < 0 || i >= num_objects)
+      throw std::invalid_argument(fmt::format("vision::EstimateObjects: object {} outside 0..{}", i, num_objects - 1));
+    const Points points = OwnPoints(frames, robots, i, config);
+    estimate.object_num_points[i] = static_cast<int>(points.size());
+    estimate.object_pos_w[i] = PositionOf(points, config);
+    for (const Eigen::Vector3d& p : points) {
+      estimate.scene.points.push_back(p);
+      estimate.scene.labels.push_back(i);
+    }
+  }
+  return estimate;
 }
 
 Points LabelledCloud::PointsWithLabel(int label) const {

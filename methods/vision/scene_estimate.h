@@ -61,4 +61,12 @@ SceneEstimate EstimateScene(const std::vector<envs::Frame>& frames, int num_obje
 std::optional<Eigen::Vector3d> EstimateObject(const std::vector<envs::Frame>& frames, int object,
                                               const VisionConfig& config);
 
+// EstimateObject for each of `objects` (TaskInfo indices < num_objects) in one pass (the robot masks once per
+// frame): positions per object (nullopt for the others and the unseen) and a cloud of only those objects' points,
+// labelled; no scene points. The Sequencer's later stage moves, where the table, bins and pegs are as it saw them
+// at reset and only what moves needs a new look. Throws std::invalid_argument as EstimateScene, and for an index
+// outside the task's objects.
+SceneEstimate EstimateObjects(const std::vector<envs::Frame>& frames, int num_objects, const std::vector<int>& objects,
+                              const VisionConfig& config);
+
 }  // namespace vision

@@ -26,7 +26,6 @@ TEST(VisionRender, DepthFromTheSegmentationPassEqualsTheColourPass) {
     }
   }
 }
-
 }  // namespace
 
 namespace {
@@ -56,6 +55,42 @@ TEST(VisionRender, OneObjectEstimateAgreesWithTheSceneEstimate) {
         const double scene_error = scene.object_pos_w[i] ? (*scene.object_pos_w[i] - truth).norm() : 0.015;
         EXPECT_LE((*one - truth).norm(), std::max(0.01, scene_error + 0.002)) << task << " seed " << seed << " object " << i;
       }
+    }
+  }
+}
+
+// The later stage moves' estimate (MovingObjectsFromFrames): every moving object as ObjectFromFrames gives it, no
+// fixed object and no scene point, and every point near its own object (within 15 cm of its body origin: a nut's
+// handle reaches ~10 cm from its ring's centre).
+TEST(VisionRender, MovingObjectsEstimateIsTheOneObjectEstimateOfEachMovingObject) {
+  for (const char* task : {"RS-CanBread", "RS-NutAssembly", "RS-CerealMilk"}) {
+    const auto env = envs::MakeEnv(task);
+    const methods::seq::VisionViews views;
+    env->Reset(3);
+    const std::vector<envs::Frame> frames = methods::seq::RenderViews(*env, views);
+    const methods::seq::SceneSnapshot moving = methods::seq::MovingObjectsFromFrames(*env, frames, views);
+    const int n = static_cast<int>(env->task().objects.size());
+    ASSERT_EQ(static_cast<int>(moving.object_pos_w.size()), n) << task;
+    int moving_seen = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!methods::seq::ObjectMoves(*env, i)) {
+        EXPECT_FALSE(moving.object_pos_w[i].has_value()) << task << " fixed object " << i;
+        continue;
+      }
+      const std::optional<Eigen::Vector3d> one = methods::seq::ObjectFromFrames(*env, frames, views, i);
+      ASSERT_EQ(one.has_value(), moving.object_pos_w[i].has_value()) << task << " object " << i;
+      if (!one) continue;
+      ++moving_seen;
+      EXPECT_LT((*one - *moving.object_pos_w[i]).norm(), 1e-12) << task << " object " << i;
+    }
+    EXPECT_GT(moving_seen, 0) << task;
+    ASSERT_EQ(moving.cloud.points.size(), moving.cloud.labels.size());
+    ASSERT_FALSE(moving.cloud.points.empty()) << task;
+    for (size_t k = 0; k < moving.cloud.points.size(); ++k) {
+      const int label = moving.cloud.labels[k];
+      ASSERT_GE(label, 0) << task << ": a scene point in the moving objects' cloud";
+      ASSERT_TRUE(methods::seq::ObjectMoves(*env, label)) << task << ": fixed object " << label;
+      EXPECT_LT((moving.cloud.points[k] - methods::seq::BodyPosition(*env, label)).norm(), 0.15) << task << " label " << label;
     }
   }
 }
