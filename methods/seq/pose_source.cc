@@ -23,15 +23,22 @@ std::vector<envs::Frame> RenderViews(envs::Env& env, const VisionViews& views) {
   return frames;
 }
 
+namespace {
+
+// The box centre of a moving object's points, moved to its body origin (VisionViews::model_center_offset).
+void ToBodyOrigin(const envs::Env& env, const VisionViews& views, int object, std::optional<Eigen::Vector3d>* p) {
+  if (*p && views.model_center_offset && views.estimate.estimator == vision::PositionEstimator::kBoxCenter &&
+      ObjectMoves(env, object))
+    **p -= ShapeCenterOffset(env, object);
+}
+
+}  // namespace
+
 SceneSnapshot SnapshotFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames, const VisionViews& views) {
   const int n = static_cast<int>(env.task().objects.size());
   vision::SceneEstimate estimate = vision::EstimateScene(frames, n, views.estimate);
-  if (views.model_center_offset && views.estimate.estimator == vision::PositionEstimator::kBoxCenter) {
-    for (int i = 0; i < n; ++i) {
-      // Objects that move (free or hinged) are estimated as their body origin; fixed bins and pegs as seen.
-      if (estimate.object_pos_w[i] && ObjectMoves(env, i)) *estimate.object_pos_w[i] -= ShapeCenterOffset(env, i);
-    }
-  }
+  // Objects that move (free or hinged) are estimated as their body origin; fixed bins and pegs as seen.
+  for (int i = 0; i < n; ++i) ToBodyOrigin(env, views, i, &estimate.object_pos_w[i]);
   return {std::move(estimate.object_pos_w), std::move(estimate.scene)};
 }
 
@@ -42,18 +49,14 @@ SceneSnapshot MovingObjectsFromFrames(const envs::Env& env, const std::vector<en
   for (int i = 0; i < n; ++i)
     if (ObjectMoves(env, i)) moving.push_back(i);
   vision::SceneEstimate estimate = vision::EstimateObjects(frames, n, moving, views.estimate);
-  if (views.model_center_offset && views.estimate.estimator == vision::PositionEstimator::kBoxCenter)
-    for (const int i : moving)
-      if (estimate.object_pos_w[i]) *estimate.object_pos_w[i] -= ShapeCenterOffset(env, i);
+  for (const int i : moving) ToBodyOrigin(env, views, i, &estimate.object_pos_w[i]);
   return {std::move(estimate.object_pos_w), std::move(estimate.scene)};
 }
 
 std::optional<Eigen::Vector3d> ObjectFromFrames(const envs::Env& env, const std::vector<envs::Frame>& frames,
                                                 const VisionViews& views, int object) {
   std::optional<Eigen::Vector3d> p = vision::EstimateObject(frames, object, views.estimate);
-  if (p && views.model_center_offset && views.estimate.estimator == vision::PositionEstimator::kBoxCenter &&
-      ObjectMoves(env, object))
-    *p -= ShapeCenterOffset(env, object);
+  ToBodyOrigin(env, views, object, &p);
   return p;
 }
 

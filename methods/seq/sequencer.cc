@@ -107,8 +107,7 @@ envs::Obs Sequencer::Reset(uint64_t seed) {
   reset_ee_quat_ = fold.obs.ee_quat_w;
   cached_pos_.assign(env_->task().objects.size(), std::nullopt);
   stats_.assign(plan_.size(), StageStats{});
-  static_cloud_ = {};
-  have_static_cloud_ = false;
+  static_cloud_.reset();
   BeginStage(&fold);
   return fold.obs;
 }
@@ -195,20 +194,23 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
       config_.pose == PoseSource::kVision || (config_.motion_plan && config_.collision == Collision::kPointcloud);
   // The table, bins and pegs don't move: the reset's full estimate keeps them (and the fixed objects'
   // positions); later moves look again only at what moves, then add them back (methods/seq/README.md, "Cost").
-  SceneSnapshot snap = TimedSnapshot(views_, need_cloud, /*moving_only=*/have_static_cloud_);
-  if (need_cloud && !have_static_cloud_) {
-    for (size_t i = 0; i < snap.cloud.points.size(); ++i) {
-      const int label = snap.cloud.labels[i];
-      if (label != vision::kLabelScene && ObjectMoves(*env_, label)) continue;
-      static_cloud_.points.push_back(snap.cloud.points[i]);
-      static_cloud_.labels.push_back(label);
+  SceneSnapshot snap = TimedSnapshot(views_, need_cloud, /*moving_only=*/static_cloud_.has_value());
+  if (need_cloud && !static_cloud_) {
+    const int n = static_cast<int>(env_->task().objects.size());
+    std::vector<bool> moves(n);
+    for (int i = 0; i < n; ++i) moves[i] = ObjectMoves(*env_, i);
+    static_cloud_.emplace();
+    for (size_t k = 0; k < snap.cloud.points.size(); ++k) {
+      const int label = snap.cloud.labels[k];
+      if (label != vision::kLabelScene && moves[label]) continue;
+      static_cloud_->points.push_back(snap.cloud.points[k]);
+      static_cloud_->labels.push_back(label);
     }
-    for (size_t i = 0; i < snap.object_pos_w.size(); ++i)
-      if (!ObjectMoves(*env_, static_cast<int>(i)) && snap.object_pos_w[i]) cached_pos_[i] = snap.object_pos_w[i];
-    have_static_cloud_ = true;
+    for (int i = 0; i < n; ++i)
+      if (!moves[i] && snap.object_pos_w[i]) cached_pos_[i] = snap.object_pos_w[i];
   } else if (need_cloud) {
-    snap.cloud.points.insert(snap.cloud.points.end(), static_cloud_.points.begin(), static_cloud_.points.end());
-    snap.cloud.labels.insert(snap.cloud.labels.end(), static_cloud_.labels.begin(), static_cloud_.labels.end());
+    snap.cloud.points.insert(snap.cloud.points.end(), static_cloud_->points.begin(), static_cloud_->points.end());
+    snap.cloud.labels.insert(snap.cloud.labels.end(), static_cloud_->labels.begin(), static_cloud_->labels.end());
   }
   // Target: position (+ noise layer) -> approach rule -> IK from the reset configuration.
   const Eigen::Vector3d clean = StageTargetPosition(step, snap);

@@ -147,9 +147,8 @@ class Sequencer {
   // What does not move, as the reset's full estimate saw it before the arm moved (vision): the scene points and
   // the fixed objects' (bins, pegs) points, labelled. Later stage moves estimate only what moves and add this
   // cloud back, so what the arm occludes later is still an obstacle; the fixed objects' positions stay in
-  // cached_pos_.
-  vision::LabelledCloud static_cloud_;
-  bool have_static_cloud_ = false;
+  // cached_pos_. Empty until the reset's move has seen them.
+  std::optional<vision::LabelledCloud> static_cloud_;
   std::vector<std::optional<Eigen::Vector3d>> cached_pos_;  // last seen estimate per object (vision occlusion)
   std::vector<StageStats> stats_;
   SeqTimes times_;

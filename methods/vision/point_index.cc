@@ -91,17 +91,6 @@ void PointIndex::Within(const Eigen::Vector3d& p, double radius, std::vector<siz
   tree_->index.findNeighbors(result, q, tree_->params);
 }
 
-void PointIndex::NearestSquaredDistances(size_t i, int k, std::vector<float>* d2) const {
-  if (k < 1) throw std::invalid_argument(fmt::format("vision::PointIndex: k = {} must be >= 1", k));
-  const size_t n = std::min(static_cast<size_t>(k), size());
-  std::vector<size_t> idx(n);
-  d2->assign(n, 0.0f);
-  if (n == 0) return;
-  flann::KNNSimpleResultSet<float> result(n);
-  tree_->index.findNeighbors(result, xyz_.data() + 3 * i, tree_->params);
-  result.copy(idx.data(), d2->data(), n, /*sorted=*/true);
-}
-
 std::vector<int> StatisticalInliers(const Points& points, int k, double std_mul) {
   if (k < 1) throw std::invalid_argument(fmt::format("vision::StatisticalInliers: k = {} must be >= 1", k));
   std::vector<int> kept;
@@ -122,7 +111,7 @@ std::vector<int> StatisticalInliers(const Points& points, int k, double std_mul)
   using Metric = nanoflann::L2_Simple_Adaptor<float, FloatRows>;
   const FloatRows rows{&xyz};
   nanoflann::KDTreeSingleIndexAdaptor<Metric, FloatRows, 3, uint32_t> tree(3, rows,
-                                                                         nanoflann::KDTreeSingleIndexAdaptorParams(15));  // built here
+                                                                         nanoflann::KDTreeSingleIndexAdaptorParams(15));  // the constructor builds it
   std::vector<float> distances(points.size()), d2(k + 1);
   std::vector<uint32_t> idx(k + 1);
   for (size_t i = 0; i < points.size(); ++i) {

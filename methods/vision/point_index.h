@@ -29,9 +29,6 @@ class PointIndex {
   bool AnyWithin(const Eigen::Vector3d& p, double radius) const;
   // The indices of every point strictly within `radius` of p, in no particular order, into *out (cleared).
   void Within(const Eigen::Vector3d& p, double radius, std::vector<size_t>* out) const;
-  // The squared distances from point i to its k nearest points (point i itself among them), ascending, into *d2
-  // (resized to min(k, size())).
-  void NearestSquaredDistances(size_t i, int k, std::vector<float>* d2) const;
 
  private:
   struct Tree;
