@@ -101,6 +101,7 @@ envs::Obs Sequencer::Reset(uint64_t seed) {
   rng_.seed(seed ^ 0x5e9a11ce5eedULL);
   episode_seed_ = seed;
   stage_ = 0;
+  excused_steps_ = 0;
   last_stage_ended_ = false;
   last_grasped_ = -1;
   reset_q_ = fold.obs.joint_pos;
@@ -126,11 +127,14 @@ envs::StepResult Sequencer::Step(const Eigen::VectorXd& action) {
   const bool timeout = Timeout(config_.stage_timeout)(view);
   if (condition && !st.condition_met) st.condition_met = true;
   const bool last = stage_ + 1 >= num_stages();
-  if (last || r.terminated || !(condition || timeout)) return r;
-  st.timed_out = !condition;
-  if (plan_[stage_].condition == Condition::kGrasp) last_grasped_ = plan_[stage_].object;
-  ++stage_;
-  BeginStage(&r);
+  if (!last && !r.terminated && (condition || timeout)) {
+    st.timed_out = !condition;
+    if (plan_[stage_].condition == Condition::kGrasp) last_grasped_ = plan_[stage_].object;
+    ++stage_;
+    BeginStage(&r);
+  }
+  const int horizon = env_->task().horizon;
+  r.truncated = horizon > 0 && horizon_steps() >= horizon;  // the env's own flag counts every motion step
   return r;
 }
 
@@ -243,6 +247,7 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
     times_.plan_s += (CpuSeconds() - t) - m.exec_cpu_s;
     st.plan_time_s = m.plan_time_s;
     st.motion_steps = m.env_steps;
+    excused_steps_ += std::max(0, m.env_steps - 1);
     if (m.status != planning::PlanStatus::kSolved) {
       st.mp_failures = 1;
       st.failure = planning::AsString(m.status);

@@ -132,6 +132,41 @@ TEST(Sequencer, ResetMovesTheGripToTheCanAndTimeoutMovesItToTheBin) {
   EXPECT_EQ(m.at("seq.ik_failures"), 0);
 }
 
+// The learner's episode has the same length whatever the moves' execution: a tracked path's env steps do not
+// count toward the task horizon, one step per move does (the teleport's settling step).
+TEST(Sequencer, HorizonCountsOneStepPerMoveInTeleportAndTrack) {
+  for (const methods::seq::Exec exec : {methods::seq::Exec::kTeleport, methods::seq::Exec::kTrack}) {
+    SCOPED_TRACE(exec == methods::seq::Exec::kTrack ? "track" : "teleport");
+    const auto env = envs::MakeEnv("RS-Can");
+    methods::seq::SeqConfig config = FastConfig();
+    config.exec = exec;
+    methods::seq::Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), config);
+    seq.Reset(3);
+    Eigen::VectorXd open = Eigen::VectorXd::Zero(7);
+    open[6] = -1;
+    int caller_steps = 0;
+    bool truncated = false;
+    while (!truncated && caller_steps < 10 * env->task().horizon) {
+      const envs::StepResult r = seq.Step(open);
+      ASSERT_FALSE(r.terminated) << r.error;
+      truncated = r.truncated;
+      ++caller_steps;
+    }
+    ASSERT_TRUE(truncated);
+    ASSERT_EQ(seq.stage(), 1);  // the reset's move and stage 1's (stage 0 timed out)
+    EXPECT_EQ(caller_steps, env->task().horizon - 2);
+    EXPECT_EQ(seq.horizon_steps(), env->task().horizon);
+    const int motion_steps = seq.stats()[0].motion_steps + seq.stats()[1].motion_steps;
+    EXPECT_EQ(env->steps(), caller_steps + motion_steps);
+    if (exec == methods::seq::Exec::kTrack) {
+      EXPECT_GT(seq.stats()[0].motion_steps, 1);  // the tracked paths took many env steps, yet cost two
+      EXPECT_GT(seq.stats()[1].motion_steps, 1);
+    } else {
+      EXPECT_EQ(motion_steps, 2);
+    }
+  }
+}
+
 TEST(Sequencer, EmptyPlanIsRejected) {
   const auto env = envs::MakeEnv("RS-Lift");
   EXPECT_THROW(methods::seq::Sequencer(env.get(), {}, FastConfig()), std::invalid_argument);
