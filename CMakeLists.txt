@@ -34,6 +34,14 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# PSL_SANITIZE=address (or undefined, or address,undefined): a sanitizer build for hunting memory errors, e.g.
+# `cmake -S . -B build-asan -DPSL_SANITIZE=address && cmake --build build-asan --target test_rl` (methods/rl/README.md).
+set(PSL_SANITIZE "" CACHE STRING "sanitizers to build with (-fsanitize=...), empty for none")
+if(PSL_SANITIZE)
+  add_compile_options(-fsanitize=${PSL_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${PSL_SANITIZE})
+endif()
+
 # The source tree root is the include root: #include "envs/env.h", "harness/api/params.h", ...
 include_directories(${CMAKE_SOURCE_DIR})
 # PSL_SOURCE_DIR (where experiments/, prompts/, results/paper live) is defined only for the files that read it, so
