@@ -5,7 +5,9 @@
 // collision model (no margin). Reports solved fraction, failure reasons, median / p95 planning time and the
 // fraction of returned paths that are collision-free.
 // `--sequencer --seeds N`: runs the Sequencer alone (zero actions, so every stage ends by timeout) and reports
-// how often each stage's target was reached.
+// how often each stage's target was reached and how far the first grasp stage's object moved sideways during its move.
+// `--grasp-script` replaces stage 0's zero actions (when it is a grasp) by a fixed close-then-lift script and reports
+// how often its grasp condition then held: whether the move leaves the object where a policy can grasp it.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -48,8 +50,15 @@ struct PlanBenchArgs {
   int seeds = 50;
   std::string pose = "vision";
   std::string exec = "track";
+  bool grasp_script = false;
   bool json = false;
 };
+
+// --grasp-script: close the fingers for this many env steps, then lift (action z +kLiftAction) for at most
+// kLiftSteps more, holding them closed.
+constexpr int kCloseSteps = 8;
+constexpr int kLiftSteps = 16;
+constexpr double kLiftAction = 0.4;
 
 // A configuration inside the limits with `clearance` under MuJoCo's collision model.
 Eigen::VectorXd SampleClear(const planning::JointLimits& limits, const planning::CollisionChecker& clear,
@@ -124,10 +133,23 @@ nlohmann::json RunSequencer(const PlanBenchArgs& args) {
   std::map<std::string, int> failures;
   std::vector<double> errors;
   int all = 0;
+  const bool first_is_grasp = seq.plan()[0].condition == methods::seq::Condition::kGrasp;
+  std::vector<double> moved;
+  int scripted_grasps = 0;
   for (int s = 0; s < args.seeds; ++s) {
     seq.Reset(static_cast<uint64_t>(s));
+    if (std::isfinite(seq.stats()[0].object_moved_m)) moved.push_back(seq.stats()[0].object_moved_m);
     Eigen::VectorXd zero = Eigen::VectorXd::Zero(env->task().action_dim);
     zero[zero.size() - 1] = -1;  // keep the fingers open
+    if (args.grasp_script && first_is_grasp) {
+      Eigen::VectorXd close = Eigen::VectorXd::Zero(env->task().action_dim);
+      close[close.size() - 1] = 1;
+      Eigen::VectorXd lift = close;
+      lift[2] = kLiftAction;  // z in every controller's action (OSC pose, mocap xyz)
+      for (int k = 0; k < kCloseSteps + kLiftSteps && seq.stage() == 0; ++k)
+        if (seq.Step(k < kCloseSteps ? close : lift).terminated) break;
+      scripted_grasps += seq.stats()[0].condition_met;
+    }
     while (seq.stage() + 1 < seq.num_stages()) {
       const envs::StepResult r = seq.Step(zero);
       if (r.terminated) break;
@@ -147,7 +169,12 @@ nlohmann::json RunSequencer(const PlanBenchArgs& args) {
     stages.push_back({{"label", seq.plan()[k].label}, {"reached_fraction", static_cast<double>(reached[k]) / args.seeds}});
   return {{"task", args.task}, {"seeds", args.seeds}, {"pose", args.pose}, {"exec", args.exec}, {"planner", args.planner},
           {"collision", args.collision}, {"stages", stages}, {"all_reached_fraction", static_cast<double>(all) / args.seeds},
-          {"failures", failures}, {"reach_error_median_m", Quantile(errors, 0.5)}, {"reach_error_p95_m", Quantile(errors, 0.95)}};
+          {"failures", failures}, {"reach_error_median_m", Quantile(errors, 0.5)}, {"reach_error_p95_m", Quantile(errors, 0.95)},
+          {"grasp_object_moved_median_m", moved.empty() ? nlohmann::json() : nlohmann::json(Quantile(moved, 0.5))},
+          {"grasp_object_moved_p95_m", moved.empty() ? nlohmann::json() : nlohmann::json(Quantile(moved, 0.95))},
+          {"grasp_script_fraction", args.grasp_script && first_is_grasp
+                                        ? nlohmann::json(static_cast<double>(scripted_grasps) / args.seeds)
+                                        : nlohmann::json()}};
 }
 
 void RunPlanBench(const PlanBenchArgs& args) {
@@ -177,6 +204,8 @@ void AddBenchPlanCommand(CLI::App& bench) {
   cmd->add_option("--seeds", args->seeds, "episodes for --sequencer")->capture_default_str();
   cmd->add_option("--pose", args->pose, "seq.pose for --sequencer")->check(CLI::IsMember({"oracle", "vision"}))->capture_default_str();
   cmd->add_option("--exec", args->exec, "seq.exec for --sequencer")->check(CLI::IsMember({"teleport", "track"}))->capture_default_str();
+  cmd->add_flag("--grasp-script", args->grasp_script,
+                "--sequencer: a close-then-lift script in stage 0 (a grasp); reports how often the grasp condition held");
   cmd->add_flag("--json", args->json, "print JSON");
   cmd->callback([args] { RunPlanBench(*args); });
 }

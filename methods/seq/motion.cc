@@ -104,6 +104,29 @@ MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionConte
   return out;
 }
 
+MotionOutcome ArmMotion::MoveVia(const Eigen::VectorXd& q_above, const Eigen::VectorXd& q_goal, int held_object,
+                                 const planning::CollisionChecker& checker) {
+  planning::JointPlannerConfig pc;
+  pc.planner = config_.planner;
+  pc.time_s = config_.plan_time;
+  pc.seed = seed_;
+  bool start_escaped = false;
+  planning::JointPath path =
+      planning::PlanJointPathFromContact(checker, limits_, ArmJoints(*env_), q_above, pc, &start_escaped);
+  if (path.status != planning::PlanStatus::kSolved) {
+    MotionOutcome failed;
+    failed.status = path.status;
+    failed.plan_time_s = path.plan_time_s;
+    return failed;
+  }
+  const std::vector<Eigen::VectorXd> descent = ResampleInf({q_above, q_goal}, kDescentStepRad);
+  path.waypoints.insert(path.waypoints.end(), descent.begin() + 1, descent.end());
+  MotionOutcome out = Execute(path.waypoints, held_object);
+  out.plan_time_s = path.plan_time_s;
+  out.start_escaped = start_escaped;
+  return out;
+}
+
 MotionOutcome ArmMotion::Execute(const std::vector<Eigen::VectorXd>& path, int held_object) {
   const double t0 = CpuSeconds();
   MotionOutcome out;

@@ -38,6 +38,8 @@ struct MotionOutcome {
 
 class ArmMotion {
  public:
+  // MoveVia's descent: joint-space spacing of its waypoints (inf-norm), rad per env step.
+  static constexpr double kDescentStepRad = 0.02;
   // env must outlive this. Reads seq.planner/plan_time/collision/exec/motion_plan from config.
   ArmMotion(envs::Env* env, SeqConfig config, uint64_t seed);
 
@@ -49,6 +51,11 @@ class ArmMotion {
   // `checker`: MakeChecker(context) for the current state when the caller has it already (built here when null).
   MotionOutcome MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context,
                        const planning::CollisionChecker* checker = nullptr);
+  // A grasp's approach for tracked execution: plans from the current joints to q_above (the pre-grasp pose above
+  // the object) with `checker` (the object to grasp an obstacle), then descends to q_goal along the straight joint
+  // segment, slowly (kDescentStepRad per waypoint). A failed plan leaves the robot where it was.
+  MotionOutcome MoveVia(const Eigen::VectorXd& q_above, const Eigen::VectorXd& q_goal, int held_object,
+                        const planning::CollisionChecker& checker);
   // Executes a given path (first waypoint = current joints) with seq.exec.
   MotionOutcome Execute(const std::vector<Eigen::VectorXd>& path, int held_object);
 

@@ -232,6 +232,8 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   const std::unique_ptr<planning::CollisionChecker> checker =
       config_.motion_plan ? motion_->MakeChecker(context) : nullptr;
   times_.checker_s += (CpuSeconds() - t);
+  const bool grasp_object = step.condition == Condition::kGrasp && step.object >= 0;
+  const Eigen::Vector3d object_before = grasp_object ? BodyPosition(*env_, step.object) : Eigen::Vector3d::Zero();
   t = CpuSeconds();
   const envs::IkResult ik = SolveStageIk(checker.get(), context.held_object >= 0, &st);
   times_.ik_s += (CpuSeconds() - t);
@@ -242,7 +244,10 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
     // Move (with the checker the IK used: same context, same state), and fold the motion's env steps into the
     // caller's result.
     t = CpuSeconds();
-    const MotionOutcome m = motion_->MoveTo(ik.q, context, checker.get());
+    // Tracked grasps come down from above; teleport never simulates the path, so only its goal matters there.
+    std::optional<MotionOutcome> approach;
+    if (grasp_object && config_.motion_plan && config_.exec == Exec::kTrack) approach = ApproachFromAbove(ik, context, &st);
+    const MotionOutcome m = approach ? *approach : motion_->MoveTo(ik.q, context, checker.get());
     times_.exec_s += m.exec_cpu_s;
     times_.plan_s += (CpuSeconds() - t) - m.exec_cpu_s;
     st.plan_time_s = m.plan_time_s;
@@ -259,6 +264,8 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
       fold->success = success;
     }
   }
+  // Sideways only: robosuite drops some objects from a few cm at reset (the nuts: 6 cm), which is not the move's doing.
+  if (grasp_object) st.object_moved_m = (BodyPosition(*env_, step.object) - object_before).head<2>().norm();
   st.reach_error_m = (fold->obs.ee_pos_w - target_.pos_w).norm();
   st.reached = st.failure.empty() && st.reach_error_m < kReachTolerance;
   // The stage's reference state for its condition: the object's position where the condition compares with it
@@ -296,6 +303,20 @@ envs::IkResult Sequencer::SolveStageIk(const planning::CollisionChecker* checker
     st->target_raise_m = raise;
   }
   return ik;
+}
+
+std::optional<MotionOutcome> Sequencer::ApproachFromAbove(const envs::IkResult& grasp_ik, MotionContext context,
+                                                           StageStats* st) {
+  context.target_object = -1;  // the object to grasp is an obstacle until the descent
+  const std::unique_ptr<planning::CollisionChecker> checker = motion_->MakeChecker(context);
+  const Eigen::Vector3d above = target_.pos_w + Eigen::Vector3d(0, 0, kApproachHeightM);
+  envs::Rng rng = IkRng(episode_seed_, stage_, 100);
+  // Seeded at the grasp's solution, so that the descent is a short joint segment.
+  const envs::IkResult ik = ik_->Solve({above, target_.quat_w}, grasp_ik.q, env_->data(), &rng, SeqIkOptions(),
+                                       [&](const Eigen::VectorXd& q) { return checker->IsValid(q); });
+  if (!ik) return std::nullopt;
+  st->approached = true;
+  return motion_->MoveVia(ik.q, grasp_ik.q, context.held_object, *checker);
 }
 
 std::optional<Eigen::Vector3d> Sequencer::ConditionPosition(int object) {
@@ -359,6 +380,10 @@ std::map<std::string, double> Sequencer::Metrics() const {
     m[p + "plan_time_s"] = s.plan_time_s;
     if (std::isfinite(s.reach_error_m)) m[p + "reach_error_m"] = s.reach_error_m;
     if (s.target_raise_m > 0) m[p + "target_raise_m"] = s.target_raise_m;
+    if (std::isfinite(s.object_moved_m)) {
+      m[p + "object_moved_m"] = s.object_moved_m;
+      m[p + "approached"] = s.approached;
+    }
     ik += s.ik_failures;
     mp += s.mp_failures;
     if (!s.failure.empty()) m["seq.fail." + s.failure] += 1;

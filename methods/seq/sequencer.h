@@ -56,6 +56,10 @@ struct StageStats {
   int mp_failures = 0;            // 1 when the planner returned no path
   std::string failure;            // "" or planning::AsString of the status (no_ik, start_invalid, goal_invalid, timeout)
   double target_raise_m = 0;      // how far a place pre-pose was raised to clear the held object (0: as planned)
+  // Grasp stages: how far the stage's object moved sideways (xy, sim truth) during the move, m; a tracked approach
+  // that brushes the object shows here. NaN for other stages.
+  double object_moved_m = std::numeric_limits<double>::quiet_NaN();
+  bool approached = false;         // a tracked grasp came down from above (kApproachHeightM), not straight in
 };
 
 enum class StageEndMode {
@@ -77,6 +81,10 @@ class Sequencer {
   // The per-step condition views are rendered again once the stage's object has moved this far, m (the vision
   // estimate's own median error is 3-5 mm: methods/vision/README.md).
   static constexpr double kViewStillM = 0.001;
+  // A tracked grasp approaches from this far above its target, m: the path to there keeps the object an obstacle,
+  // the last stretch descends onto it (ArmMotion::MoveVia). Without it the planner, which must let the fingers
+  // reach the object, swept the arm through the object and knocked it away (methods/seq/README.md).
+  static constexpr double kApproachHeightM = 0.10;
 
   // env must outlive the sequencer. plan must be non-empty (std::invalid_argument otherwise).
   Sequencer(envs::Env* env, std::vector<SeqStep> plan, SeqConfig config,
@@ -106,7 +114,7 @@ class Sequencer {
   const TargetPose& target() const { return target_; }
   // This episode's numbers: seq.stage<k>.{steps,reached,condition,timed_out,plan_time_s,reach_error_m,
   // target_raise_m (when raised)},
-  // seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
+  // object_moved_m and approached (grasp stages)}, seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
   std::map<std::string, double> Metrics() const;
   envs::Env& env() { return *env_; }
   // Wall time per part since construction or the last ClearTimes() (bench seq).
@@ -121,6 +129,9 @@ class Sequencer {
   // IK to target_ whose solution `checker` accepts (any when null); a held object raises the place pre-pose when
   // no goal is free (kPlaceRaiseStep, moves target_, records st->target_raise_m).
   envs::IkResult SolveStageIk(const planning::CollisionChecker* checker, bool holding, StageStats* st);
+  // The tracked grasp's move: to the pre-grasp pose kApproachHeightM above target_ with the object an obstacle, then
+  // down (st->approached); nullopt when the pre-grasp pose has no collision-free IK (the caller moves straight in).
+  std::optional<MotionOutcome> ApproachFromAbove(const envs::IkResult& grasp_ik, MotionContext context, StageStats* st);
   std::optional<Eigen::Vector3d> ObjectPosition(const SceneSnapshot& snap, int object);
   Eigen::Vector3d StageTargetPosition(const SeqStep& step, const SceneSnapshot& snap);
   StageView MakeView(const envs::Obs& obs);

@@ -130,6 +130,8 @@ TEST(Sequencer, ResetMovesTheGripToTheCanAndTimeoutMovesItToTheBin) {
   const auto m = seq.Metrics();
   EXPECT_EQ(m.at("seq.stage0.steps"), 25);
   EXPECT_EQ(m.at("seq.ik_failures"), 0);
+  EXPECT_LT(m.at("seq.stage0.object_moved_m"), 0.005);  // teleport sets the joints: the can stays put
+  EXPECT_EQ(m.count("seq.stage1.object_moved_m"), 0u);  // a place stage has no grasp object
 }
 
 // The learner's episode has the same length whatever the moves' execution: a tracked path's env steps do not
