@@ -33,3 +33,5 @@ grid:
 methods:
   psl: {psl.obs: state_local, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
   tamp: {eval_episodes: 50}
+  # The oracle needs more time than PSL's horizon (methods/scripted/README.md): at 4x it is the reference row.
+  scripted: {scripted.horizon_scale: 4}

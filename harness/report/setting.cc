@@ -119,14 +119,26 @@ std::string Learner(const Json& c) {
                      ParamOr(c, "rl.device", "?"));
 }
 
+// The episode length when a method does not run PSL's horizon: its `<method>.horizon` (e2e's benchmark horizon;
+// 0 = PSL's) or `<method>.horizon_scale` (scripted, saycan; 1 = PSL's).
+std::string EpisodeLength(const Json& c) {
+  const std::string method = c.value("method", "");
+  if (const std::optional<std::string> h = Param(c, method + ".horizon"); h && *h != "0")
+    return fmt::format(", episodes of {} env steps", *h);
+  if (const std::optional<std::string> x = Param(c, method + ".horizon_scale"); x && *x != "1")
+    return fmt::format(", episodes of {}x PSL's horizon", *x);
+  return "";
+}
+
 std::string Budget(const Json& c, bool learns) {
   if (!c.contains("budget") || !c["budget"].is_object()) return "?";
   const Json& b = c["budget"];
   auto number = [&](const char* key) { return b.contains(key) ? b[key].dump() : std::string("?"); };
   const std::string name = b.value("name", "?");
-  if (!learns) return fmt::format("{}: {} evaluation episodes, no training", name, number("eval_episodes"));
-  return fmt::format("{}: {} training episodes, {} evaluation episodes every {}", name, number("train_episodes"),
-                     number("eval_episodes"), number("eval_every"));
+  if (!learns)
+    return fmt::format("{}: {} evaluation episodes, no training{}", name, number("eval_episodes"), EpisodeLength(c));
+  return fmt::format("{}: {} training episodes, {} evaluation episodes every {}{}", name, number("train_episodes"),
+                     number("eval_episodes"), number("eval_every"), EpisodeLength(c));
 }
 
 std::string Exploration(const Json& c) {

@@ -56,6 +56,16 @@ TEST(Setting, EachMethodFromItsConfigsAndTheNonPaperRowMarked) {
   EXPECT_FALSE(s[1].in_paper);
 }
 
+TEST(Setting, TheBudgetSaysWhenEpisodesAreNotPslsHorizon) {
+  const std::vector<MethodSetting> s = DescribeSettings(Configs(LoadTestGrid(
+      "name: g\nbudget: quick\ngrid:\n  method: [e2e, scripted, psl]\n  task: [RS-Can]\n  seed: [0]\n"
+      "methods:\n  scripted: {scripted.horizon_scale: 4}\n")));
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0].budget, "quick: 4000 training episodes, 10 evaluation episodes every 200, episodes of 500 env steps");
+  EXPECT_EQ(s[1].budget, "quick: 10 evaluation episodes, no training, episodes of 4x PSL's horizon");
+  EXPECT_EQ(s[2].budget, "quick: 4000 training episodes, 10 evaluation episodes every 200");  // PSL's own horizon
+}
+
 TEST(Setting, TheFullSequencingModuleAndASweptValueListEachValueOnce) {
   const Grid grid = LoadTestGrid(
       "name: g\nbudget: quick\ngrid:\n  method: [psl]\n  task: [RS-Can]\n  seed: [0]\n"
