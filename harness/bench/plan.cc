@@ -136,6 +136,7 @@ nlohmann::json RunSequencer(const PlanBenchArgs& args) {
   const bool first_is_grasp = seq.plan()[0].condition == methods::seq::Condition::kGrasp;
   std::vector<double> moved;
   int scripted_grasps = 0;
+  int scripted_grasp_steps = 0;  // env steps the script's successful grasps took, summed
   for (int s = 0; s < args.seeds; ++s) {
     seq.Reset(static_cast<uint64_t>(s));
     if (std::isfinite(seq.stats()[0].object_moved_m)) moved.push_back(seq.stats()[0].object_moved_m);
@@ -149,6 +150,7 @@ nlohmann::json RunSequencer(const PlanBenchArgs& args) {
       for (int k = 0; k < kCloseSteps + kLiftSteps && seq.stage() == 0; ++k)
         if (seq.Step(k < kCloseSteps ? close : lift).terminated) break;
       scripted_grasps += seq.stats()[0].condition_met;
+      if (seq.stats()[0].condition_met) scripted_grasp_steps += seq.stats()[0].steps;
     }
     while (seq.stage() + 1 < seq.num_stages()) {
       const envs::StepResult r = seq.Step(zero);
@@ -174,7 +176,10 @@ nlohmann::json RunSequencer(const PlanBenchArgs& args) {
           {"grasp_object_moved_p95_m", moved.empty() ? nlohmann::json() : nlohmann::json(Quantile(moved, 0.95))},
           {"grasp_script_fraction", args.grasp_script && first_is_grasp
                                         ? nlohmann::json(static_cast<double>(scripted_grasps) / args.seeds)
-                                        : nlohmann::json()}};
+                                        : nlohmann::json()},
+          {"grasp_script_steps_mean", scripted_grasps > 0
+                                          ? nlohmann::json(static_cast<double>(scripted_grasp_steps) / scripted_grasps)
+                                          : nlohmann::json()}};
 }
 
 void RunPlanBench(const PlanBenchArgs& args) {
