@@ -78,49 +78,36 @@ std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionC
 
 MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context,
                                 const planning::CollisionChecker* checker) {
-  const Eigen::VectorXd q_start = ArmJoints(*env_);
-  if (!config_.motion_plan) return Execute({q_start, q_goal}, context.held_object);
+  if (!config_.motion_plan) return Execute({ArmJoints(*env_), q_goal}, context.held_object);
   std::unique_ptr<planning::CollisionChecker> own;
   if (!checker) {
     own = MakeChecker(context);
     checker = own.get();
   }
-  planning::JointPlannerConfig pc;
-  pc.planner = config_.planner;
-  pc.time_s = config_.plan_time;
-  pc.seed = seed_;
-  bool start_escaped = false;
-  const planning::JointPath path =
-      planning::PlanJointPathFromContact(*checker, limits_, q_start, q_goal, pc, &start_escaped);
-  if (path.status != planning::PlanStatus::kSolved) {
-    MotionOutcome failed;
-    failed.status = path.status;
-    failed.plan_time_s = path.plan_time_s;
-    return failed;
-  }
-  MotionOutcome out = Execute(path.waypoints, context.held_object);
-  out.plan_time_s = path.plan_time_s;
-  out.start_escaped = start_escaped;
-  return out;
+  return PlanAndExecute(q_goal, {}, context.held_object, *checker);
 }
 
 MotionOutcome ArmMotion::MoveVia(const Eigen::VectorXd& q_above, const Eigen::VectorXd& q_goal, int held_object,
                                  const planning::CollisionChecker& checker) {
+  return PlanAndExecute(q_above, ResampleInf({q_above, q_goal}, kDescentStepRad), held_object, checker);
+}
+
+MotionOutcome ArmMotion::PlanAndExecute(const Eigen::VectorXd& q_planned, const std::vector<Eigen::VectorXd>& tail,
+                                        int held_object, const planning::CollisionChecker& checker) {
   planning::JointPlannerConfig pc;
   pc.planner = config_.planner;
   pc.time_s = config_.plan_time;
   pc.seed = seed_;
   bool start_escaped = false;
   planning::JointPath path =
-      planning::PlanJointPathFromContact(checker, limits_, ArmJoints(*env_), q_above, pc, &start_escaped);
+      planning::PlanJointPathFromContact(checker, limits_, ArmJoints(*env_), q_planned, pc, &start_escaped);
   if (path.status != planning::PlanStatus::kSolved) {
     MotionOutcome failed;
     failed.status = path.status;
     failed.plan_time_s = path.plan_time_s;
     return failed;
   }
-  const std::vector<Eigen::VectorXd> descent = ResampleInf({q_above, q_goal}, kDescentStepRad);
-  path.waypoints.insert(path.waypoints.end(), descent.begin() + 1, descent.end());
+  if (!tail.empty()) path.waypoints.insert(path.waypoints.end(), tail.begin() + 1, tail.end());  // tail[0] = q_planned
   MotionOutcome out = Execute(path.waypoints, held_object);
   out.plan_time_s = path.plan_time_s;
   out.start_escaped = start_escaped;

@@ -60,6 +60,11 @@ class ArmMotion {
   MotionOutcome Execute(const std::vector<Eigen::VectorXd>& path, int held_object);
 
  private:
+  // Plans from the current joints to q_planned with `checker`, appends `tail` (whose first waypoint is q_planned)
+  // unplanned, and executes.
+  MotionOutcome PlanAndExecute(const Eigen::VectorXd& q_planned, const std::vector<Eigen::VectorXd>& tail,
+                               int held_object, const planning::CollisionChecker& checker);
+
   envs::Env* env_;
   SeqConfig config_;
   uint64_t seed_;

@@ -169,6 +169,29 @@ TEST(Sequencer, HorizonCountsOneStepPerMoveInTeleportAndTrack) {
   }
 }
 
+// A tracked grasp comes down onto the can from above instead of sweeping through it (before: moved 33 mm median,
+// and a close-and-lift grasped on 8 of 20 seeds; methods/seq/README.md "Tracked grasps come down from above").
+TEST(Sequencer, TrackedGraspLeavesTheCanWhereItStoodAndGraspable) {
+  const auto env = envs::MakeEnv("RS-Can");
+  methods::seq::SeqConfig config = FastConfig();
+  config.exec = methods::seq::Exec::kTrack;
+  methods::seq::Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), config);
+  Eigen::VectorXd close = Eigen::VectorXd::Zero(7);
+  close[6] = 1;
+  Eigen::VectorXd lift = close;
+  lift[2] = 0.4;
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    SCOPED_TRACE(seed);
+    seq.Reset(seed);
+    const methods::seq::StageStats& st = seq.stats()[0];
+    EXPECT_TRUE(st.approached);
+    EXPECT_TRUE(st.reached) << st.failure;
+    EXPECT_LT(st.object_moved_m, 0.005);
+    for (int k = 0; k < 24 && seq.stage() == 0; ++k) seq.Step(k < 8 ? close : lift);
+    EXPECT_TRUE(seq.stats()[0].condition_met);
+  }
+}
+
 TEST(Sequencer, EmptyPlanIsRejected) {
   const auto env = envs::MakeEnv("RS-Lift");
   EXPECT_THROW(methods::seq::Sequencer(env.get(), {}, FastConfig()), std::invalid_argument);
