@@ -26,10 +26,11 @@ struct AttemptOutcome {
   std::string status;          // done | failed | interrupted
   std::string error;           // "" when done
   double wall_s = 0;           // this attempt's wall time, s
+  double cpu_s = 0;            // this attempt's CPU time (the worker process, all threads), s
 };
 
 // Runs the cell of `row` with `recorder` (the method's view is built from the stored config), records
-// worker.attempt_wall_s at step `attempt`, and says how it ended: a throw fails it, a stop request (StopFlag)
+// worker.attempt_wall_s and worker.attempt_cpu_s at step `attempt`, and says how it ended: a throw fails it, a stop request (StopFlag)
 // interrupts it, unless `timed_out` is set by then, which fails it as past its time limit.
 AttemptOutcome RunAttempt(const CellRow& row, Recorder& recorder, int64_t attempt,
                           const std::atomic<bool>* timed_out = nullptr, double timeout_s = 0);

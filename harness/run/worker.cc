@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <signal.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -114,9 +115,20 @@ void InstallStopHandlers() {
   sigaction(SIGINT, &sa, nullptr);
 }
 
+namespace {
+// CPU seconds of this process, all threads: a worker runs one cell, so the difference is the attempt's CPU cost,
+// which a shared machine's wall time does not show.
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
 AttemptOutcome RunAttempt(const CellRow& row, Recorder& recorder, int64_t attempt, const std::atomic<bool>* timed_out,
                           double timeout_s) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = ProcessCpuSeconds();
   AttemptOutcome out;
   try {
     RunCell(row, recorder);
@@ -124,7 +136,9 @@ AttemptOutcome RunAttempt(const CellRow& row, Recorder& recorder, int64_t attemp
     out.error = e.what();
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.cpu_s = ProcessCpuSeconds() - cpu_start;
   recorder.Metric("worker.attempt_wall_s", attempt, out.wall_s);
+  recorder.Metric("worker.attempt_cpu_s", attempt, out.cpu_s);
   if (!out.error.empty()) {
     fmt::print(stderr, "worker: cell {} failed: {}\n", row.id, out.error);
     out.status = "failed";

@@ -104,6 +104,9 @@ class Launcher : public testing::Test {
     EXPECT_EQ(Count("SELECT COUNT(*) FROM episodes WHERE phase = 'train'"), cells * train_episodes);
     EXPECT_EQ(Count("SELECT COUNT(*) FROM episodes WHERE phase = 'eval'"), cells * eval_points * eval_episodes);
     EXPECT_EQ(Count("SELECT MAX(n) FROM (SELECT COUNT(*) AS n FROM curve GROUP BY cell_id)"), eval_points);
+    // Each attempt records its wall and CPU seconds.
+    EXPECT_EQ(Count("SELECT COUNT(DISTINCT cell_id) FROM metrics WHERE key = 'worker.attempt_cpu_s' AND value > 0"),
+              cells);
   }
 
   fs::path dir_;
