@@ -76,6 +76,21 @@ std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionC
   return checker;
 }
 
+std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeObjectChecker(const MotionContext& c, int object) const {
+  if (config_.collision == Collision::kSim) {
+    MotionContext whole = c;
+    whole.target_object = -1;
+    return MakeChecker(whole);
+  }
+  if (!c.cloud) throw std::logic_error("seq.collision = pointcloud needs a scene cloud (vision snapshot)");
+  std::vector<Eigen::Vector3d> points = c.cloud->PointsWithLabel(object);
+  planning::PointCloudCheckerConfig pc;
+  pc.self_collision = false;  // the checker it joins tests those
+  if (const std::optional<double> support = vision::EstimateSupportHeight(c.cloud->PointsWithLabel(vision::kLabelScene)))
+    points = vision::VoxelDownsample(vision::FillBelow(points, *support, kFillStepM), kFillStepM);
+  return std::make_unique<planning::PointCloudChecker>(*robot_, env_->data(), points, pc);
+}
+
 MotionOutcome ArmMotion::MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context,
                                 const planning::CollisionChecker* checker) {
   if (!config_.motion_plan) return Execute({ArmJoints(*env_), q_goal}, context.held_object);

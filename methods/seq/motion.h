@@ -47,6 +47,10 @@ class ArmMotion {
   const planning::JointLimits& limits() const { return limits_; }
   // The checker seq.collision names, for the env's current state.
   std::unique_ptr<planning::CollisionChecker> MakeChecker(const MotionContext& context) const;
+  // The object `object` alone as an obstacle, to add back to a checker that lets it be touched (a grasp's
+  // approach): its own cloud points filled down to the support (pointcloud), or the sim checker without the
+  // exception (sim). Cheap next to MakeChecker: a few hundred points, no self-collision pairs.
+  std::unique_ptr<planning::CollisionChecker> MakeObjectChecker(const MotionContext& context, int object) const;
   // Plans from the current arm joints to q_goal and executes; a failed plan leaves the robot where it was.
   // `checker`: MakeChecker(context) for the current state when the caller has it already (built here when null).
   MotionOutcome MoveTo(const Eigen::VectorXd& q_goal, const MotionContext& context,

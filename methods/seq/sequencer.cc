@@ -246,7 +246,8 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
     t = CpuSeconds();
     // Tracked grasps come down from above; teleport never simulates the path, so only its goal matters there.
     std::optional<MotionOutcome> approach;
-    if (grasp_object && config_.motion_plan && config_.exec == Exec::kTrack) approach = ApproachFromAbove(ik, context, &st);
+    if (grasp_object && config_.motion_plan && config_.exec == Exec::kTrack)
+      approach = ApproachFromAbove(ik, context, *checker, &st);
     const MotionOutcome m = approach ? *approach : motion_->MoveTo(ik.q, context, checker.get());
     times_.exec_s += m.exec_cpu_s;
     times_.plan_s += (CpuSeconds() - t) - m.exec_cpu_s;
@@ -305,18 +306,21 @@ envs::IkResult Sequencer::SolveStageIk(const planning::CollisionChecker* checker
   return ik;
 }
 
-std::optional<MotionOutcome> Sequencer::ApproachFromAbove(const envs::IkResult& grasp_ik, MotionContext context,
+std::optional<MotionOutcome> Sequencer::ApproachFromAbove(const envs::IkResult& grasp_ik, const MotionContext& context,
+                                                           const planning::CollisionChecker& touching,
                                                            StageStats* st) {
-  context.target_object = -1;  // the object to grasp is an obstacle until the descent
-  const std::unique_ptr<planning::CollisionChecker> checker = motion_->MakeChecker(context);
+  // The object to grasp is an obstacle until the descent: the stage's checker and the object's own.
+  const std::unique_ptr<planning::CollisionChecker> object = motion_->MakeObjectChecker(context, context.target_object);
+  const planning::FunctionChecker checker(
+      [&](const Eigen::VectorXd& q) { return touching.IsValid(q) && object->IsValid(q); }, &touching);
   const Eigen::Vector3d above = target_.pos_w + Eigen::Vector3d(0, 0, kApproachHeightM);
   envs::Rng rng = IkRng(episode_seed_, stage_, 100);
   // Seeded at the grasp's solution, so that the descent is a short joint segment.
   const envs::IkResult ik = ik_->Solve({above, target_.quat_w}, grasp_ik.q, env_->data(), &rng, SeqIkOptions(),
-                                       [&](const Eigen::VectorXd& q) { return checker->IsValid(q); });
+                                       [&](const Eigen::VectorXd& q) { return checker.IsValid(q); });
   if (!ik) return std::nullopt;
   st->approached = true;
-  return motion_->MoveVia(ik.q, grasp_ik.q, context.held_object, *checker);
+  return motion_->MoveVia(ik.q, grasp_ik.q, context.held_object, checker);
 }
 
 std::optional<Eigen::Vector3d> Sequencer::ConditionPosition(int object) {

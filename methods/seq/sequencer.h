@@ -131,7 +131,9 @@ class Sequencer {
   envs::IkResult SolveStageIk(const planning::CollisionChecker* checker, bool holding, StageStats* st);
   // The tracked grasp's move: to the pre-grasp pose kApproachHeightM above target_ with the object an obstacle, then
   // down (st->approached); nullopt when the pre-grasp pose has no collision-free IK (the caller moves straight in).
-  std::optional<MotionOutcome> ApproachFromAbove(const envs::IkResult& grasp_ik, MotionContext context, StageStats* st);
+  // `touching`: the stage's checker, which lets the object be touched; the object is added back to it.
+  std::optional<MotionOutcome> ApproachFromAbove(const envs::IkResult& grasp_ik, const MotionContext& context,
+                                                 const planning::CollisionChecker& touching, StageStats* st);
   std::optional<Eigen::Vector3d> ObjectPosition(const SceneSnapshot& snap, int object);
   Eigen::Vector3d StageTargetPosition(const SeqStep& step, const SceneSnapshot& snap);
   StageView MakeView(const envs::Obs& obs);
