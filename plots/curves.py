@@ -28,9 +28,9 @@ def seed_band(cells, reps, rng):
     return np.array(xs), np.array(mean), np.array(low), np.array(high)
 
 
-def draw_panel(ax, task, groups, colors, reps, rng):
-    """groups: label -> cells of this task with at least one curve point."""
-    x_max = max([max(c.episodes) for cells in groups.values() for c in cells] + [1])
+def draw_panel(ax, task, groups, colors, reps, rng, x_max):
+    """groups: label -> cells of this task with at least one curve point; x_max: the figure's episode axis end
+    (the same in every panel, so a panel of planners alone spans the learners' training too)."""
     bands = {label: seed_band(groups[label], reps, rng) for label in sorted(groups)}
     levels = [label for label, band in bands.items() if len(band[0]) == 1]
     dash = 3.0
@@ -63,13 +63,14 @@ def plot_curves(cells, label_of, out_dir, reps=2000, rng=None, title=None):
     colors = group_colors(labels)
     ncols = min(3, len(tasks))
     nrows = math.ceil(len(tasks) / ncols)
+    x_max = max([max(c.episodes) for c in cells] + [1])
     fig, axes = plt.subplots(nrows, ncols, figsize=(max(7.5, 4.2 * ncols), 3.2 * nrows), squeeze=False)
     for ax, task in zip(axes.flat, tasks):
         groups = {}
         for c in cells:
             if c.task == task:
                 groups.setdefault(label_of(c), []).append(c)
-        draw_panel(ax, task, groups, colors, reps, rng)
+        draw_panel(ax, task, groups, colors, reps, rng, x_max)
     for ax in axes.flat[len(tasks):]:
         ax.set_visible(False)
     for ax in axes[-1]:
