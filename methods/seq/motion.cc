@@ -29,6 +29,16 @@ std::vector<Eigen::VectorXd> ResampleInf(const std::vector<Eigen::VectorXd>& pat
   return out;
 }
 
+// The support (table top) the scene stands on, from the cloud's scene points.
+std::optional<double> SupportHeight(const vision::LabelledCloud& cloud) {
+  return vision::EstimateSupportHeight(cloud.PointsWithLabel(vision::kLabelScene));
+}
+
+// What stands on the support is solid down to it (the cameras see tops and near faces only), at the voxel size.
+std::vector<Eigen::Vector3d> SolidDownToSupport(const std::vector<Eigen::Vector3d>& points, double support_z) {
+  return vision::VoxelDownsample(vision::FillBelow(points, support_z, kFillStepM), kFillStepM);
+}
+
 void Accumulate(const envs::StepResult& r, MotionOutcome* out) {
   out->last = r;
   out->reward += r.reward;
@@ -67,9 +77,9 @@ std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeChecker(const MotionC
   // The support the scene stands on is an obstacle beyond its visible edges too, and what stands on it is solid
   // down to it (the cameras see tops and near faces only: bin walls' inner faces, a can's far side).
   planning::PointCloudCheckerConfig pc;
-  if (const std::optional<double> support = vision::EstimateSupportHeight(c.cloud->PointsWithLabel(vision::kLabelScene))) {
+  if (const std::optional<double> support = SupportHeight(*c.cloud)) {
     pc.support_z = *support;
-    scene = vision::VoxelDownsample(vision::FillBelow(scene, *support, kFillStepM), kFillStepM);
+    scene = SolidDownToSupport(scene, *support);
   }
   auto checker = std::make_unique<planning::PointCloudChecker>(*robot_, env_->data(), scene, pc);
   if (c.held_object >= 0) checker->AttachPoints(c.cloud->PointsWithLabel(c.held_object));
@@ -86,8 +96,7 @@ std::unique_ptr<planning::CollisionChecker> ArmMotion::MakeObjectChecker(const M
   std::vector<Eigen::Vector3d> points = c.cloud->PointsWithLabel(object);
   planning::PointCloudCheckerConfig pc;
   pc.self_collision = false;  // the checker it joins tests those
-  if (const std::optional<double> support = vision::EstimateSupportHeight(c.cloud->PointsWithLabel(vision::kLabelScene)))
-    points = vision::VoxelDownsample(vision::FillBelow(points, *support, kFillStepM), kFillStepM);
+  if (const std::optional<double> support = SupportHeight(*c.cloud)) points = SolidDownToSupport(points, *support);
   return std::make_unique<planning::PointCloudChecker>(*robot_, env_->data(), points, pc);
 }
 

@@ -101,7 +101,6 @@ envs::Obs Sequencer::Reset(uint64_t seed) {
   rng_.seed(seed ^ 0x5e9a11ce5eedULL);
   episode_seed_ = seed;
   stage_ = 0;
-  excused_steps_ = 0;
   last_stage_ended_ = false;
   last_grasped_ = -1;
   reset_q_ = fold.obs.joint_pos;
@@ -136,6 +135,12 @@ envs::StepResult Sequencer::Step(const Eigen::VectorXd& action) {
   const int horizon = env_->task().horizon;
   r.truncated = horizon > 0 && horizon_steps() >= horizon;  // the env's own flag counts every motion step
   return r;
+}
+
+int Sequencer::horizon_steps() const {
+  int excused = 0;  // each move's env steps beyond the one it counts
+  for (const StageStats& s : stats_) excused += std::max(0, s.motion_steps - 1);
+  return env_->steps() - excused;
 }
 
 int Sequencer::stages_completed() const {
@@ -253,7 +258,6 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
     times_.plan_s += (CpuSeconds() - t) - m.exec_cpu_s;
     st.plan_time_s = m.plan_time_s;
     st.motion_steps = m.env_steps;
-    excused_steps_ += std::max(0, m.env_steps - 1);
     if (m.status != planning::PlanStatus::kSolved) {
       st.mp_failures = 1;
       st.failure = planning::AsString(m.status);

@@ -101,7 +101,7 @@ class Sequencer {
   // whatever its execution (teleport's settling step, or a tracked path of any length). The official code runs a
   // move inside the agent's env step, so its length never shortens the learner's episode; one step per move keeps
   // teleport and track on the same horizon (methods/seq/README.md, "The horizon counts the caller's steps").
-  int horizon_steps() const { return env_->steps() - excused_steps_; }
+  int horizon_steps() const;
 
   int stage() const { return stage_; }
   int num_stages() const { return static_cast<int>(plan_.size()); }
@@ -155,7 +155,6 @@ class Sequencer {
   uint64_t episode_seed_ = 0;                      // Reset's seed: with the stage, it seeds the IK's restarts
   int stage_ = 0;
   int stage_steps_ = 0;
-  int excused_steps_ = 0;  // env steps of this episode's moves beyond the one each move counts (horizon_steps)
   bool last_stage_ended_ = false;
   int last_grasped_ = -1;                          // object of the most recent grasp stage
   Eigen::VectorXd reset_q_;                        // arm joints at reset (IK seed, as the official code)
