@@ -19,7 +19,8 @@ grid:
   seed: budget
   psl.plan: [llm, swap_stages, wrong_object, drop_stage]
 # The Meta-World learner setting of experiments/tableC2.yaml (action repeat 2; state_local, oracle poses,
-# teleport between stages, no motion planning, stage timeout 50 env steps), so the psl.plan=llm and e2e cells are tableC2's: one run fills both.
+# teleport between stages, no motion planning, stage timeout 50 env steps), so the psl.plan=llm and e2e cells are
+# tableC2's: one run fills both.
 methods:
   psl: {psl.obs: state_local, psl.action_repeat: 2, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false,
         seq.stage_timeout: 50}
