@@ -35,3 +35,7 @@ methods:
   tamp: {eval_episodes: 50}
   # The oracle needs more time than PSL's horizon (methods/scripted/README.md): at 4x it is the reference row.
   scripted: {scripted.horizon_scale: 4}
+  # e2e's 500-step episodes cost ~3.5x a psl episode (experiments/README.md, "Reproducing the paper's tables and
+  # figures"): at 1000 of them it gets 250K agent steps, about psl's 200K (2000 episodes of 100), and the grid
+  # stays near 3 h on 2 cores.
+  e2e: {train_episodes: 1000}

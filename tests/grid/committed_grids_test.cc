@@ -40,12 +40,12 @@ IdsByGrid ExpandAll() {
   IdsByGrid out;
   for (const fs::path& path : CommittedGrids()) {
     const std::string name = "experiments/" + path.filename().string();
+    // The grid as `run GRID` expands it: with its own budget keys (`fixed: train_episodes`, per-method budget
+    // overrides), which an explicit --budget, as for smoke, replaces.
     const Grid own = LoadGrid(path.string());
-    for (const std::string& budget : {own.budget_name, std::string("smoke")}) {
-      std::vector<std::string>& ids = out[name + " " + budget];
-      if (!ids.empty()) continue;  // the grid's own budget is smoke
-      for (const Cell& c : LoadGrid(path.string(), budget).cells) ids.push_back(c.id);
-    }
+    for (const Cell& c : own.cells) out[name + " " + own.budget_name].push_back(c.id);
+    if (own.budget_name == "smoke") continue;
+    for (const Cell& c : LoadGrid(path.string(), "smoke").cells) out[name + " smoke"].push_back(c.id);
   }
   return out;
 }
