@@ -226,7 +226,7 @@ void Run(const RunArgs& a) {
   }
   fmt::print(stderr, "running {} cell(s) with {} worker process(es); logs in {}\n", s.to_run.size(), o.jobs,
              std::filesystem::path(LogPathFor(a.db, "x")).parent_path().string());
-  const RunSummary r = RunLocal(store, grid.name, s, o);
+  const RunSummary r = RunLocal(store, s, o);
   fmt::print(stderr, "finished: {} done, {} failed, {} interrupted{} ({} worker processes started)\n", r.done,
              r.failed, r.interrupted, r.busy ? fmt::format(", {} held elsewhere", r.busy) : "", r.started);
   if (r.stopped || r.interrupted > 0) {

@@ -27,23 +27,30 @@ std::string EtaText(double elapsed_s, int64_t episodes_done, int64_t episodes_pl
   return "?";
 }
 
-ProgressReporter::ProgressReporter(Store* store, std::string experiment, int total, int64_t planned_episodes)
-    : store_(store), experiment_(std::move(experiment)), total_(total), planned_episodes_(planned_episodes),
-      tty_(isatty(STDERR_FILENO) == 1),
+ProgressReporter::ProgressReporter(Store* store, std::vector<std::string> cell_ids, int64_t planned_episodes)
+    : store_(store), cell_ids_(std::move(cell_ids)), total_(static_cast<int>(cell_ids_.size())),
+      planned_episodes_(planned_episodes), tty_(isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()), last_draw_(start_) {
   episodes_at_start_ = EpisodeCount();
 }
 
+// One indexed count per cell (the episodes key starts with cell_id), not one IN list: a grid may select thousands.
 int64_t ProgressReporter::EpisodeCount() {
-  Stmt q(store_->db(),
-         "SELECT COUNT(*) FROM episodes WHERE cell_id IN (SELECT cell_id FROM experiment_cells WHERE experiment = ?)");
-  q.Bind(1, experiment_);
-  return q.Step() ? q.Int(0) : 0;
+  Stmt q(store_->db(), "SELECT COUNT(*) FROM episodes WHERE cell_id = ?");
+  int64_t n = 0;
+  for (const std::string& id : cell_ids_) {
+    q.Reset();
+    q.Bind(1, id);
+    if (q.Step()) n += q.Int(0);
+  }
+  return n;
 }
+
+int64_t ProgressReporter::EpisodesSinceStart() { return EpisodeCount() - episodes_at_start_; }
 
 std::string ProgressReporter::StatusLine(int done, int running, int failed) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const int64_t episodes = EpisodeCount() - episodes_at_start_;
+  const int64_t episodes = EpisodesSinceStart();
   const double eps = elapsed > 0 ? static_cast<double>(episodes) / elapsed : 0;
   const double share = planned_episodes_ > 0 ? 100.0 * static_cast<double>(episodes) / planned_episodes_ : 0;
   return fmt::format("cells {}/{} done, {} running, {} failed | episodes {}/{} ({:.0f}%), {:.1f}/s | elapsed {} | "

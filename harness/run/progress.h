@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "harness/store/store.h"
 
@@ -18,21 +19,25 @@ std::string EtaText(double elapsed_s, int64_t episodes_done, int64_t episodes_pl
 
 class ProgressReporter {
  public:
-  // `planned_episodes`: episodes the `total` cells to run will record, all together.
-  ProgressReporter(Store* store, std::string experiment, int total, int64_t planned_episodes);
+  // `cell_ids`: the cells this run will run; `planned_episodes`: the episodes they will record, all together.
+  // Only their episodes count: another run that adds cells to the experiment, or runs some of its other cells at
+  // the same time, does not move this run's count.
+  ProgressReporter(Store* store, std::vector<std::string> cell_ids, int64_t planned_episodes);
   // A line that stays: a cell started, finished or failed.
   void Event(const std::string& line);
   // Current counts; redraws the live line at most every 0.5 s (terminal) or logs every 30 s.
   void Update(int done, int running, int failed);
   // Clears the live line.
   void Finish();
+  // Episodes the run's cells recorded since it began (the live line's count).
+  int64_t EpisodesSinceStart();
 
  private:
   std::string StatusLine(int done, int running, int failed);
   int64_t EpisodeCount();
 
   Store* store_;
-  std::string experiment_;
+  std::vector<std::string> cell_ids_;
   int total_;
   int64_t planned_episodes_;
   bool tty_;

@@ -51,7 +51,6 @@ struct RunSummary {
 // Runs the selection in a local pool with live progress on stderr. Before starting, forced cells are reset
 // (ResetCellResults + checkpoint removed). SIGINT/SIGTERM: nothing new starts, running cells get SIGTERM and
 // `grace_s` to reach a checkpoint, then SIGKILL; a second signal kills at once.
-RunSummary RunLocal(Store& store, const std::string& experiment, const Selection& selection,
-                    const SchedulerOptions& options);
+RunSummary RunLocal(Store& store, const Selection& selection, const SchedulerOptions& options);
 
 }  // namespace harness

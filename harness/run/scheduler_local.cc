@@ -115,6 +115,12 @@ pid_t SpawnWorker(const std::string& binary, const SchedulerOptions& o, const Ce
 }
 
 // Episodes the selected cells will record (the ETA's unit); a method missing from the registry counts as a learner.
+std::vector<std::string> SelectedIds(const Selection& selection) {
+  std::vector<std::string> ids;
+  for (const Selected& s : selection.to_run) ids.push_back(s.cell->id);
+  return ids;
+}
+
 int64_t PlannedEpisodes(const Selection& selection) {
   int64_t total = 0;
   for (const Selected& s : selection.to_run) {
@@ -130,9 +136,9 @@ std::string Describe(const Cell& c) {
 
 class Pool {
  public:
-  Pool(Store& store, const std::string& experiment, const Selection& selection, const SchedulerOptions& o)
+  Pool(Store& store, const Selection& selection, const SchedulerOptions& o)
       : store_(store), o_(o), binary_(o.worker_binary.empty() ? SelfExe() : o.worker_binary),
-        progress_(&store, experiment, static_cast<int>(selection.to_run.size()), PlannedEpisodes(selection)) {
+        progress_(&store, SelectedIds(selection), PlannedEpisodes(selection)) {
     for (const Selected& s : selection.to_run) queue_.push_back({s.cell, 1});
   }
   RunSummary Run();
@@ -272,8 +278,7 @@ RunSummary Pool::Run() {
 
 }  // namespace
 
-RunSummary RunLocal(Store& store, const std::string& experiment, const Selection& selection,
-                    const SchedulerOptions& options) {
+RunSummary RunLocal(Store& store, const Selection& selection, const SchedulerOptions& options) {
   if (options.jobs < 1) throw std::invalid_argument(fmt::format("--jobs must be at least 1 (got {})", options.jobs));
   for (const Selected& s : selection.to_run) {
     if (s.reason != "forced") continue;
@@ -281,7 +286,7 @@ RunSummary RunLocal(Store& store, const std::string& experiment, const Selection
     std::filesystem::remove_all(CheckpointDirFor(options.db_path, s.cell->id));
   }
   StopSignals signals;
-  Pool pool(store, experiment, selection, options);
+  Pool pool(store, selection, options);
   return pool.Run();
 }
 

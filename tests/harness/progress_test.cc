@@ -1,7 +1,10 @@
 // The run's ETA (harness/run/progress.h) and the episode count it is measured in (methods/evaluation.h).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "harness/run/progress.h"
+#include "harness/store/store.h"
 #include "methods/evaluation.h"
 #include "methods/method.h"
 
@@ -54,6 +57,30 @@ TEST(EtaText, FallsBackToCellsThenUnknown) {
   EXPECT_EQ(harness::EtaText(120, 0, 0, 1, 3), "4m00s");
   EXPECT_EQ(harness::EtaText(120, 0, 4210, 0, 3), "?");
   EXPECT_EQ(harness::EtaText(7200, 100, 400, 0, 1), "6h00m");
+}
+
+TEST(ProgressReporter, CountsOnlyTheEpisodesOfTheCellsItRuns) {
+  // A second `run` of the same grid (another --filter) registers and runs other cells of the experiment while
+  // this one runs: their episodes, old or new, must not show up in this run's count, rate or ETA.
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "progress_test";
+  std::filesystem::remove_all(dir);
+  harness::Store store = harness::Store::Open((dir / "psl.db").string());
+  store.Migrate();
+  const auto add = [&](const std::string& cell, int from, int n) {
+    for (int i = from; i < from + n; ++i)
+      store.Exec("INSERT INTO episodes(cell_id, phase, ep_index, success, ep_return, length, stages_completed) "
+                 "VALUES ('" + cell + "', 'train', " + std::to_string(i) + ", 0, 0, 50, 0)");
+  };
+  add("mine", 0, 3);    // resumed from a checkpoint: episodes before the run began
+  add("other", 0, 40);  // a done cell of the same experiment
+  harness::ProgressReporter progress(&store, {"mine", "mine2"}, 100);
+  EXPECT_EQ(progress.EpisodesSinceStart(), 0);
+  add("other", 40, 25);
+  add("third", 0, 7);
+  EXPECT_EQ(progress.EpisodesSinceStart(), 0);
+  add("mine", 3, 4);
+  add("mine2", 0, 2);
+  EXPECT_EQ(progress.EpisodesSinceStart(), 6);
 }
 
 }  // namespace
