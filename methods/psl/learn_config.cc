@@ -7,7 +7,8 @@ const harness::ParamTable<PslConfig>& PslParamTable() {
   static const auto table =
       harness::ParamTable<C>("psl.")
           .Enum(PSL_FIELD(C, obs), kPslObsNames,
-                "learner input: target pose in the ee frame + proprio (CPU default), or 84x84 camera frames")
+                "learner input: target pose in the ee frame + proprio (CPU default; +object: the stage object's "
+                "position too), or 84x84 camera frames")
           .Enum(PSL_FIELD(C, stage_termination), kStageTerminationNames,
                 "stage ends on its condition or after seq.stage_timeout steps, or on the timeout alone (Sec. 5.2)")
           .Enum(PSL_FIELD(C, plan), kPlanChoiceNames,

@@ -8,10 +8,12 @@
 
 namespace methods::psl {
 
-// The learner's input (learn_env.h): the stage target in the end-effector frame + proprioception, every object's
-// world pose + proprioception, or camera frames (eye-in-hand, agentview, both).
-enum class PslObs { kStateLocal, kStateGlobal, kWrist, kFixed, kWristFixed };
+// The learner's input (learn_env.h): the stage target in the end-effector frame + proprioception (with the stage
+// object's position in that frame too: state_local+object), every object's world pose + proprioception, or camera
+// frames (eye-in-hand, agentview, both).
+enum class PslObs { kStateLocal, kStateLocalObject, kStateGlobal, kWrist, kFixed, kWristFixed };
 inline constexpr harness::EnumName<PslObs> kPslObsNames[] = {{PslObs::kStateLocal, "state_local"},
+                                                             {PslObs::kStateLocalObject, "state_local+object"},
                                                              {PslObs::kStateGlobal, "state_global"},
                                                              {PslObs::kWrist, "wrist"},
                                                              {PslObs::kFixed, "fixed"},

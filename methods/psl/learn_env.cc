@@ -17,6 +17,17 @@ std::vector<float> LocalState(const seq::TargetPose& target, const envs::Obs& ob
   return out;
 }
 
+std::vector<float> LocalObjectState(const seq::TargetPose& target, const std::optional<Eigen::Vector3d>& object_pos_w,
+                                    const envs::Obs& obs) {
+  const Eigen::Quaterniond q_ee = obs.ee_quat_w.normalized();
+  std::vector<float> out = LocalState(target, obs);
+  const Eigen::Vector3d object_rel =
+      object_pos_w ? Eigen::Vector3d(q_ee.conjugate() * (*object_pos_w - obs.ee_pos_w)) : Eigen::Vector3d::Zero();
+  out.insert(out.begin() + 7, {static_cast<float>(object_rel.x()), static_cast<float>(object_rel.y()),
+                               static_cast<float>(object_rel.z())});
+  return out;
+}
+
 PslAgentEnv::PslAgentEnv(std::unique_ptr<envs::Env> env, std::vector<seq::SeqStep> plan,
                          const seq::SeqConfig& seq_config, const PslEnvOptions& options)
     : env_(std::move(env)), options_(options) {
@@ -25,6 +36,8 @@ PslAgentEnv::PslAgentEnv(std::unique_ptr<envs::Env> env, std::vector<seq::SeqSte
   const envs::TaskInfo& task = env_->task();
   if (psl.obs == PslObs::kStateLocal) {
     spec_.state_dim = kStateLocalDim;
+  } else if (psl.obs == PslObs::kStateLocalObject) {
+    spec_.state_dim = kStateLocalObjectDim;
   } else if (psl.obs == PslObs::kStateGlobal) {
     spec_.state_dim = rl::GlobalStateDim(task, env_->GetState());
   } else {
@@ -38,6 +51,12 @@ PslAgentEnv::PslAgentEnv(std::unique_ptr<envs::Env> env, std::vector<seq::SeqSte
 rl::Observation PslAgentEnv::Observe(const envs::Obs& obs) const {
   if (spec_.pixels()) return {{}, rl::CameraFrame(obs, cameras_, spec_)};
   if (options_.psl.obs == PslObs::kStateLocal) return {LocalState(seq_->target(), obs), {}};
+  if (options_.psl.obs == PslObs::kStateLocalObject) {
+    const int object = seq_->stage_object();
+    std::optional<Eigen::Vector3d> pos;
+    if (object >= 0) pos = env_->GetState().objects.at(object).pos_w;
+    return {LocalObjectState(seq_->target(), pos, obs), {}};
+  }
   return {rl::GlobalState(env_->GetState(), obs), {}};
 }
 

@@ -6,10 +6,12 @@
 // Observations (psl.obs): `wrist` (eye-in-hand RGB), `fixed` (agentview RGB), `wrist+fixed` (both, side by
 // side on the channel axis), `state_local` (the current stage's target pose, as Seq estimated it with its
 // noise, in the end-effector frame: position 3 + quaternion 4, then proprioception 22; the CPU analogue of
-// the wrist view), `state_global` (every object's world pose + proprioception, as e2e).
+// the wrist view), `state_local+object` (state_local with the stage object's position in the end-effector frame
+// between the target and proprioception), `state_global` (every object's world pose + proprioception, as e2e).
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,5 +57,14 @@ class PslAgentEnv final : public rl::AgentEnv {
 // state_local: the target pose in the end-effector frame (7) followed by proprioception (22).
 constexpr int kStateLocalDim = 7 + 22;
 std::vector<float> LocalState(const seq::TargetPose& target, const envs::Obs& obs);
+
+// state_local+object: the target pose (7), then the stage object's position (3), both in the end-effector frame,
+// then proprioception (22). The object is the one the stage grasps, or for a place stage the one it holds (the
+// Sequencer's stage_object()); zeros when the stage has none (a door). state_local hides where the object sits in
+// the hand or beside a clamped pre-pose, which a wrist camera shows (envs/metaworld/README.md, "Table C.2 at
+// quick"); the position is the simulator's, as the oracle poses are.
+constexpr int kStateLocalObjectDim = 7 + 3 + 22;
+std::vector<float> LocalObjectState(const seq::TargetPose& target, const std::optional<Eigen::Vector3d>& object_pos_w,
+                                    const envs::Obs& obs);
 
 }  // namespace methods::psl

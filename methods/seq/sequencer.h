@@ -112,6 +112,9 @@ class Sequencer {
   const std::vector<SeqStep>& plan() const { return plan_; }
   // The current stage's target pose (after noise and approach rule).
   const TargetPose& target() const { return target_; }
+  // The object the current stage is about: the one it grasps, or for a place stage the one the last grasp took
+  // (with no grasp before it, the place region's own object, as SeqStep::object); -1 when there is none.
+  int stage_object() const { return StageObject(); }
   // This episode's numbers: seq.stage<k>.{steps,reached,condition,timed_out,plan_time_s,reach_error_m,
   // target_raise_m (when raised)},
   // object_moved_m and approached (grasp stages)}, seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
