@@ -114,13 +114,13 @@ pid_t SpawnWorker(const std::string& binary, const SchedulerOptions& o, const Ce
   return pid;
 }
 
-// Episodes the selected cells will record (the ETA's unit); a method missing from the registry counts as a learner.
 std::vector<std::string> SelectedIds(const Selection& selection) {
   std::vector<std::string> ids;
   for (const Selected& s : selection.to_run) ids.push_back(s.cell->id);
   return ids;
 }
 
+// Episodes the selected cells will record (the ETA's unit); a method missing from the registry counts as a learner.
 int64_t PlannedEpisodes(const Selection& selection) {
   int64_t total = 0;
   for (const Selected& s : selection.to_run) {
