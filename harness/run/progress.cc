@@ -29,9 +29,9 @@ std::string EtaText(double elapsed_s, int64_t episodes_done, int64_t episodes_pl
 
 ProgressReporter::ProgressReporter(Store* store, std::vector<std::string> cell_ids, int64_t planned_episodes)
     : store_(store), cell_ids_(std::move(cell_ids)), total_(static_cast<int>(cell_ids_.size())),
-      planned_episodes_(planned_episodes), tty_(isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {
+      tty_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()), last_draw_(start_) {
   episodes_at_start_ = EpisodeCount();
+  episodes_to_record_ = std::max<int64_t>(0, planned_episodes - episodes_at_start_);
 }
 
 // One indexed count per cell (the episodes key starts with cell_id), not one IN list: a grid may select thousands.
@@ -52,11 +52,12 @@ std::string ProgressReporter::StatusLine(int done, int running, int failed) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const int64_t episodes = EpisodesSinceStart();
   const double eps = elapsed > 0 ? static_cast<double>(episodes) / elapsed : 0;
-  const double share = planned_episodes_ > 0 ? 100.0 * static_cast<double>(episodes) / planned_episodes_ : 0;
+  const double share =
+      episodes_to_record_ > 0 ? 100.0 * static_cast<double>(episodes) / static_cast<double>(episodes_to_record_) : 0;
   return fmt::format("cells {}/{} done, {} running, {} failed | episodes {}/{} ({:.0f}%), {:.1f}/s | elapsed {} | "
                      "ETA {}",
-                     done, total_, running, failed, episodes, planned_episodes_, std::min(share, 100.0), eps,
-                     Duration(elapsed), EtaText(elapsed, episodes, planned_episodes_, done + failed, total_));
+                     done, total_, running, failed, episodes, episodes_to_record_, std::min(share, 100.0), eps,
+                     Duration(elapsed), EtaText(elapsed, episodes, episodes_to_record_, done + failed, total_));
 }
 
 void ProgressReporter::Event(const std::string& line) {

@@ -19,9 +19,10 @@ std::string EtaText(double elapsed_s, int64_t episodes_done, int64_t episodes_pl
 
 class ProgressReporter {
  public:
-  // `cell_ids`: the cells this run will run; `planned_episodes`: the episodes they will record, all together.
-  // Only their episodes count: another run that adds cells to the experiment, or runs some of its other cells at
-  // the same time, does not move this run's count.
+  // `cell_ids`: the cells this run will run; `planned_episodes`: the episodes they record from scratch, all
+  // together. Only their episodes count: another run that adds cells to the experiment, or runs some of its other
+  // cells at the same time, does not move this run's count. A cell resumed from its checkpoint has recorded some
+  // already; those count neither as done nor as to do, so the share and ETA cover what this run does.
   ProgressReporter(Store* store, std::vector<std::string> cell_ids, int64_t planned_episodes);
   // A line that stays: a cell started, finished or failed.
   void Event(const std::string& line);
@@ -31,6 +32,8 @@ class ProgressReporter {
   void Finish();
   // Episodes the run's cells recorded since it began (the live line's count).
   int64_t EpisodesSinceStart();
+  // Episodes the run's cells still had to record when it began (the live line's denominator).
+  int64_t EpisodesToRecord() const { return episodes_to_record_; }
 
  private:
   std::string StatusLine(int done, int running, int failed);
@@ -39,7 +42,7 @@ class ProgressReporter {
   Store* store_;
   std::vector<std::string> cell_ids_;
   int total_;
-  int64_t planned_episodes_;
+  int64_t episodes_to_record_;
   bool tty_;
   bool line_shown_ = false;
   std::chrono::steady_clock::time_point start_;

@@ -25,6 +25,22 @@ int64_t CountEvalPoints(const methods::Budget& b) {
   return n;
 }
 
+// A fresh store under the test's temporary directory.
+harness::Store TempStore(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / name;
+  std::filesystem::remove_all(dir);
+  harness::Store store = harness::Store::Open((dir / "psl.db").string());
+  store.Migrate();
+  return store;
+}
+
+// Records training episodes from..from+n-1 of `cell`.
+void AddEpisodes(harness::Store& store, const std::string& cell, int from, int n) {
+  for (int i = from; i < from + n; ++i)
+    store.Exec("INSERT INTO episodes(cell_id, phase, ep_index, success, ep_return, length, stages_completed) "
+               "VALUES ('" + cell + "', 'train', " + std::to_string(i) + ", 0, 0, 50, 0)");
+}
+
 TEST(PlannedEpisodes, LearnerRecordsTrainingPlusEveryEvaluationPoint) {
   // quick: 4000 training episodes, points at 0, 200, ..., 4000 (21 of them) x 10 episodes.
   EXPECT_EQ(methods::PlannedEpisodes(MakeBudget(4000, 200, 10), true), 4000 + 21 * 10);
@@ -62,15 +78,8 @@ TEST(EtaText, FallsBackToCellsThenUnknown) {
 TEST(ProgressReporter, CountsOnlyTheEpisodesOfTheCellsItRuns) {
   // A second `run` of the same grid (another --filter) registers and runs other cells of the experiment while
   // this one runs: their episodes, old or new, must not show up in this run's count, rate or ETA.
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "progress_test";
-  std::filesystem::remove_all(dir);
-  harness::Store store = harness::Store::Open((dir / "psl.db").string());
-  store.Migrate();
-  const auto add = [&](const std::string& cell, int from, int n) {
-    for (int i = from; i < from + n; ++i)
-      store.Exec("INSERT INTO episodes(cell_id, phase, ep_index, success, ep_return, length, stages_completed) "
-                 "VALUES ('" + cell + "', 'train', " + std::to_string(i) + ", 0, 0, 50, 0)");
-  };
+  harness::Store store = TempStore("progress_test");
+  const auto add = [&](const std::string& cell, int from, int n) { AddEpisodes(store, cell, from, n); };
   add("mine", 0, 3);    // resumed from a checkpoint: episodes before the run began
   add("other", 0, 40);  // a done cell of the same experiment
   harness::ProgressReporter progress(&store, {"mine", "mine2"}, 100);
@@ -81,6 +90,16 @@ TEST(ProgressReporter, CountsOnlyTheEpisodesOfTheCellsItRuns) {
   add("mine", 3, 4);
   add("mine2", 0, 2);
   EXPECT_EQ(progress.EpisodesSinceStart(), 6);
+}
+
+TEST(ProgressReporter, AResumedCellsEarlierEpisodesAreNotLeftToDo) {
+  // A cell resumed from its checkpoint at episode 60 of 100 has 40 to record: the share and ETA must be of those,
+  // not of all 100 (a cell resumed at episode ~2400 of 4210 printed "episodes 62/4210 (1%) ... ETA 33m27s").
+  harness::Store store = TempStore("progress_resume_test");
+  AddEpisodes(store, "resumed", 0, 60);
+  harness::ProgressReporter progress(&store, {"resumed", "fresh"}, 200);
+  EXPECT_EQ(progress.EpisodesToRecord(), 140);
+  EXPECT_EQ(progress.EpisodesSinceStart(), 0);
 }
 
 }  // namespace
