@@ -17,14 +17,17 @@ grid:
   task: [MW-BinPick, MW-Assembly, MW-Hammer]
   seed: budget
 # PSL runs Meta-World with action repeat 2 (200 env steps, 100 decisions; e2e's default is already 2). The
-# learners use the CPU setting of experiments/table2.yaml: psl on state_local with oracle target poses, teleport
-# between stages and no motion planning (the official code's training setup). e2e keeps its 500-step horizon
+# learners use the CPU setting of experiments/table2.yaml: oracle target poses, teleport between stages and no
+# motion planning (the official code's training setup). psl observes state_local+object, state_local plus where the
+# stage's object is in the hand's frame: with state_local alone psl learned these tasks on seeds 0-2 but on 1 of 6
+# fresh seeds (experiments/mw_psl_confirm.yaml); +object learned every seed it ran on, fresh seeds 6-8 among them
+# (experiments/mw_psl_obs.yaml, mw_psl_obs_fresh.yaml; envs/metaworld/README.md). e2e keeps its 500-step horizon
 # default (the official E2E episode length; e2e.horizon 0 would be PSL's 200).
 # psl's stage timeout is 50 env steps here, 25 decisions at action repeat 2 (PSL's H_l of 25): at the default 25 env
 # steps a grasp had 12 decisions and psl learned BinPick on 1 of 3 seeds (experiments/mw_stage_timeout.yaml,
-# envs/metaworld/README.md "Table C.2 at quick"); the fresh-seed check is experiments/mw_psl_confirm.yaml.
+# envs/metaworld/README.md "Table C.2 at quick").
 # TAMP is stochastic (samplers, planner): the paper averages it over 50 evaluations (App. E.3).
 methods:
-  psl: {psl.obs: state_local, psl.action_repeat: 2, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false,
-        seq.stage_timeout: 50}
+  psl: {psl.obs: state_local+object, psl.action_repeat: 2, seq.pose: oracle, seq.exec: teleport,
+        seq.motion_plan: false, seq.stage_timeout: 50}
   tamp: {eval_episodes: 50}
