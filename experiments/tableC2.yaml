@@ -19,9 +19,9 @@ grid:
 # PSL runs Meta-World with action repeat 2 (200 env steps, 100 decisions; e2e's default is already 2). The
 # learners use the CPU setting of experiments/table2.yaml: oracle target poses, teleport between stages and no
 # motion planning (the official code's training setup). psl observes state_local+object, state_local plus where the
-# stage's object is in the hand's frame: with state_local alone psl learned these tasks on seeds 0-2 but on 1 of 6
-# fresh seeds (experiments/mw_psl_confirm.yaml); +object learned every seed it ran on, fresh seeds 6-8 among them
-# (experiments/mw_psl_obs.yaml, mw_psl_obs_fresh.yaml; envs/metaworld/README.md). e2e keeps its 500-step horizon
+# stage's object is in the hand's frame. Over seeds 0-8 it reached 0.8 on 10 of 12 BinPick and Assembly cells,
+# state_local on 6 of 12; both fail some Assembly seeds (+object: seeds 0 and 2 of this table), holding the wrench
+# near the peg (experiments/mw_psl_obs.yaml, mw_psl_obs_fresh.yaml; envs/metaworld/README.md). e2e keeps its 500-step horizon
 # default (the official E2E episode length; e2e.horizon 0 would be PSL's 200).
 # psl's stage timeout is 50 env steps here, 25 decisions at action repeat 2 (PSL's H_l of 25): at the default 25 env
 # steps a grasp had 12 decisions and psl learned BinPick on 1 of 3 seeds (experiments/mw_stage_timeout.yaml,
