@@ -18,10 +18,9 @@ grid:
   task: [MW-Assembly, MW-BinPick, MW-Hammer]
   seed: budget
   psl.plan: [llm, swap_stages, wrong_object, drop_stage]
-# The Meta-World learner setting (action repeat 2, oracle poses, teleport between stages, no motion planning, stage
-# timeout 50 env steps) with psl.obs state_local+object: state_local's psl result depended on the seed
-# (envs/metaworld/README.md, "Fresh seeds"), and a wrong plan is only worth judging beside a correct plan that
-# learns. So the psl.plan=llm cells are experiments/mw_psl_obs.yaml's +object cells and the e2e cells tableC2's.
+# psl runs experiments/tableC2.yaml's Meta-World setting (action repeat 2, state_local+object, oracle poses,
+# teleport between stages, no motion planning, stage timeout 50 env steps; tableC2.yaml says why), so the
+# psl.plan=llm and e2e cells are tableC2's (and the llm cells also experiments/mw_psl_obs.yaml's +object arm).
 methods:
   psl: {psl.obs: state_local+object, psl.action_repeat: 2, seq.pose: oracle, seq.exec: teleport,
         seq.motion_plan: false, seq.stage_timeout: 50}

@@ -21,8 +21,8 @@ grid:
 # motion planning (the official code's training setup). psl observes state_local+object, state_local plus where the
 # stage's object is in the hand's frame. Over seeds 0-8 it reached 0.8 on 10 of 12 BinPick and Assembly cells,
 # state_local on 6 of 12; both fail some Assembly seeds (+object: seeds 0 and 2 of this table), holding the wrench
-# near the peg (experiments/mw_psl_obs.yaml, mw_psl_obs_fresh.yaml; envs/metaworld/README.md). e2e keeps its 500-step horizon
-# default (the official E2E episode length; e2e.horizon 0 would be PSL's 200).
+# near the peg (experiments/mw_psl_obs.yaml, mw_psl_obs_fresh.yaml; envs/metaworld/README.md). e2e keeps its
+# 500-step horizon default (the official E2E episode length; e2e.horizon 0 would be PSL's 200).
 # psl's stage timeout is 50 env steps here, 25 decisions at action repeat 2 (PSL's H_l of 25): at the default 25 env
 # steps a grasp had 12 decisions and psl learned BinPick on 1 of 3 seeds (experiments/mw_stage_timeout.yaml,
 # envs/metaworld/README.md "Table C.2 at quick").

@@ -79,22 +79,22 @@ TEST(ProgressReporter, CountsOnlyTheEpisodesOfTheCellsItRuns) {
   // A second `run` of the same grid (another --filter) registers and runs other cells of the experiment while
   // this one runs: their episodes, old or new, must not show up in this run's count, rate or ETA.
   harness::Store store = TempStore("progress_test");
-  const auto add = [&](const std::string& cell, int from, int n) { AddEpisodes(store, cell, from, n); };
-  add("mine", 0, 3);    // resumed from a checkpoint: episodes before the run began
-  add("other", 0, 40);  // a done cell of the same experiment
+  AddEpisodes(store, "mine", 0, 3);    // resumed from a checkpoint: episodes before the run began
+  AddEpisodes(store, "other", 0, 40);  // a done cell of the same experiment
   harness::ProgressReporter progress(&store, {"mine", "mine2"}, 100);
   EXPECT_EQ(progress.EpisodesSinceStart(), 0);
-  add("other", 40, 25);
-  add("third", 0, 7);
+  AddEpisodes(store, "other", 40, 25);
+  AddEpisodes(store, "third", 0, 7);
   EXPECT_EQ(progress.EpisodesSinceStart(), 0);
-  add("mine", 3, 4);
-  add("mine2", 0, 2);
+  AddEpisodes(store, "mine", 3, 4);
+  AddEpisodes(store, "mine2", 0, 2);
   EXPECT_EQ(progress.EpisodesSinceStart(), 6);
 }
 
 TEST(ProgressReporter, AResumedCellsEarlierEpisodesAreNotLeftToDo) {
-  // A cell resumed from its checkpoint at episode 60 of 100 has 40 to record: the share and ETA must be of those,
-  // not of all 100 (a cell resumed at episode ~2400 of 4210 printed "episodes 62/4210 (1%) ... ETA 33m27s").
+  // Two cells of 100 episodes each, one resumed from its checkpoint at episode 60: 40 + 100 are left to record, and
+  // the share and ETA must be of those, not of all 200. (A cell resumed at episode ~2400 of 4210 printed
+  // "episodes 62/4210 (1%) ... ETA 33m27s".)
   harness::Store store = TempStore("progress_resume_test");
   AddEpisodes(store, "resumed", 0, 60);
   harness::ProgressReporter progress(&store, {"resumed", "fresh"}, 200);
