@@ -271,6 +271,7 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   }
   // Sideways only: robosuite drops some objects from a few cm at reset (the nuts: 6 cm), which is not the move's doing.
   if (grasp_object) st.object_moved_m = (BodyPosition(*env_, step.object) - object_before).head<2>().norm();
+  if (context.held_object >= 0) st.held_offset_m = (BodyPosition(*env_, context.held_object) - clean).head<2>().norm();
   st.reach_error_m = (fold->obs.ee_pos_w - target_.pos_w).norm();
   st.reached = st.failure.empty() && st.reach_error_m < kReachTolerance;
   // The stage's reference state for its condition: the object's position where the condition compares with it
@@ -392,6 +393,7 @@ std::map<std::string, double> Sequencer::Metrics() const {
       m[p + "object_moved_m"] = s.object_moved_m;
       m[p + "approached"] = s.approached;
     }
+    if (std::isfinite(s.held_offset_m)) m[p + "held_offset_m"] = s.held_offset_m;
     ik += s.ik_failures;
     mp += s.mp_failures;
     if (!s.failure.empty()) m["seq.fail." + s.failure] += 1;

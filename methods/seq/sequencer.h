@@ -60,6 +60,11 @@ struct StageStats {
   // that brushes the object shows here. NaN for other stages.
   double object_moved_m = std::numeric_limits<double>::quiet_NaN();
   bool approached = false;         // a tracked grasp came down from above (kApproachHeightM), not straight in
+  // Place and push stages that carry an object: the xy distance from the held object's origin to the stage's
+  // target position (before noise and approach rule) after the move, m. The approach rules assume the scripted
+  // grasp (target.cc); a grasp elsewhere on the object shows here (MW-Assembly: the ring off the peg's axis). NaN
+  // when nothing is held.
+  double held_offset_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 enum class StageEndMode {
@@ -117,7 +122,7 @@ class Sequencer {
   int stage_object() const { return StageObject(); }
   // This episode's numbers: seq.stage<k>.{steps,reached,condition,timed_out,plan_time_s,reach_error_m,
   // target_raise_m (when raised)},
-  // object_moved_m and approached (grasp stages)}, seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
+  // object_moved_m and approached (grasp stages), held_offset_m (carrying stages)}, seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
   std::map<std::string, double> Metrics() const;
   envs::Env& env() { return *env_; }
   // Wall time per part since construction or the last ClearTimes() (bench seq).

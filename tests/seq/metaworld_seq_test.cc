@@ -63,6 +63,11 @@ TEST_P(MetaWorldSequencer, PrePosesAreReachedAndAShortScriptFromThemSolvesTheTas
       ASSERT_EQ(seq.stage(), 1);
       EXPECT_TRUE(seq.stats()[0].condition_met);  // grasped and lifted, not timed out
       ASSERT_TRUE(seq.stats()[1].reached) << seq.stats()[1].failure << " err " << seq.stats()[1].reach_error_m;
+      // The place pre-pose assumes the scripted grasp: from it the ring (the cube) sits over the peg's axis (the
+      // bin's centre), within 3 mm here. A learned grasp elsewhere shows as a larger held_offset_m in training.
+      if (task != "MW-Hammer") {
+        EXPECT_LT(seq.Metrics().at("seq.stage1.held_offset_m"), 0.005);
+      }
       // BinPick and Assembly: let go over the bin / the peg; Hammer: drive the held hammer's head into the nail
       // along +y (the push pre-pose carries the hammer with the hand).
       const Eigen::VectorXd a = task == "MW-Hammer" ? Action(0, 1, 0, 1) : Action(0, 0, 0, -1);
