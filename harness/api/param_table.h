@@ -139,6 +139,14 @@ class ParamTable {
        [m, all](const std::string& key, const ParamValue& v, Config& c) { c.*m = ParseByName(all, AsString(key, v), key); });
   }
 
+  // Marks the key declared last as added after cells were stored (ParamSpec::added_later): its default leaves
+  // the ids of those cells as they were. Only for a key whose default keeps the behaviour the cells ran with.
+  ParamTable& AddedLater() {
+    if (rows_.empty()) throw std::logic_error("ParamTable: AddedLater() before any key (prefix '" + prefix_ + "')");
+    rows_.back().added_later = true;
+    return *this;
+  }
+
   std::size_t size() const { return rows_.size(); }
   // Every key, in declaration order.
   std::vector<std::string> Keys() const {
@@ -149,7 +157,10 @@ class ParamTable {
   // The declarations, defaults taken from `defaults` (normally a default-constructed struct).
   std::vector<ParamSpec> Specs(const Config& defaults = Config{}) const {
     std::vector<ParamSpec> specs;
-    for (const Row& r : rows_) specs.push_back(r.spec(r.key, defaults));
+    for (const Row& r : rows_) {
+      specs.push_back(r.spec(r.key, defaults));
+      specs.back().added_later = r.added_later;
+    }
     return specs;
   }
   // Every key of `params` into a struct; throws std::logic_error naming a missing or mistyped key and
@@ -179,6 +190,7 @@ class ParamTable {
     std::function<ParamSpec(const std::string& key, const Config& defaults)> spec;
     std::function<ParamValue(const Config&)> get;
     std::function<void(const std::string& key, const ParamValue&, Config&)> set;
+    bool added_later = false;
   };
 
   template <class I>
@@ -201,7 +213,7 @@ class ParamTable {
       if (r.offset == offset)
         throw std::logic_error("ParamTable: '" + key + "' and '" + r.key + "' fill the same member");
     }
-    rows_.push_back({std::move(key), offset, std::move(spec), std::move(get), std::move(set)});
+    rows_.push_back({std::move(key), offset, std::move(spec), std::move(get), std::move(set), false});
     return *this;
   }
 

@@ -27,6 +27,9 @@ struct ParamSpec {
   std::optional<double> max;         // inclusive upper bound (numeric types only)
   std::vector<std::string> choices;  // allowed values (string type only); empty means any string
   std::string doc;                   // one line for `psl-harness params`
+  // Declared after cells were stored: at its default the key stays out of the cell config, and a stored config
+  // without it reads the default, so the cells stored before it keep their ids (harness/README.md, "Cell ids").
+  bool added_later = false;
 };
 
 // Builders that keep declarations one line each.

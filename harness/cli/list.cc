@@ -51,7 +51,8 @@ void PrintParams(const std::vector<ParamSpec>& params) {
   };
   row("name", "type", "default", "range", "doc");
   for (const ParamSpec& p : params)
-    row(p.name, ParamTypeName(p.type), ParamValueToString(p.default_value), Range(p), p.doc);
+    row(p.name, ParamTypeName(p.type), ParamValueToString(p.default_value), Range(p),
+        p.added_later ? p.doc + " [added later: at its default, not in cell ids]" : p.doc);
 }
 
 void Params(const std::string& name) {

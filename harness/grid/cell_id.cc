@@ -57,22 +57,37 @@ const nlohmann::json& Field(const nlohmann::json& object, const std::string& key
 }
 
 // Every declared key must be present and nothing else: a parameter added or removed since the cell was stored
-// changes what the cell means, so the cell must be launched again from its grid.
-void CheckKeySet(const nlohmann::json& object, const std::vector<std::string>& declared, const std::string& where) {
+// changes what the cell means, so the cell must be launched again from its grid. The exception: `optional` keys
+// (ParamSpec::added_later), which a config stored before them lacks and which then mean their default.
+void CheckKeySet(const nlohmann::json& object, const std::vector<std::string>& declared, const std::string& where,
+                 const std::vector<std::string>& optional = {}) {
+  const auto has = [](const std::vector<std::string>& keys, const std::string& key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  };
   for (const std::string& key : declared)
-    if (!object.contains(key)) BadConfig(fmt::format("{}.{}: declared now but missing from the stored config", where, key));
+    if (!object.contains(key) && !has(optional, key))
+      BadConfig(fmt::format("{}.{}: declared now but missing from the stored config", where, key));
   for (const auto& [key, value] : object.items())
-    if (std::find(declared.begin(), declared.end(), key) == declared.end())
+    if (!has(declared, key))
       BadConfig(fmt::format("{}.{}: not declared any more{}", where, key, grid_yaml::DidYouMean(key, declared)));
 }
 
 ParamSet ParamsFromJson(const nlohmann::json& params, const methods::MethodInfo& method) {
   if (!params.is_object()) BadConfig("params: expected an object");
-  std::vector<std::string> declared;
-  for (const ParamSpec& spec : method.params) declared.push_back(spec.name);
-  CheckKeySet(params, declared, "params");
+  std::vector<std::string> declared, optional;
+  for (const ParamSpec& spec : method.params) {
+    declared.push_back(spec.name);
+    if (spec.added_later) optional.push_back(spec.name);
+  }
+  CheckKeySet(params, declared, "params", optional);
   ParamSet out;
-  for (const ParamSpec& spec : method.params) out.Set(spec.name, FromJson(params.at(spec.name), spec, "params." + spec.name));
+  for (const ParamSpec& spec : method.params) {
+    if (!params.contains(spec.name)) {
+      out.Set(spec.name, spec.default_value);  // added later, stored before: the default it ran with
+      continue;
+    }
+    out.Set(spec.name, FromJson(params.at(spec.name), spec, "params." + spec.name));
+  }
   return out;
 }
 
@@ -103,9 +118,13 @@ std::string CellId(const nlohmann::json& config) {
 }
 
 nlohmann::json CellConfig(const std::string& method, const std::string& task, uint64_t seed, const ParamSet& params,
-                          const methods::Budget& budget) {
+                          const methods::Budget& budget, const std::vector<ParamSpec>& specs) {
   nlohmann::json json_params = nlohmann::json::object();
-  for (const auto& [key, value] : params.values()) json_params[key] = ToJson(value);
+  for (const auto& [key, value] : params.values()) {
+    const auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    if (spec != specs.end() && spec->added_later && value == spec->default_value) continue;
+    json_params[key] = ToJson(value);
+  }
   return {{"schema", kConfigSchemaVersion}, {"method", method},           {"task", task},
           {"seed", seed},                   {"params", json_params},     {"budget", BudgetToJson(budget)}};
 }
@@ -138,7 +157,7 @@ Cell CellFromConfig(const nlohmann::json& config, const std::string& experiment,
   cell.seed = seed.get<uint64_t>();
   cell.params = ParamsFromJson(config.at("params"), *info);
   cell.budget = BudgetFromJson(config.at("budget"));
-  cell.config = CellConfig(cell.method, cell.task, cell.seed, cell.params, cell.budget);
+  cell.config = CellConfig(cell.method, cell.task, cell.seed, cell.params, cell.budget, info->params);
   cell.id = CellId(cell.config);
   return cell;
 }

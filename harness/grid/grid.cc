@@ -430,7 +430,7 @@ void GridBuilder::AddCells(const std::vector<size_t>& combo, Grid* grid, std::se
     cell.seed = seed;
     cell.params = params;
     cell.budget = budget;
-    cell.config = CellConfig(c.method, c.task, seed, params, budget);
+    cell.config = CellConfig(c.method, c.task, seed, params, budget, info.params);
     cell.id = CellId(cell.config);
     if (!ids->insert(cell.id).second) {
       ++grid->merged_duplicates;

@@ -101,8 +101,9 @@ Cell CellFromConfig(const nlohmann::json& config, const std::string& experiment,
 // sha256 hex of the canonical dump of `config`.
 std::string CellId(const nlohmann::json& config);
 
-// The canonical config of a resolved cell (fills nothing in: `params` must hold every declared key).
+// The canonical config of a resolved cell (fills nothing in: `params` must hold every declared key). A key of
+// `specs` added later (ParamSpec::added_later) is left out while it holds its default.
 nlohmann::json CellConfig(const std::string& method, const std::string& task, uint64_t seed, const ParamSet& params,
-                          const methods::Budget& budget);
+                          const methods::Budget& budget, const std::vector<ParamSpec>& specs);
 
 }  // namespace harness

@@ -77,9 +77,11 @@ std::string MotionPlanning(const Json& c) {
 
 std::string Execution(const Json& c) {
   if (const std::optional<std::string> exec = Param(c, "seq.exec")) {
-    if (*exec == "teleport") return "teleport (joints set)";
-    if (*exec == "track") return "track (joint controller)";
-    return *exec;
+    // seq.place was added later: a config stored before it has no such key and placed at the fixed offset.
+    const std::string place = ParamOr(c, "seq.place", "fixed") == "held" ? ", place pre-pose from the held object" : "";
+    if (*exec == "teleport") return "teleport (joints set)" + place;
+    if (*exec == "track") return "track (joint controller)" + place;
+    return *exec + place;
   }
   if (const std::optional<std::string> step = Param(c, "tamp.track_step_rad"))
     return fmt::format("track (joint targets, {} rad per step)", *step);

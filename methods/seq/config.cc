@@ -17,7 +17,11 @@ const harness::ParamTable<SeqConfig>& SeqParamTable() {
           .Enum(PSL_FIELD(C, exec), kExecNames,
                 "follow the path by setting joints (official code) or with the joint controller in simulation")
           .Int(PSL_FIELD(C, stage_timeout), 1, 10000, "H_l: env steps a stage may take before it times out")
-          .Bool(PSL_FIELD(C, motion_plan), "plan a collision-free path; false jumps to the IK goal (official default)");
+          .Bool(PSL_FIELD(C, motion_plan), "plan a collision-free path; false jumps to the IK goal (official default)")
+          .Enum(PSL_FIELD(C, place), kPlaceTargetNames,
+                "place pre-pose: the fixed offset from the region (official; assumes the scripted grasp), or its xy "
+                "from where the held object sits in the hand")
+          .AddedLater();
   return table;
 }
 

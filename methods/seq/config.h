@@ -22,6 +22,13 @@ inline constexpr harness::EnumName<Collision> kCollisionNames[] = {{Collision::k
 enum class Exec { kTeleport, kTrack };
 inline constexpr harness::EnumName<Exec> kExecNames[] = {{Exec::kTeleport, "teleport"}, {Exec::kTrack, "track"}};
 
+// Where a place pre-pose puts the hand: the approach rule's fixed offset from the region, which assumes the
+// scripted grasp (the official code), or that offset's xy replaced by where the held object sits in the hand, so
+// the object's origin comes over the region's target whatever the grasp (methods/seq/README.md, "Place targets").
+enum class PlaceTarget { kFixed, kHeld };
+inline constexpr harness::EnumName<PlaceTarget> kPlaceTargetNames[] = {{PlaceTarget::kFixed, "fixed"},
+                                                                      {PlaceTarget::kHeld, "held"}};
+
 struct SeqConfig {
   PoseSource pose = PoseSource::kOracle;
   double pose_noise_sigma = 0.0;   // N(0, sigma) added per axis to target positions, m
@@ -31,6 +38,7 @@ struct SeqConfig {
   Exec exec = Exec::kTeleport;
   int stage_timeout = 25;          // H_l: env steps per stage before it times out
   bool motion_plan = true;         // false: jump straight to the IK goal (the official default)
+  PlaceTarget place = PlaceTarget::kFixed;
 
   bool operator==(const SeqConfig&) const = default;
 };

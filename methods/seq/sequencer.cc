@@ -226,11 +226,18 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
   const Eigen::Vector3d noisy = vision::PositionNoise(config_.pose_noise_sigma).Apply(clean, &rng_);
   const int yaw_object = step.object >= 0 ? step.object : StageObject();
   const double yaw = yaw_object >= 0 && env_->task().objects[yaw_object].body_id >= 0 ? BodyYaw(*env_, yaw_object) : 0.0;
-  target_ = ApplyRule(RuleFor(env_->task().name, step.condition), noisy, yaw, reset_ee_quat_);
   MotionContext context;
   // A place or a push after a grasp carries the grasped object (MW-Hammer pushes with the held hammer).
   const bool carries = step.condition == Condition::kPlace || step.condition == Condition::kPush;
   context.held_object = carries && last_grasped_ >= 0 && env_->IsGrasped(last_grasped_) ? last_grasped_ : -1;
+  ApproachRule rule = RuleFor(env_->task().name, step.condition);
+  if (config_.place == PlaceTarget::kHeld && step.condition == Condition::kPlace && context.held_object >= 0) {
+    // The rule's xy offset is the scripted grasp's hand-to-object vector; take the actual one instead (from the
+    // pose source, as the region's target), so the held object's origin comes over the target. Unseen: the rule.
+    if (auto held = ObjectPosition(snap, context.held_object))
+      rule.offset_w.head<2>() = (fold->obs.ee_pos_w - *held).head<2>();
+  }
+  target_ = ApplyRule(rule, noisy, yaw, reset_ee_quat_);
   context.target_object = step.condition == Condition::kGrasp ? step.object : -1;
   context.cloud = &snap.cloud;
   double t = CpuSeconds();

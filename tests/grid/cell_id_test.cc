@@ -69,6 +69,25 @@ TEST(CellId, ExplicitDefaultEqualsOmittedDefault) {
             OnlyId("name: d\nbudget: smoke\nfixed: {method: psl, task: RS-Can, seed: 0, psl.obs: state}\n"));
 }
 
+// A key declared after cells were stored (ParamSpec::added_later) stays out of the config at its default, so the
+// ids of those cells stay; set to anything else it is in the config like any key.
+TEST(CellId, AKeyAddedLaterIsLeftOutAtItsDefault) {
+  const std::string base = "name: d\nbudget: smoke\nfixed: {method: psl, task: RS-Can, seed: 0";
+  const harness::Cell plain = Load(base + "}\n").cells.at(0);
+  const harness::Cell at_default = Load(base + ", psl.late: 0.5}\n").cells.at(0);
+  const harness::Cell other = Load(base + ", psl.late: 0.25}\n").cells.at(0);
+  EXPECT_FALSE(plain.config.at("params").contains("psl.late"));
+  EXPECT_EQ(at_default.id, plain.id);
+  EXPECT_DOUBLE_EQ(plain.params.GetFloat("psl.late"), 0.5);  // the cell itself still holds every key
+  EXPECT_EQ(other.config.at("params").at("psl.late"), 0.25);
+  EXPECT_NE(other.id, plain.id);
+  // The config of a cell stored before the key existed is the one without it: it reads back as the default.
+  nlohmann::json stored = plain.config;
+  harness::Cell back = harness::CellFromConfig(stored, "d", Schema());
+  EXPECT_EQ(back.id, plain.id);
+  EXPECT_DOUBLE_EQ(back.params.GetFloat("psl.late"), 0.5);
+}
+
 TEST(CellId, SameCellFromTwoGridsHasOneId) {
   harness::Grid table = Load(R"(
 name: table2
@@ -110,6 +129,7 @@ grid:
   method: [psl, e2e, saycan, random]
   task: [RS-Can, K-MS-3]
   seq.pose_noise_sigma: [0, 0.025]
+  psl.late: [0.5, 0.75]
 fixed: {psl.use_llm: true, rl.batch_size: 32}
 )");
   ASSERT_GT(g.cells.size(), 10u);

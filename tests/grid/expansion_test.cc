@@ -45,7 +45,7 @@ grid:
   EXPECT_EQ(sigmas, (std::vector<double>{0, 0.01, 0.025, 0.1, 0.5}));
   EXPECT_EQ(g.cells[0].params.GetString("psl.obs"), "state");
   EXPECT_EQ(g.cells[0].params.GetInt("rl.batch_size"), 256);
-  EXPECT_EQ(g.cells[0].params.values().size(), 5u);  // every declared key of psl
+  EXPECT_EQ(g.cells[0].params.values().size(), 6u);  // every declared key of psl (psl.late too)
 }
 
 TEST(GridExpansion, ZipAdvancesTogether) {

@@ -7,6 +7,13 @@ using harness::ChoiceParam;
 using harness::FloatParam;
 using harness::IntParam;
 
+namespace {
+harness::ParamSpec AddedLater(harness::ParamSpec spec) {
+  spec.added_later = true;
+  return spec;
+}
+}  // namespace
+
 const harness::GridSchema& Schema() {
   static const harness::GridSchema schema = [] {
     harness::GridSchema s;
@@ -20,7 +27,7 @@ const harness::GridSchema& Schema() {
           ChoiceParam("psl.obs", "state", {"state", "rgb_wrist", "rgb_global"}, "policy observation"),
           ChoiceParam("psl.stage_termination", "condition", {"condition", "timeout"}, "stage end"),
           IntParam("rl.batch_size", 256, 1, 4096, "batch size"),
-          BoolParam("psl.use_llm", false, "query the LLM")},
+          BoolParam("psl.use_llm", false, "query the LLM"), AddedLater(FloatParam("psl.late", 0.5, 0, 1, "a key added later"))},
          nullptr},
         {"random", "uniform random actions", {}, nullptr},
         {"saycan", "LLM planning with fixed skills",

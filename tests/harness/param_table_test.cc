@@ -142,6 +142,17 @@ TEST(ParamTable, ADeclarationTwiceIsAnError) {
   EXPECT_EQ(table.size(), 1u);
 }
 
+// AddedLater() marks the key declared just before it, and only that one.
+TEST(ParamTable, AddedLaterMarksTheLastKey) {
+  ParamTable<ToyConfig> table("toy.");
+  EXPECT_THROW(table.AddedLater(), std::logic_error);  // no key yet
+  table.Int("steps", &ToyConfig::steps, 1, 100, "steps").Float("sigma", &ToyConfig::sigma, 0, 1, "new").AddedLater();
+  const std::vector<ParamSpec> specs = table.Specs();
+  EXPECT_FALSE(specs[0].added_later);
+  EXPECT_TRUE(specs[1].added_later);
+  for (const ParamSpec& s : ToyTable().Specs()) EXPECT_FALSE(s.added_later) << s.name;
+}
+
 TEST(EnumNames, NameParseAndChoices) {
   EXPECT_EQ(NameOf(kModeNames, Mode::kOff), "off");
   EXPECT_EQ(FindByName(kModeNames, "fast"), Mode::kFast);

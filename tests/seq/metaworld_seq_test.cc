@@ -104,6 +104,34 @@ TEST(MetaWorldSequencer, EveryFirstPrePoseIsReachedWithoutThePlanner) {
   }
 }
 
+// A grasp 3 cm along the handle from the scripted one (a learned grasp is often that far off: the ring sat 2.6-3.3
+// cm off the peg's axis on average in training, methods/seq/README.md): the fixed place pre-pose (seq.place fixed)
+// puts the ring that far off the peg and letting go fails; seq.place held takes the grasp as it is, the ring
+// comes over the peg and letting go solves the task.
+TEST(MetaWorldSequencer, AHeldPlaceTargetTakesTheGraspAsItIs) {
+  for (const auto place : {methods::seq::PlaceTarget::kFixed, methods::seq::PlaceTarget::kHeld}) {
+    const bool held = place == methods::seq::PlaceTarget::kHeld;
+    SCOPED_TRACE(held ? "held" : "fixed");
+    methods::seq::SeqConfig c = Config();
+    c.place = place;
+    const auto env = envs::MakeEnv("MW-Assembly");
+    Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), c);
+    seq.Reset(0);
+    for (int t = 0; t < 3; ++t) seq.Step(Action(1, 0, 0, -1));  // slide 3 cm along the handle, claws open
+    GraspAndLift(&seq);
+    ASSERT_EQ(seq.stage(), 1);
+    ASSERT_TRUE(seq.stats()[1].reached) << seq.stats()[1].failure;
+    const double offset = seq.Metrics().at("seq.stage1.held_offset_m");
+    if (held) {
+      EXPECT_LT(offset, 0.006);
+    } else {
+      EXPECT_GT(offset, 0.025);
+    }
+    const envs::StepResult r = StepUntil(&seq, Action(0, 0, 0, -1), 1, 40);
+    EXPECT_EQ(r.success, held);
+  }
+}
+
 // MW-Assembly's peg moves from episode to episode: the place pre-pose and the place condition follow it.
 TEST(MetaWorldSequencer, AssemblyPegRegionFollowsThePegBody) {
   const auto env = envs::MakeEnv("MW-Assembly");
