@@ -49,8 +49,10 @@ void RunTable(const TableArgs& args) {
   TableFormat format = ParseTableFormat(args.format);
   Grid grid = LoadGrid(args.grid, args.budget);
   std::vector<StoredCell> stored;
+  std::vector<std::string> ids;
+  for (const Cell& c : grid.cells) ids.push_back(c.id);
   if (std::filesystem::exists(args.db))
-    stored = LoadStoredCells(args.db, grid.name);
+    stored = LoadStoredCells(args.db, grid.name, ids);
   else
     std::fprintf(stderr, "table: %s does not exist yet; showing the grid with no results\n", args.db.c_str());
   ResultTable table = BuildTable(grid, stored, PaperFor(args, grid));

@@ -27,12 +27,21 @@ Db OpenReadOnly(const std::string& path) {
   return db;
 }
 
-Statement Prepare(sqlite3* db, const std::string& path, const char* sql, const std::string& experiment) {
+// The cells a report reads: those registered under the experiment (?1) and those whose ids the grid expands to
+// (?2, a JSON array), which another grid may have run.
+constexpr const char* kCellsOfReport =
+    "(SELECT cell_id FROM experiment_cells WHERE experiment = ?1 UNION SELECT value FROM json_each(?2))";
+
+// `sql` with {cells} replaced by kCellsOfReport, bound to the experiment and the ids.
+Statement Prepare(sqlite3* db, const std::string& path, const std::string& sql, const std::string& experiment,
+                  const std::string& ids_json) {
+  const std::string text = fmt::format(fmt::runtime(sql), fmt::arg("cells", kCellsOfReport));
   sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db, sql, -1, &raw, nullptr) != SQLITE_OK)
+  if (sqlite3_prepare_v2(db, text.c_str(), -1, &raw, nullptr) != SQLITE_OK)
     throw UsageError(fmt::format("{}: not a psl-harness store ({})", path, sqlite3_errmsg(db)));
   Statement stmt(raw, &sqlite3_finalize);
   sqlite3_bind_text(raw, 1, experiment.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(raw, 2, ids_json.c_str(), -1, SQLITE_TRANSIENT);
   return stmt;
 }
 
@@ -47,12 +56,15 @@ void Finish(int rc, sqlite3* db, const std::string& path) {
 
 }  // namespace
 
-std::vector<StoredCell> LoadStoredCells(const std::string& db_path, const std::string& experiment) {
+std::vector<StoredCell> LoadStoredCells(const std::string& db_path, const std::string& experiment,
+                                        const std::vector<std::string>& grid_ids) {
   Db db = OpenReadOnly(db_path);
+  const std::string ids = nlohmann::json(grid_ids).dump();
   Statement cells = Prepare(db.get(), db_path,
-                            "SELECT c.id, c.method, c.task, c.seed, c.status, c.config FROM experiment_cells e "
-                            "JOIN cells c ON c.id = e.cell_id WHERE e.experiment = ?1 ORDER BY e.cell_index",
-                            experiment);
+                            "SELECT c.id, c.method, c.task, c.seed, c.status, c.config FROM cells c "
+                            "WHERE c.id IN {cells} ORDER BY (SELECT e.cell_index FROM experiment_cells e "
+                            "WHERE e.experiment = ?1 AND e.cell_id = c.id) NULLS LAST, c.id",
+                            experiment, ids);
   std::vector<StoredCell> out;
   std::map<std::string, size_t> index;
   int rc;
@@ -71,9 +83,9 @@ std::vector<StoredCell> LoadStoredCells(const std::string& db_path, const std::s
   }
   Finish(rc, db.get(), db_path);
   Statement curve = Prepare(db.get(), db_path,
-                            "SELECT k.cell_id, k.episodes, k.success_rate FROM curve k JOIN experiment_cells e "
-                            "ON e.cell_id = k.cell_id WHERE e.experiment = ?1 ORDER BY k.cell_id, k.episodes",
-                            experiment);
+                            "SELECT k.cell_id, k.episodes, k.success_rate FROM curve k "
+                            "WHERE k.cell_id IN {cells} ORDER BY k.cell_id, k.episodes",
+                            experiment, ids);
   while ((rc = sqlite3_step(curve.get())) == SQLITE_ROW) {
     auto it = index.find(Text(curve.get(), 0));
     if (it == index.end()) continue;
@@ -82,19 +94,18 @@ std::vector<StoredCell> LoadStoredCells(const std::string& db_path, const std::s
   Finish(rc, db.get(), db_path);
   // Expected failures (why an episode failed) and the evaluation episodes they are counted against.
   Statement failures = Prepare(db.get(), db_path,
-                               "SELECT m.cell_id, substr(m.key, 6), SUM(m.value) FROM metrics m JOIN experiment_cells e "
-                               "ON e.cell_id = m.cell_id WHERE e.experiment = ?1 AND m.key LIKE 'fail.%' "
-                               "GROUP BY m.cell_id, m.key",
-                               experiment);
+                               "SELECT m.cell_id, substr(m.key, 6), SUM(m.value) FROM metrics m "
+                               "WHERE m.cell_id IN {cells} AND m.key LIKE 'fail.%' GROUP BY m.cell_id, m.key",
+                               experiment, ids);
   while ((rc = sqlite3_step(failures.get())) == SQLITE_ROW) {
     auto it = index.find(Text(failures.get(), 0));
     if (it != index.end()) out[it->second].failures[Text(failures.get(), 1)] = sqlite3_column_double(failures.get(), 2);
   }
   Finish(rc, db.get(), db_path);
   Statement evals = Prepare(db.get(), db_path,
-                            "SELECT p.cell_id, COUNT(*) FROM episodes p JOIN experiment_cells e ON e.cell_id = "
-                            "p.cell_id WHERE e.experiment = ?1 AND p.phase = 'eval' GROUP BY p.cell_id",
-                            experiment);
+                            "SELECT p.cell_id, COUNT(*) FROM episodes p "
+                            "WHERE p.cell_id IN {cells} AND p.phase = 'eval' GROUP BY p.cell_id",
+                            experiment, ids);
   while ((rc = sqlite3_step(evals.get())) == SQLITE_ROW) {
     auto it = index.find(Text(evals.get(), 0));
     if (it != index.end()) out[it->second].eval_episodes = sqlite3_column_int64(evals.get(), 1);

@@ -1,5 +1,5 @@
 // Read-only access to one experiment's stored results, for reports (`psl-harness table`). Uses only the public
-// schema: experiment_cells (grid membership), cells (identity, status, config JSON), curve, episodes
+// schema: experiment_cells (grid membership; the grid's own cell ids count too), cells (identity, status, config JSON), curve, episodes
 // (evaluation episode counts) and metrics (fail.* sums). Owner: results.
 #pragma once
 
@@ -33,8 +33,10 @@ struct StoredCell {
                                            // per failed evaluation episode)
 };
 
-// Every cell stored under `experiment` (any budget), with its curve. Throws UsageError when the database
+// Every cell stored under `experiment` (any budget), and every stored cell whose id is in `grid_ids` (the ids the
+// grid expands to: a cell another grid ran is the same cell), with its curve. Throws UsageError when the database
 // does not exist or lacks the tables.
-std::vector<StoredCell> LoadStoredCells(const std::string& db_path, const std::string& experiment);
+std::vector<StoredCell> LoadStoredCells(const std::string& db_path, const std::string& experiment,
+                                        const std::vector<std::string>& grid_ids = {});
 
 }  // namespace harness

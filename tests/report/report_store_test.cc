@@ -75,6 +75,19 @@ TEST_F(StoreFixture, SumsFailureReasonsAndCountsEvaluationEpisodesPerCell) {
   EXPECT_TRUE(cells[1].failures.empty());  // cell c's failure belongs to another experiment
 }
 
+// A cell that another grid ran (registered under 'other') is read when its id is one the grid expands to.
+TEST_F(StoreFixture, ReadsTheGridsOwnIdsRegisteredUnderAnotherExperiment) {
+  std::vector<StoredCell> cells = LoadStoredCells(path_, "g", {"a", "c", "not-stored"});
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_EQ(cells[0].id, "a");  // registered under g, in its grid order
+  EXPECT_EQ(cells[1].id, "b");
+  EXPECT_EQ(cells[2].id, "c");  // then the others
+  EXPECT_EQ(cells[2].curve.size(), 1u);
+  EXPECT_EQ(cells[2].eval_episodes, 1);
+  EXPECT_DOUBLE_EQ(cells[2].failures.at("ik"), 1.0);
+  EXPECT_EQ(LoadStoredCells(path_, "nope", {"c"}).size(), 1u);
+}
+
 TEST_F(StoreFixture, UnknownExperimentIsEmpty) { EXPECT_TRUE(LoadStoredCells(path_, "nope").empty()); }
 
 TEST(ReportStore, MissingDatabaseIsAUsageError) {
