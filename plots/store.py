@@ -47,24 +47,30 @@ def open_read_only(db_path):
 def load_cells(db_path, experiment, budget=None, ids=None):
     """The stored cells of `experiment`, with their curves: all of them, or only those run at `budget`, or only
     those whose id is in `ids` (the grid's current cells: a cell registered by an earlier version of the grid
-    file stays in the store but is no longer the grid's)."""
+    file stays in the store but is no longer the grid's; a cell another grid ran and registered is the grid's
+    too when its id is in `ids`)."""
     con = open_read_only(db_path)
+    if ids is None:
+        members = "(SELECT cell_id FROM experiment_cells WHERE experiment = ?)"
+        arg = experiment
+    else:
+        members = "(SELECT value FROM json_each(?))"
+        arg = json.dumps(sorted(ids))
     try:
         rows = con.execute(
-            "SELECT c.id, c.method, c.task, c.seed, c.status, c.config FROM experiment_cells e "
-            "JOIN cells c ON c.id = e.cell_id WHERE e.experiment = ? ORDER BY e.cell_index", (experiment,)).fetchall()
+            "SELECT c.id, c.method, c.task, c.seed, c.status, c.config FROM cells c "
+            f"WHERE c.id IN {members} ORDER BY (SELECT e.cell_index FROM experiment_cells e "
+            "WHERE e.experiment = ? AND e.cell_id = c.id) NULLS LAST, c.id", (arg, experiment)).fetchall()
         cells = {}
         for cid, method, task, seed, status, config_text in rows:
             config = json.loads(config_text)
             name = config.get("budget", {}).get("name", "")
             if budget is not None and name != budget:
                 continue
-            if ids is not None and cid not in ids:
-                continue
             cells[cid] = CellResult(cid, method, task, int(seed), status, config.get("params", {}), name, [], [])
         points = con.execute(
-            "SELECT k.cell_id, k.episodes, k.success_rate FROM curve k JOIN experiment_cells e "
-            "ON e.cell_id = k.cell_id WHERE e.experiment = ? ORDER BY k.cell_id, k.episodes", (experiment,))
+            f"SELECT k.cell_id, k.episodes, k.success_rate FROM curve k WHERE k.cell_id IN {members} "
+            "ORDER BY k.cell_id, k.episodes", (arg,))
         for cid, episodes, success in points:
             if cid in cells:
                 cells[cid].episodes.append(int(episodes))

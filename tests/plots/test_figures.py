@@ -1,6 +1,7 @@
 """The figure scripts run end to end on a small fixture store and write non-empty PNG and PDF files."""
 
 import os
+import sqlite3
 import subprocess
 import sys
 import tempfile
@@ -53,6 +54,18 @@ class FiguresTest(unittest.TestCase):
         # ids: only the grid's current cells (an older version of the grid registered others under its name)
         kept = store.load_cells(self.db, fixture.EXPERIMENT, ids={cells[0].id, cells[3].id})
         self.assertEqual([c.id for c in kept], [cells[0].id, cells[3].id])
+        # a cell that another grid ran and registered is this grid's too when its id is one of the grid's
+        con = sqlite3.connect(self.db)
+        con.execute("INSERT INTO cells (id, experiment, method, task, seed, config, status) "
+                    "VALUES ('z', 'other', 'psl', 'RS-Can', 9, '{\"budget\":{\"name\":\"smoke\"}}', 'done')")
+        con.execute("INSERT INTO experiment_cells VALUES ('other', 'z', 0)")
+        con.execute("INSERT INTO curve VALUES ('z', 0, 0, 0, 0.5, 0, 0, 10)")
+        con.commit()
+        con.close()
+        shared = store.load_cells(self.db, fixture.EXPERIMENT, ids={cells[0].id, "z"})
+        self.assertEqual([c.id for c in shared], [cells[0].id, "z"])
+        self.assertEqual(shared[1].success, [0.5])
+        self.assertNotIn("z", [c.id for c in store.load_cells(self.db, fixture.EXPERIMENT)])
 
     def test_a_setting_that_changes_only_with_the_task_is_no_axis(self):
         def cell(task, params):
