@@ -2,16 +2,20 @@
 # official code) the pre-pose is a fixed offset from the peg, right for the scripted grasp only: a learned grasp
 # left MW-Assembly's ring 2.6-3.3 cm off the peg's axis on average, more than its ~1 cm of clearance, and seeds 0
 # and 2 settled for holding it there. seq.place held takes the offset's xy from where the held object sits in the
-# hand. The fixed arm is mw_psl_obs.yaml's +object arm (same cells).
+# hand. The fixed arm is mw_psl_obs.yaml's +object arm (same cells). The third arm also lowers the pre-pose by 2 cm
+# (the ring 2 cm instead of 4 cm over the peg top): centred over the peg, Assembly's shaped reward pays ~2 per step
+# all the way down to the peg top and 10 below it, while sideways moves pay up to 6.5 (methods/seq/README.md).
 name: mw_psl_place
-description: "psl on MW-Assembly and MW-BinPick, state_local+object, place pre-pose fixed vs from the held object"
+description: "psl on MW-Assembly and MW-BinPick, state_local+object, place pre-pose fixed, from the held object, and that 2 cm lower"
 budget: quick
 fixed:
   rl.stddev_schedule: "linear(1.0,0.1,50%)"
   seq.stage_timeout: 50
+zip:
+  seq.place: [fixed, held, held]
+  seq.place_dz: [0.0, 0.0, -0.02]
 grid:
   method: [psl]
-  seq.place: [fixed, held]
   seed: [0, 1, 2]
   task: [MW-Assembly, MW-BinPick]
 methods:

@@ -78,7 +78,8 @@ std::string MotionPlanning(const Json& c) {
 std::string Execution(const Json& c) {
   if (const std::optional<std::string> exec = Param(c, "seq.exec")) {
     // seq.place was added later: a config stored before it has no such key and placed at the fixed offset.
-    const std::string place = ParamOr(c, "seq.place", "fixed") == "held" ? ", place pre-pose from the held object" : "";
+    std::string place = ParamOr(c, "seq.place", "fixed") == "held" ? ", place pre-pose from the held object" : "";
+    if (const std::string dz = ParamOr(c, "seq.place_dz", "0"); dz != "0") place += fmt::format(", place pre-pose height {}{} m", dz[0] == '-' ? "" : "+", dz);
     if (*exec == "teleport") return "teleport (joints set)" + place;
     if (*exec == "track") return "track (joint controller)" + place;
     return *exec + place;

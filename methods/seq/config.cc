@@ -21,6 +21,8 @@ const harness::ParamTable<SeqConfig>& SeqParamTable() {
           .Enum(PSL_FIELD(C, place), kPlaceTargetNames,
                 "place pre-pose: the fixed offset from the region (official; assumes the scripted grasp), or its xy "
                 "from where the held object sits in the hand")
+          .AddedLater()
+          .Float(PSL_FIELD(C, place_dz), -0.2, 0.2, "added to a place pre-pose's height, m (0: the approach rule's)")
           .AddedLater();
   return table;
 }

@@ -39,6 +39,7 @@ struct SeqConfig {
   int stage_timeout = 25;          // H_l: env steps per stage before it times out
   bool motion_plan = true;         // false: jump straight to the IK goal (the official default)
   PlaceTarget place = PlaceTarget::kFixed;
+  double place_dz = 0.0;           // added to a place pre-pose's height, m (0: the rule's)
 
   bool operator==(const SeqConfig&) const = default;
 };

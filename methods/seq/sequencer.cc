@@ -237,6 +237,7 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
     if (auto held = ObjectPosition(snap, context.held_object))
       rule.offset_w.head<2>() = (fold->obs.ee_pos_w - *held).head<2>();
   }
+  if (step.condition == Condition::kPlace) rule.offset_w.z() += config_.place_dz;
   target_ = ApplyRule(rule, noisy, yaw, reset_ee_quat_);
   context.target_object = step.condition == Condition::kGrasp ? step.object : -1;
   context.cloud = &snap.cloud;

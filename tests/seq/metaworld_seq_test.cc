@@ -132,6 +132,25 @@ TEST(MetaWorldSequencer, AHeldPlaceTargetTakesTheGraspAsItIs) {
   }
 }
 
+// seq.place_dz moves the place pre-pose, and only it, up or down; the hand gets there.
+TEST(MetaWorldSequencer, PlaceDzMovesOnlyThePlacePrePose) {
+  double grasp_z[2], place_z[2];
+  for (int k = 0; k < 2; ++k) {
+    methods::seq::SeqConfig c = Config();
+    c.place_dz = k == 0 ? 0.0 : -0.03;
+    const auto env = envs::MakeEnv("MW-Assembly");
+    Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), c);
+    seq.Reset(0);
+    grasp_z[k] = seq.target().pos_w.z();
+    GraspAndLift(&seq);
+    ASSERT_EQ(seq.stage(), 1);
+    EXPECT_TRUE(seq.stats()[1].reached) << seq.stats()[1].failure << " err " << seq.stats()[1].reach_error_m;
+    place_z[k] = seq.target().pos_w.z();
+  }
+  EXPECT_DOUBLE_EQ(grasp_z[1], grasp_z[0]);
+  EXPECT_NEAR(place_z[1] - place_z[0], -0.03, 1e-12);
+}
+
 // MW-Assembly's peg moves from episode to episode: the place pre-pose and the place condition follow it.
 TEST(MetaWorldSequencer, AssemblyPegRegionFollowsThePegBody) {
   const auto env = envs::MakeEnv("MW-Assembly");
