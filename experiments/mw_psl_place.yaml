@@ -18,6 +18,8 @@ grid:
   method: [psl]
   seed: [0, 1, 2]
   task: [MW-Assembly, MW-BinPick]
+exclude:
+  - {seq.place: held, task: MW-BinPick}   # BinPick learns with the fixed pre-pose (6 of 6 seeds): not run
 methods:
   psl: {psl.obs: state_local+object, psl.action_repeat: 2, seq.pose: oracle, seq.exec: teleport,
         seq.motion_plan: false}
