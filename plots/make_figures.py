@@ -14,6 +14,7 @@ Exit status: 0 on success, 2 for bad input (no such database or experiment, noth
 """
 
 import argparse
+import json
 import os
 import sys
 
@@ -38,6 +39,8 @@ def parse_args(argv):
     p.add_argument("--reps", type=int, default=50000, help="bootstrap resamples for the aggregate CIs")
     p.add_argument("--cells", help="file with one cell id per line: only these cells (psl-harness plot passes the "
                                    "grid's current cells; default: every cell ever registered under the name)")
+    p.add_argument("--defaults", help="JSON file {method: {key: default}}: the keys added after cells were stored, "
+                                      "which stored configs leave out at their default (psl-harness plot passes them)")
     return p.parse_args(argv)
 
 
@@ -51,6 +54,18 @@ def read_ids(path):
         fail(f"--cells {path}: {e.strerror}")
 
 
+def read_defaults(path):
+    if path is None:
+        return None
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except OSError as e:
+        fail(f"--defaults {path}: {e.strerror}")
+    except ValueError as e:
+        fail(f"--defaults {path}: not JSON ({e})")
+
+
 def fail(message):
     print(f"make_figures: {message}", file=sys.stderr)
     sys.exit(2)
@@ -59,7 +74,8 @@ def fail(message):
 def load_finished(args):
     """Cells with at least one curve point; exits 2 with a reason when there are none."""
     try:
-        cells = store.load_cells(args.db, args.experiment, args.budget, read_ids(args.cells))
+        cells = store.load_cells(args.db, args.experiment, args.budget, read_ids(args.cells),
+                                 read_defaults(args.defaults))
     except FileNotFoundError as e:
         fail(str(e))
     if not cells:

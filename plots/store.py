@@ -44,11 +44,12 @@ def open_read_only(db_path):
     return sqlite3.connect(f"file:{db_path}?mode=ro", uri=True)
 
 
-def load_cells(db_path, experiment, budget=None, ids=None):
+def load_cells(db_path, experiment, budget=None, ids=None, defaults=None):
     """The stored cells of `experiment`, with their curves: all of them, or only those run at `budget`, or only
     those whose id is in `ids` (the grid's current cells: a cell registered by an earlier version of the grid
     file stays in the store but is no longer the grid's; a cell another grid ran and registered is the grid's
-    too when its id is in `ids`)."""
+    too when its id is in `ids`). `defaults` ({method: {key: value}}) fills in the keys added to a method after
+    cells were stored, which a stored config leaves out at their default (harness/README.md, "Cell ids")."""
     con = open_read_only(db_path)
     if ids is None:
         members = "(SELECT cell_id FROM experiment_cells WHERE experiment = ?)"
@@ -67,7 +68,9 @@ def load_cells(db_path, experiment, budget=None, ids=None):
             name = config.get("budget", {}).get("name", "")
             if budget is not None and name != budget:
                 continue
-            cells[cid] = CellResult(cid, method, task, int(seed), status, config.get("params", {}), name, [], [])
+            params = dict((defaults or {}).get(method, {}))
+            params.update(config.get("params", {}))
+            cells[cid] = CellResult(cid, method, task, int(seed), status, params, name, [], [])
         points = con.execute(
             f"SELECT k.cell_id, k.episodes, k.success_rate FROM curve k WHERE k.cell_id IN {members} "
             "ORDER BY k.cell_id, k.episodes", (arg,))

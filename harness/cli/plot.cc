@@ -11,11 +11,13 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <variant>
 
 #include "harness/cli/cli.h"
 #include "harness/grid/grid.h"
 #include "harness/report/paper.h"
 #include "harness/run/child_process.h"
+#include "methods/method.h"
 
 namespace harness::cli {
 namespace {
@@ -28,31 +30,51 @@ struct PlotArgs {
   int reps = 50000;
 };
 
-// The grid's cell ids, one per line, in a temporary file that lives as long as this object.
-class CellIdFile {
+// `text` in a temporary file that lives as long as this object.
+class TempFile {
  public:
-  explicit CellIdFile(const Grid& grid) {
-    std::string pattern = (std::filesystem::temp_directory_path() / "psl-plot-cells-XXXXXX").string();
+  TempFile(const std::string& stem, const std::string& text) {
+    std::string pattern = (std::filesystem::temp_directory_path() / (stem + "-XXXXXX")).string();
     int fd = mkstemp(pattern.data());
     if (fd < 0) throw std::runtime_error("plot: cannot create a temporary file in " + pattern);
     path_ = pattern;
-    std::string text;
-    for (const Cell& c : grid.cells) text += c.id + "\n";
     bool ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
     close(fd);
     if (!ok) throw std::runtime_error("plot: cannot write " + path_);
   }
-  ~CellIdFile() {
+  ~TempFile() {
     std::error_code ignored;
     std::filesystem::remove(path_, ignored);
   }
-  CellIdFile(const CellIdFile&) = delete;
-  CellIdFile& operator=(const CellIdFile&) = delete;
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
 };
+
+// The grid's cell ids, one per line.
+std::string CellIds(const Grid& grid) {
+  std::string text;
+  for (const Cell& c : grid.cells) text += c.id + "\n";
+  return text;
+}
+
+// {"method": {"key": default}} for the keys added later (ParamSpec::added_later), which a stored config leaves out
+// at their default: the script fills them in, so that an arm at the default and one off it read as one axis.
+std::string AddedLaterDefaults(const Grid& grid) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const Cell& c : grid.cells) {
+    const methods::MethodInfo* info = methods::FindMethod(c.method);
+    if (!info || out.contains(c.method)) continue;
+    out[c.method] = nlohmann::json::object();
+    for (const ParamSpec& spec : info->params)
+      if (spec.added_later)
+        out[c.method][spec.name] = std::visit([](const auto& v) { return nlohmann::json(v); }, spec.default_value);
+  }
+  return out.dump();
+}
 
 void RunPlot(const PlotArgs& args) {
   Grid grid = LoadGrid(args.grid, args.budget);
@@ -63,9 +85,11 @@ void RunPlot(const PlotArgs& args) {
   std::string out = args.out.empty() ? "results/figures/" + grid.name : args.out;
   // Only the grid's current cells: cells an earlier version of the file registered under the same name stay
   // in the store (with their results) but must not be mixed into today's figures.
-  CellIdFile ids(grid);
+  const TempFile ids("psl-plot-cells", CellIds(grid));
+  const TempFile defaults("psl-plot-defaults", AddedLaterDefaults(grid));
   std::vector<std::string> argv = {PythonInterpreter(), script, "--db", args.db, "--experiment", grid.name,
                                    "--budget", grid.budget_name, "--out", out, "--cells", ids.path(),
+                                   "--defaults", defaults.path(),
                                    "--reps", std::to_string(args.reps), "--paper"};
   for (const PaperTable& t : PaperTablesForGrid(DefaultPaperDir(), grid.name)) argv.push_back(t.path);
   int rc = RunChild(argv, {{"MPLBACKEND", "Agg"}});

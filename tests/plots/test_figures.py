@@ -66,6 +66,14 @@ class FiguresTest(unittest.TestCase):
         self.assertEqual([c.id for c in shared], [cells[0].id, "z"])
         self.assertEqual(shared[1].success, [0.5])
         self.assertNotIn("z", [c.id for c in store.load_cells(self.db, fixture.EXPERIMENT)])
+        # a key added after cells were stored is missing from their configs: defaults fill it in, and a stored
+        # value wins over the default
+        filled = store.load_cells(self.db, fixture.EXPERIMENT, ids={cells[0].id}, defaults={cells[0].method: {"k": 1}})
+        self.assertEqual(filled[0].params.get("k"), 1)
+        self.assertEqual(filled[0].params.get("seq.pose_noise_sigma"), cells[0].params.get("seq.pose_noise_sigma"))
+        kept_value = store.load_cells(self.db, fixture.EXPERIMENT, ids={cells[0].id},
+                                      defaults={cells[0].method: {"seq.pose_noise_sigma": -1}})
+        self.assertEqual(kept_value[0].params["seq.pose_noise_sigma"], cells[0].params["seq.pose_noise_sigma"])
 
     def test_a_setting_that_changes_only_with_the_task_is_no_axis(self):
         def cell(task, params):
