@@ -132,6 +132,31 @@ TEST(MetaWorldSequencer, AHeldPlaceTargetTakesTheGraspAsItIs) {
   }
 }
 
+// Why MW-Assembly's learners settle beside the peg (methods/seq/README.md, "Place targets"): from the centred held
+// pre-pose with the scripted grasp, still holding, the way down pays about what the start pays (3.1-3.3 per step)
+// until the ring is below the peg top, where success pays 10; a move sideways pays 7.5 within a few steps.
+TEST(MetaWorldSequencer, AssemblysRewardPaysForSidewaysNotForTheDescent) {
+  std::vector<double> down, side;
+  for (const bool sideways : {false, true}) {
+    methods::seq::SeqConfig c = Config();
+    c.place = methods::seq::PlaceTarget::kHeld;
+    const auto env = envs::MakeEnv("MW-Assembly");
+    Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), c);
+    seq.Reset(0);
+    GraspAndLift(&seq);
+    ASSERT_EQ(seq.stage(), 1);
+    for (int t = 0; t < 8; ++t) {
+      const envs::StepResult r = seq.Step(sideways ? Action(1, 0, 0, 1) : Action(0, 0, -1, 1));
+      (sideways ? side : down).push_back(r.reward);
+      if (r.success) break;
+    }
+  }
+  ASSERT_GE(down.size(), 3u);
+  EXPECT_DOUBLE_EQ(down.back(), 10.0);  // the ring went down over the peg
+  for (size_t t = 0; t + 1 < down.size(); ++t) EXPECT_LT(down[t] - down[0], 0.5) << "step " << t;
+  EXPECT_GT(*std::max_element(side.begin(), side.end()) - side[0], 3.0);
+}
+
 // seq.place_dz moves the place pre-pose, and only it, up or down; the hand gets there.
 TEST(MetaWorldSequencer, PlaceDzMovesOnlyThePlacePrePose) {
   double grasp_z[2], place_z[2];
