@@ -11,7 +11,6 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
-#include <variant>
 
 #include "harness/cli/cli.h"
 #include "harness/grid/grid.h"
@@ -71,7 +70,7 @@ std::string AddedLaterDefaults(const Grid& grid) {
     out[c.method] = nlohmann::json::object();
     for (const ParamSpec& spec : info->params)
       if (spec.added_later)
-        out[c.method][spec.name] = std::visit([](const auto& v) { return nlohmann::json(v); }, spec.default_value);
+        out[c.method][spec.name] = ParamValueToJson(spec.default_value);
   }
   return out.dump();
 }

@@ -14,10 +14,6 @@ namespace harness {
 
 namespace {
 
-nlohmann::json ToJson(const ParamValue& value) {
-  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
-}
-
 [[noreturn]] void BadConfig(const std::string& what) {
   throw UsageError(fmt::format("stored cell config: {}", what));
 }
@@ -106,6 +102,18 @@ methods::Budget BudgetFromJson(const nlohmann::json& budget) {
 
 }  // namespace
 
+nlohmann::json ParamValueToJson(const ParamValue& value) {
+  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
+}
+
+nlohmann::json CompleteParams(const nlohmann::json& params, const std::vector<ParamSpec>& specs) {
+  nlohmann::json out = params;
+  if (!out.is_object()) return out;
+  for (const ParamSpec& spec : specs)
+    if (spec.added_later && !out.contains(spec.name)) out[spec.name] = ParamValueToJson(spec.default_value);
+  return out;
+}
+
 std::string CellId(const nlohmann::json& config) {
   std::string text = config.dump();
   unsigned char digest[EVP_MAX_MD_SIZE];
@@ -123,7 +131,7 @@ nlohmann::json CellConfig(const std::string& method, const std::string& task, ui
   for (const auto& [key, value] : params.values()) {
     const auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
     if (spec != specs.end() && spec->added_later && value == spec->default_value) continue;
-    json_params[key] = ToJson(value);
+    json_params[key] = ParamValueToJson(value);
   }
   return {{"schema", kConfigSchemaVersion}, {"method", method},           {"task", task},
           {"seed", seed},                   {"params", json_params},     {"budget", BudgetToJson(budget)}};

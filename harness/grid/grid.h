@@ -98,6 +98,13 @@ Grid LoadGridText(const std::string& yaml_text, const std::string& path, const B
 Cell CellFromConfig(const nlohmann::json& config, const std::string& experiment);
 Cell CellFromConfig(const nlohmann::json& config, const std::string& experiment, const GridSchema& schema);
 
+// A parameter value as a cell config's JSON holds it.
+nlohmann::json ParamValueToJson(const ParamValue& value);
+
+// A stored config's `params` with the keys added later (ParamSpec::added_later among `specs`) that it leaves out at
+// their default filled in: every value the cell ran with. For readers of raw configs (the table legend).
+nlohmann::json CompleteParams(const nlohmann::json& params, const std::vector<ParamSpec>& specs);
+
 // sha256 hex of the canonical dump of `config`.
 std::string CellId(const nlohmann::json& config);
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "harness/grid/grid.h"
 #include "methods/method.h"
 
 namespace harness {
@@ -77,9 +78,9 @@ std::string MotionPlanning(const Json& c) {
 
 std::string Execution(const Json& c) {
   if (const std::optional<std::string> exec = Param(c, "seq.exec")) {
-    // seq.place was added later: a config stored before it has no such key and placed at the fixed offset.
-    std::string place = ParamOr(c, "seq.place", "fixed") == "held" ? ", place pre-pose from the held object" : "";
-    if (const std::string dz = ParamOr(c, "seq.place_dz", "0"); dz != "0") place += fmt::format(", place pre-pose height {}{} m", dz[0] == '-' ? "" : "+", dz);
+    std::string place = Param(c, "seq.place") == "held" ? ", place pre-pose from the held object" : "";
+    if (const std::string dz = ParamOr(c, "seq.place_dz", "0"); dz != "0")
+      place += fmt::format(", place pre-pose height {}{} m", dz[0] == '-' ? "" : "+", dz);
     if (*exec == "teleport") return "teleport (joints set)" + place;
     if (*exec == "track") return "track (joint controller)" + place;
     return *exec + place;
@@ -188,12 +189,15 @@ MethodSetting Finish(const Collected& c) {
 
 std::vector<MethodSetting> DescribeSettings(const std::vector<nlohmann::json>& configs) {
   std::vector<Collected> by_method;
-  for (const Json& c : configs) {
-    if (!c.is_object() || !c.contains("method") || !c["method"].is_string()) continue;
-    const std::string method = c["method"].get<std::string>();
+  for (const Json& stored : configs) {
+    if (!stored.is_object() || !stored.contains("method") || !stored["method"].is_string()) continue;
+    const std::string method = stored["method"].get<std::string>();
     auto it = std::find_if(by_method.begin(), by_method.end(), [&](const Collected& m) { return m.method == method; });
     if (it == by_method.end()) it = by_method.insert(by_method.end(), Collected{method});
     const methods::MethodInfo* info = methods::FindMethod(method);
+    // A stored config leaves the keys added later out at their default: read every value the cell ran with.
+    Json c = stored;
+    if (info && c.contains("params")) c["params"] = CompleteParams(c["params"], info->params);
     it->observation.Add(Observation(c));
     it->poses.Add(Poses(c));
     it->motion_planning.Add(MotionPlanning(c));

@@ -1,6 +1,6 @@
 // Read-only access to one experiment's stored results, for reports (`psl-harness table`). Uses only the public
-// schema: experiment_cells (grid membership; the grid's own cell ids count too), cells (identity, status, config JSON), curve, episodes
-// (evaluation episode counts) and metrics (fail.* sums). Owner: results.
+// schema: experiment_cells (grid membership; the grid's own cell ids count too), cells (identity, status, config
+// JSON), curve, episodes (evaluation episode counts) and metrics (fail.* sums). Owner: results.
 #pragma once
 
 #include <cstdint>

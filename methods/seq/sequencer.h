@@ -121,8 +121,8 @@ class Sequencer {
   // (with no grasp before it, the place region's own object, as SeqStep::object); -1 when there is none.
   int stage_object() const { return StageObject(); }
   // This episode's numbers: seq.stage<k>.{steps,reached,condition,timed_out,plan_time_s,reach_error_m,
-  // target_raise_m (when raised)},
-  // object_moved_m and approached (grasp stages), held_offset_m (carrying stages)}, seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
+  // target_raise_m (when raised), object_moved_m and approached (grasp stages), held_offset_m (carrying stages)},
+  // seq.ik_failures, seq.mp_failures, seq.fail.<reason>.
   std::map<std::string, double> Metrics() const;
   envs::Env& env() { return *env_; }
   // Wall time per part since construction or the last ClearTimes() (bench seq).

@@ -86,6 +86,11 @@ TEST(CellId, AKeyAddedLaterIsLeftOutAtItsDefault) {
   harness::Cell back = harness::CellFromConfig(stored, "d", Schema());
   EXPECT_EQ(back.id, plain.id);
   EXPECT_DOUBLE_EQ(back.params.GetFloat("psl.late"), 0.5);
+  // Readers of raw configs get the value back too; a stored value stays.
+  const std::vector<harness::ParamSpec>& specs = Schema().FindMethod("psl")->params;
+  EXPECT_EQ(harness::CompleteParams(plain.config.at("params"), specs).at("psl.late"), 0.5);
+  EXPECT_EQ(harness::CompleteParams(other.config.at("params"), specs).at("psl.late"), 0.25);
+  EXPECT_EQ(harness::CompleteParams(plain.config.at("params"), specs).size(), plain.params.values().size());
 }
 
 TEST(CellId, SameCellFromTwoGridsHasOneId) {

@@ -10,7 +10,8 @@
 namespace grid_test {
 
 // psl (seq.pose_noise_sigma float [0,1], psl.obs choices, psl.stage_termination choices, rl.batch_size int,
-// psl.use_llm bool, psl.late float [0,1] default 0.5 added later), e2e (rl.batch_size, e2e.action_repeat), saycan (seq.pose_noise_sigma), random.
+// psl.use_llm bool, psl.late float [0,1] default 0.5 added later), e2e (rl.batch_size, e2e.action_repeat), saycan
+// (seq.pose_noise_sigma), random.
 const harness::GridSchema& Schema();
 // Presets smoke, quick and paper with small distinct numbers.
 const harness::BudgetPresets& Budgets();
