@@ -16,13 +16,21 @@ grid:
   method: [e2e, psl, saycan, scripted, tamp, raps]
   task: [MW-BinPick, MW-Assembly, MW-Hammer]
   seed: budget
+# psl's place pre-pose: the official fixed one (the paper's row), and on MW-Assembly also the one from the held
+# wrench, 2 cm lower (its own row; the same cells as experiments/mw_psl_place.yaml). saycan declares the keys too.
+zip:
+  seq.place: [fixed, held]
+  seq.place_dz: [0.0, -0.02]
+exclude:
+  - {method: saycan, seq.place: held}
+  - {seq.place: held, task: [MW-BinPick, MW-Hammer]}
 # PSL runs Meta-World with action repeat 2 (200 env steps, 100 decisions; e2e's default is already 2). The
 # learners use the CPU setting of experiments/table2.yaml: oracle target poses, teleport between stages and no
 # motion planning (the official code's training setup). psl observes state_local+object, state_local plus where the
 # stage's object is in the hand's frame. Over seeds 0-8 it reached 0.8 on 11 of 13 BinPick and Assembly cells,
 # state_local on 6 of 12; both fail some Assembly seeds (+object: seeds 0 and 2 of this table), holding the wrench
-# beside the peg. The place pre-pose stays the official fixed one; a pre-pose from the held wrench, 2 cm lower,
-# removes that failure (experiments/mw_psl_place.yaml; envs/metaworld/README.md, "The place pre-pose"). e2e keeps its
+# beside the peg. The paper's row keeps the official fixed place pre-pose; the row with a pre-pose from the held
+# wrench, 2 cm lower, removes that failure (envs/metaworld/README.md, "The place pre-pose"). e2e keeps its
 # 500-step horizon default (the official E2E episode length; e2e.horizon 0 would be PSL's 200).
 # psl's stage timeout is 50 env steps here, 25 decisions at action repeat 2 (PSL's H_l of 25): at the default 25 env
 # steps a grasp had 12 decisions and psl learned BinPick on 1 of 3 seeds (experiments/mw_stage_timeout.yaml,

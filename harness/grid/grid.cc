@@ -455,6 +455,10 @@ Grid GridBuilder::Build() {
   grid.budget_name = budget_name_;
   for (const Entry* e : grid_spec::AxisEntries(spec_)) grid.axes.push_back(e->key);
   if (spec_.seed_rule.kind != grid_spec::SeedRule::Kind::kList) grid.axes.push_back("seed");
+  for (const methods::MethodInfo* m : methods_) {
+    ParamSet& defaults = grid.method_defaults[m->name];
+    for (const ParamSpec& p : m->params) defaults.Set(p.name, p.default_value);
+  }
   std::set<std::string> ids;
   for (const std::vector<size_t>& combo : Combinations()) AddCells(combo, &grid, &ids);
   if (grid.cells.empty()) Fail(file_, 1, "exclude", "every combination is excluded; the grid has no cells");

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -51,6 +52,9 @@ struct Grid {
   std::vector<Cell> cells;    // in expansion order; cell.index == position; ids are unique
   int merged_duplicates = 0;  // combinations that resolved to an earlier cell (e.g. a method that does not
                               // declare an axis's key) and were dropped
+  // Per method of the grid, every declared parameter at its default: `table` stands a paper row that names no
+  // value of a swept key beside the cells at that key's default.
+  std::map<std::string, ParamSet> method_defaults;
 };
 
 // What a grid is validated against: the methods and tasks that exist. The default is the real registries;

@@ -17,6 +17,10 @@ std::string ColumnTitle(const ResultTable& t, const std::string& column) {
 
 std::string BudgetLine(const ResultTable& t) {
   const methods::Budget& b = t.budget;
+  // table2 gives e2e fewer episodes than psl: one schedule would misstate the others.
+  if (t.budget_differs)
+    return fmt::format("budget `{}`, whose training episodes and evaluations differ between methods: see the setting",
+                       b.name);
   return fmt::format("budget `{}`: {} training episodes, an evaluation of {} episodes every {} training episodes",
                      b.name, b.train_episodes, b.eval_episodes, b.eval_every);
 }

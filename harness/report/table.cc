@@ -12,18 +12,18 @@ namespace {
 
 using Setting = std::map<std::string, std::string>;
 
-// The swept keys: parameters that take more than one (normalized) value within one (method, task), sorted. A
+// Per method, the parameters that take more than one (normalized) value within one of its (method, task)s. A
 // key whose value differs only between methods (two defaults of a shared key) or only between tasks (a per-task
 // setting zipped with the task axis) is no axis: it belongs to the method's row or to the task's column.
-std::vector<std::string> SweptKeys(const Grid& grid) {
+std::map<std::string, std::set<std::string>> SweptKeysByMethod(const Grid& grid) {
   std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> values;
   for (const Cell& c : grid.cells)
     for (const auto& [key, value] : c.params.values())
       values[{c.method, c.task, key}].insert(NormalizeValue(value));
-  std::set<std::string> keys;
+  std::map<std::string, std::set<std::string>> keys;
   for (const auto& [method_task_key, seen] : values)
-    if (seen.size() > 1) keys.insert(std::get<2>(method_task_key));
-  return {keys.begin(), keys.end()};
+    if (seen.size() > 1) keys[std::get<0>(method_task_key)].insert(std::get<2>(method_task_key));
+  return keys;
 }
 
 bool IsNumber(const std::string& text) {
@@ -32,27 +32,46 @@ bool IsNumber(const std::string& text) {
   return !text.empty() && end == text.c_str() + text.size();
 }
 
+// The keys that make a method's rows: those it sweeps and those the paper's rows name, less the column key. A
+// key that one method sweeps does not split another method's row.
+struct RowKeys {
+  std::map<std::string, std::vector<std::string>> by_method;
+  std::vector<std::string> paper_only;  // for a method only the paper has
+  const std::vector<std::string>& For(const std::string& method) const {
+    auto it = by_method.find(method);
+    return it == by_method.end() ? paper_only : it->second;
+  }
+};
+
 // Which key makes the columns, and which keys (with the method) make the rows.
-void ChooseAxes(const Grid& grid, const std::vector<PaperNumber>& paper, std::string* column_key,
-                std::vector<std::string>* row_keys) {
-  std::vector<std::string> swept = SweptKeys(grid);
+void ChooseAxes(const Grid& grid, const std::vector<PaperNumber>& paper, std::string* column_key, RowKeys* rows) {
+  std::map<std::string, std::set<std::string>> swept_by_method = SweptKeysByMethod(grid);
+  std::set<std::string> swept_set;
+  for (const auto& [method, keys] : swept_by_method) swept_set.insert(keys.begin(), keys.end());
+  std::vector<std::string> swept(swept_set.begin(), swept_set.end());
   std::set<std::string> paper_keys, tasks, paper_tasks;
   for (const PaperNumber& p : paper) {
     for (const auto& [k, v] : p.setting) paper_keys.insert(k);
     paper_tasks.insert(p.task);
   }
   for (const Cell& c : grid.cells) tasks.insert(c.task);
-  std::vector<std::string> axes = swept;
-  for (const std::string& k : paper_keys)
-    if (std::find(axes.begin(), axes.end(), k) == axes.end()) axes.push_back(k);
   *column_key = "task";
   bool one_task = tasks.size() == 1 && (paper_tasks.empty() || paper_tasks == tasks);
   if (one_task && !swept.empty()) {
     auto in_paper = std::find_if(swept.begin(), swept.end(), [&](const std::string& k) { return paper_keys.count(k); });
     *column_key = in_paper != swept.end() ? *in_paper : swept.front();
   }
-  for (const std::string& k : axes)
-    if (k != *column_key) row_keys->push_back(k);
+  auto row_keys = [&](const std::set<std::string>& method_swept) {
+    std::vector<std::string> keys;
+    for (const std::string& k : method_swept)
+      if (k != *column_key) keys.push_back(k);
+    for (const std::string& k : paper_keys)
+      if (k != *column_key && !method_swept.count(k)) keys.push_back(k);
+    return keys;
+  };
+  rows->paper_only = row_keys({});
+  for (const Cell& c : grid.cells)
+    if (!rows->by_method.count(c.method)) rows->by_method[c.method] = row_keys(swept_by_method[c.method]);
 }
 
 Setting CellSetting(const Cell& cell, const std::vector<std::string>& keys) {
@@ -62,10 +81,16 @@ Setting CellSetting(const Cell& cell, const std::vector<std::string>& keys) {
   return s;
 }
 
-Setting PaperSetting(const PaperNumber& p, const std::vector<std::string>& keys) {
+// A key the paper's row does not name stands at the method's declared default: the paper ran the method as
+// declared, our sweep adds the other values (tableC2's place pre-pose).
+Setting PaperSetting(const PaperNumber& p, const std::vector<std::string>& keys, const Grid& grid) {
   Setting s;
-  for (const std::string& k : keys)
+  auto defaults = grid.method_defaults.find(p.method);
+  for (const std::string& k : keys) {
     if (p.setting.count(k)) s[k] = NormalizeText(p.setting.at(k));
+    else if (defaults != grid.method_defaults.end() && defaults->second.Has(k))
+      s[k] = NormalizeValue(defaults->second.Get(k));
+  }
   return s;
 }
 
@@ -146,7 +171,7 @@ void NoteStaleCells(const Grid& grid, const std::vector<StoredCell>& stored, Res
   }
 }
 
-void PlacePaperNumbers(const std::vector<PaperNumber>& paper, const std::vector<std::string>& row_keys,
+void PlacePaperNumbers(const std::vector<PaperNumber>& paper, const RowKeys& row_keys, const Grid& grid,
                        ResultTable* t, std::vector<std::vector<std::optional<PaperNumber>>>* placed) {
   for (const PaperNumber& p : paper) {
     std::string column = t->column_key == "task" ? p.task : "";
@@ -158,7 +183,7 @@ void PlacePaperNumbers(const std::vector<PaperNumber>& paper, const std::vector<
       }
       column = NormalizeText(p.setting.at(t->column_key));
     }
-    size_t r = RowIndex(&t->rows, p.method, PaperSetting(p, row_keys), p.label);
+    size_t r = RowIndex(&t->rows, p.method, PaperSetting(p, row_keys.For(p.method), grid), p.label);
     size_t c = ColumnIndex(&t->columns, column);
     placed->resize(std::max(placed->size(), r + 1));
     (*placed)[r].resize(std::max((*placed)[r].size(), c + 1));
@@ -205,17 +230,20 @@ ResultTable BuildTable(const Grid& grid, const std::vector<StoredCell>& stored, 
   t.grid_name = grid.name;
   t.description = grid.description;
   if (!grid.cells.empty()) t.budget = grid.cells.front().budget;
+  for (const Cell& c : grid.cells)
+    t.budget_differs |= c.budget.train_episodes != t.budget.train_episodes ||
+                        c.budget.eval_every != t.budget.eval_every || c.budget.eval_episodes != t.budget.eval_episodes;
   std::vector<PaperNumber> numbers;
   for (const PaperTable& table : paper) {
     t.paper_titles.push_back(table.title);
     numbers.insert(numbers.end(), table.numbers.begin(), table.numbers.end());
   }
-  std::vector<std::string> row_keys;
+  RowKeys row_keys;
   ChooseAxes(grid, numbers, &t.column_key, &row_keys);
 
   // Paper rows and columns first (the paper's order), then what only the grid has.
   std::vector<std::vector<std::optional<PaperNumber>>> placed;
-  PlacePaperNumbers(numbers, row_keys, &t, &placed);
+  PlacePaperNumbers(numbers, row_keys, grid, &t, &placed);
   std::map<std::string, const StoredCell*> by_id;
   for (const StoredCell& s : stored) by_id[s.id] = &s;
   std::map<std::pair<size_t, std::string>, Collected> collected;
@@ -226,7 +254,7 @@ ResultTable BuildTable(const Grid& grid, const std::vector<StoredCell>& stored, 
       without_column_key[cell.method]++;
       continue;
     }
-    size_t r = RowIndex(&t.rows, cell.method, CellSetting(cell, row_keys), "");
+    size_t r = RowIndex(&t.rows, cell.method, CellSetting(cell, row_keys.For(cell.method)), "");
     ColumnIndex(&t.columns, *column);
     auto it = by_id.find(cell.id);
     AddCell(cell, it == by_id.end() ? nullptr : it->second, &collected[{r, *column}]);

@@ -46,6 +46,7 @@ struct ResultTable {
   std::string grid_name;
   std::string description;
   methods::Budget budget;                       // of the grid's cells (after --budget)
+  bool budget_differs = false;                  // the cells' training or evaluation schedules differ (per method)
   std::string column_key;                       // "task", or the parameter key whose values are the columns
   std::vector<std::string> columns;
   std::vector<TableRow> rows;

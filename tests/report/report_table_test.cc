@@ -141,6 +141,46 @@ TEST(BuildTable, ASettingThatChangesOnlyWithTheTaskSplitsNoRow) {
   EXPECT_EQ(BuildTable(grid, stored, {}).rows.size(), 3u);
 }
 
+// tableC2 sweeps psl's place pre-pose on one task. The sweep splits psl's rows only (saycan declares the key
+// too), and the paper's PSL row, which names no pre-pose, stands beside the cells at the declared default.
+TEST(BuildTable, ASweepOfOneMethodSplitsOnlyItsRowsAndThePaperRowStandsAtTheDefault) {
+  Grid grid;
+  grid.name = "c2";
+  grid.budget_name = "quick";
+  auto add = [&](const std::string& method, const std::string& task, const std::string& place) {
+    Cell c = MakeCell(method, task, 0, 0);
+    c.params = ParamSet({{"seq.place", place}});
+    c.id = fmt::format("{}-{}-{}", method, task, place);
+    grid.cells.push_back(c);
+  };
+  for (const char* task : {"MW-BinPick", "MW-Assembly"}) {
+    add("psl", task, "fixed");
+    add("saycan", task, "fixed");
+  }
+  add("psl", "MW-Assembly", "held");
+  grid.method_defaults["psl"] = ParamSet({{"seq.place", std::string("fixed")}});
+  grid.method_defaults["saycan"] = grid.method_defaults["psl"];
+  std::vector<StoredCell> stored;
+  for (const Cell& c : grid.cells) stored.push_back(Stored(c, {{100, c.id == "psl-MW-Assembly-held" ? 1.0 : 0.3}}));
+  PaperTable paper;
+  paper.numbers = {Paper("PSL", "psl", "MW-Assembly", 1.0), Paper("SayCan", "saycan", "MW-Assembly", 0.5)};
+  ResultTable t = BuildTable(grid, stored, {paper});
+  EXPECT_EQ(t.column_key, "task");
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"MW-Assembly", "MW-BinPick"}));
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.rows[0].label, "PSL");
+  EXPECT_EQ(t.rows[1].label, "SayCan");
+  EXPECT_EQ(t.rows[2].label, "psl seq.place=held");
+  EXPECT_EQ(OursText(t.entries[0][0], false), "0.30 ± 0.00 (n=1)");  // the fixed pre-pose, beside the paper's 1.0
+  EXPECT_DOUBLE_EQ(t.entries[0][0].paper->mean, 1.0);
+  EXPECT_EQ(OursText(t.entries[0][1], false), "0.30 ± 0.00 (n=1)");
+  EXPECT_EQ(OursText(t.entries[1][1], false), "0.30 ± 0.00 (n=1)");  // saycan keeps one row
+  EXPECT_DOUBLE_EQ(t.entries[1][0].paper->mean, 0.5);
+  EXPECT_EQ(OursText(t.entries[2][0], false), "1.00 ± 0.00 (n=1)");
+  EXPECT_FALSE(t.entries[2][0].paper.has_value());
+  EXPECT_EQ(OursText(t.entries[2][1], false), "not run");
+}
+
 // Table 3's layout: one task, a swept parameter the paper also sweeps: its values become the columns.
 TEST(BuildTable, OneTaskSweepPutsTheParameterInTheColumns) {
   Grid grid;
@@ -238,6 +278,24 @@ TEST(RenderTable, MarkdownCsvAndLatexShowOursBesidePaper) {
   EXPECT_NE(csv.find("PSL,psl,,task,RS-Can,0.5000,0.0000,0.5000,0.0000,1,1,0,"), std::string::npos) << csv;
   std::string tex = RenderTable(t, TableFormat::kLatex, {});
   EXPECT_NE(tex.find("PSL & $0.50 \\pm 0.00$ (n=1) & $1.00 \\pm 0.10$ \\\\"), std::string::npos) << tex;
+}
+
+// table2 trains e2e on fewer episodes than psl: the legend then names no one schedule for all.
+TEST(RenderTable, TheLegendNamesOneScheduleOnlyWhenEveryCellRanIt) {
+  Grid grid;
+  grid.name = "g";
+  grid.budget_name = "quick";
+  grid.cells.push_back(MakeCell("psl", "RS-Can", 0, 0));
+  grid.cells.push_back(MakeCell("e2e", "RS-Can", 0, 0));
+  std::string one = RenderTable(BuildTable(grid, {}, {}), TableFormat::kMarkdown, {});
+  EXPECT_NE(one.find("budget `quick`: 100 training episodes, an evaluation of 10 episodes every 50"), std::string::npos)
+      << one;
+  grid.cells[1].budget.train_episodes = 50;
+  std::string mixed = RenderTable(BuildTable(grid, {}, {}), TableFormat::kMarkdown, {});
+  EXPECT_EQ(mixed.find("100 training episodes, an evaluation"), std::string::npos) << mixed;
+  EXPECT_NE(mixed.find("budget `quick`, whose training episodes and evaluations differ between methods"),
+            std::string::npos)
+      << mixed;
 }
 
 TEST(RenderTable, FailureReasonsArePooledOverSeedsAsSharesOfEvaluationEpisodes) {
