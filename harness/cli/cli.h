@@ -4,7 +4,11 @@
 // turns them into one clear line on stderr.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "harness/api/errors.h"
+#include "harness/report/table.h"
 
 namespace CLI {
 class App;
@@ -31,6 +35,12 @@ void AddTableCommand(CLI::App& app);     // table GRID          (table.cc)
 void AddPlotCommand(CLI::App& app);      // plot GRID           (plot.cc)
 void AddRenderCommand(CLI::App& app);    // render --task       (render.cc)
 void AddVideoCommand(CLI::App& app);     // video CELL          (video.cc)
+void AddRolloutsCommand(CLI::App& app);  // rollouts GRID       (rollouts.cc)
+
+// The table of `grid` from the store at `db` (none yet: no results) beside the paper's numbers: `paper_files`, or
+// the files of `paper_dir` whose '# grids:' line names the grid (table.cc; rollouts uses its rows too).
+ResultTable TableFromStore(const Grid& grid, const std::string& db, const std::vector<std::string>& paper_files,
+                           const std::string& paper_dir);
 }  // namespace cli
 
 }  // namespace harness

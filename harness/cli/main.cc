@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   harness::cli::AddPlotCommand(app);
   harness::cli::AddRenderCommand(app);
   harness::cli::AddVideoCommand(app);
+  harness::cli::AddRolloutsCommand(app);
   CLI::App* bench = app.add_subcommand("bench", "speed and accuracy benchmarks (each takes --json)");
   bench->require_subcommand(1);
   harness::cli::AddBenchEnvCommand(*bench);

@@ -29,12 +29,6 @@ struct TableArgs {
   std::string paper_dir = DefaultPaperDir();
 };
 
-std::vector<PaperTable> PaperFor(const TableArgs& args, const Grid& grid) {
-  if (args.paper.empty()) return PaperTablesForGrid(args.paper_dir, grid.name);
-  std::vector<PaperTable> tables;
-  for (const std::string& path : args.paper) tables.push_back(LoadPaperTable(path));
-  return tables;
-}
 
 void WriteOut(const std::string& path, const std::string& text) {
   std::filesystem::path p(path);
@@ -47,16 +41,7 @@ void WriteOut(const std::string& path, const std::string& text) {
 
 void RunTable(const TableArgs& args) {
   TableFormat format = ParseTableFormat(args.format);
-  Grid grid = LoadGrid(args.grid, args.budget);
-  std::vector<StoredCell> stored;
-  std::vector<std::string> ids;
-  for (const Cell& c : grid.cells) ids.push_back(c.id);
-  if (std::filesystem::exists(args.db))
-    stored = LoadStoredCells(args.db, grid.name, ids);
-  else
-    std::fprintf(stderr, "table: %s does not exist yet; showing the grid with no results\n", args.db.c_str());
-  ResultTable table = BuildTable(grid, stored, PaperFor(args, grid));
-  MarkPaperMethods(PaperMethods(args.paper_dir), &table.settings);
+  ResultTable table = TableFromStore(LoadGrid(args.grid, args.budget), args.db, args.paper, args.paper_dir);
   std::string text = RenderTable(table, format, TableOptions{args.show_max});
   if (args.out.empty())
     std::fputs(text.c_str(), stdout);
@@ -65,6 +50,23 @@ void RunTable(const TableArgs& args) {
 }
 
 }  // namespace
+
+ResultTable TableFromStore(const Grid& grid, const std::string& db, const std::vector<std::string>& paper_files,
+                           const std::string& paper_dir) {
+  std::vector<StoredCell> stored;
+  std::vector<std::string> ids;
+  for (const Cell& c : grid.cells) ids.push_back(c.id);
+  if (std::filesystem::exists(db))
+    stored = LoadStoredCells(db, grid.name, ids);
+  else
+    std::fprintf(stderr, "%s does not exist yet; showing the grid with no results\n", db.c_str());
+  std::vector<PaperTable> paper;
+  if (paper_files.empty()) paper = PaperTablesForGrid(paper_dir, grid.name);
+  for (const std::string& path : paper_files) paper.push_back(LoadPaperTable(path));
+  ResultTable table = BuildTable(grid, stored, paper);
+  MarkPaperMethods(PaperMethods(paper_dir), &table.settings);
+  return table;
+}
 
 void AddTableCommand(CLI::App& app) {
   auto args = std::make_shared<TableArgs>();

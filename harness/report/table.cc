@@ -146,6 +146,7 @@ void AddCell(const Cell& cell, const StoredCell* stored, Collected* out) {
     return;
   }
   out->entry.finished++;
+  out->entry.finished_ids.push_back(cell.id);
   out->entry.eval_episodes += stored->eval_episodes;
   for (const auto& [reason, count] : stored->failures) out->entry.failures[reason] += count;
   out->final_values.push_back(FinalSuccess(stored->curve));

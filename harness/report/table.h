@@ -34,6 +34,7 @@ struct TableEntry {
   std::optional<PaperNumber> paper;
   int64_t eval_episodes = 0;                // evaluation episodes of the finished cells, pooled over seeds
   std::map<std::string, double> failures;   // reason -> fail.<reason> count over the finished cells
+  std::vector<std::string> finished_ids;    // the finished cells, in grid order (seeds ascending)
 };
 
 struct TableRow {

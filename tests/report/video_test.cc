@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
 #include <vector>
@@ -117,6 +119,41 @@ TEST_F(Video, TheCommandWritesAnMp4WithOneFramePerRecordedFrame) {
   }
   EXPECT_EQ(frames, static_cast<int>(replay.film.frames.size()));
   EXPECT_EQ(replay.camera, "frontview");  // the default: the whole scene
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// `rollouts GRID`: a strip per (method, task) from the first finished seed, and a page that embeds them; a replay
+// that fails is named on the page and in the exit status, and the others are still written.
+TEST_F(Video, RolloutsWriteAStripPerMethodAndTaskAndAPageThatEmbedsThem) {
+  const fs::path out = *dir_ / "rollouts";
+  const std::string grid = (*dir_ / "video.yaml").string();
+  ASSERT_EQ(Harness({"rollouts", grid, "--db", Db(), "--out", out.string(), "--width", "64", "--height", "48",
+                     "--strip-frames", "3"}),
+            0)
+      << err_;
+  const std::string page = ReadText(out / "rollouts.md");
+  for (const std::string method : {"psl", "scripted"}) {
+    const fs::path png = out / (method + "__RS-Lift.png");
+    const cv::Mat strip = cv::imread(png.string());
+    ASSERT_FALSE(strip.empty()) << png;
+    EXPECT_EQ(strip.rows, 48) << png;
+    EXPECT_GE(strip.cols, 3 * 64) << png;
+    EXPECT_NE(page.find("![" + method + " on RS-Lift](" + method + "__RS-Lift.png)"), std::string::npos) << page;
+  }
+  EXPECT_NE(page.find("the same as the stored episode"), std::string::npos) << page;
+  EXPECT_EQ(page.find("the replay failed"), std::string::npos) << page;
+
+  const fs::path bad = *dir_ / "rollouts_bad";
+  EXPECT_EQ(Harness({"rollouts", grid, "--db", Db(), "--out", bad.string(), "--episode", "7"}), 1);
+  EXPECT_NE(err_.find("--episode 7: cell"), std::string::npos) << err_;
+  const std::string bad_page = ReadText(bad / "rollouts.md");
+  EXPECT_NE(bad_page.find("**psl** (cell "), std::string::npos) << bad_page;
+  EXPECT_NE(bad_page.find("the replay failed: --episode 7"), std::string::npos) << bad_page;
+  EXPECT_EQ(Harness({"rollouts", (*dir_ / "missing.yaml").string(), "--db", Db(), "--out", bad.string()}), 2);
 }
 
 TEST_F(Video, BadInputExitsTwoNamingWhatWasWrong) {
