@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -76,6 +77,15 @@ EpisodeReplay ReplayEvalEpisode(const std::string& db_path, const CellRow& row, 
   if (episode < 0 || episode >= ctx.budget.eval_episodes)
     throw UsageError(fmt::format("--episode {}: cell {} evaluates episodes 0 to {} (budget {})", episode,
                                  row.id.substr(0, 10), ctx.budget.eval_episodes - 1, ctx.budget.name));
+  // A done learner without its checkpoint would replay an untrained policy under the cell's name: cells loaded by
+  // `import` carry none, and `run --force` removes them.
+  const std::string checkpoint = CheckpointDirFor(db_path, row.id);
+  std::error_code ec;
+  if (method->learns && row.status == "done" &&
+      (!std::filesystem::is_directory(checkpoint, ec) || std::filesystem::is_empty(checkpoint, ec)))
+    throw UsageError(fmt::format("cell {} ({} {} seed {}) is done but has no checkpoint in {} to replay its final "
+                                 "policy from (cells loaded by `import` carry none)",
+                                 row.id.substr(0, 10), row.method, row.task, row.seed, checkpoint));
   EpisodeReplay replay;
   replay.cell = row;
   replay.episode = episode;
@@ -92,7 +102,7 @@ EpisodeReplay ReplayEvalEpisode(const std::string& db_path, const CellRow& row, 
     return std::make_unique<envs::RecordingEnv>(inner(), request, seed, film);
   };
   ctx.replay_eval_episode = episode;
-  ReplayRecorder recorder(CheckpointDirFor(db_path, row.id));
+  ReplayRecorder recorder(checkpoint);
   method->make()->Run(ctx, recorder);
   if (!recorder.last_eval || film->frames.empty())
     throw std::runtime_error(fmt::format("cell {}: method {} ran no evaluation episode {} to film",

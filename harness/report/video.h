@@ -29,7 +29,7 @@ struct EpisodeReplay {
 
 // Runs evaluation episode `episode` of the cell `row` from `db_path`'s store, filming `camera` ("" = the task's
 // frontview, else agentview, else its first camera) at width x height. Throws UsageError for an unknown camera or
-// episode index; nothing is written to the store or the checkpoint.
+// episode index, or a done learner without its checkpoint; nothing is written to the store or the checkpoint.
 EpisodeReplay ReplayEvalEpisode(const std::string& db_path, const CellRow& row, int64_t episode,
                                 const std::string& camera, int width, int height);
 

@@ -166,6 +166,13 @@ TEST_F(Video, BadInputExitsTwoNamingWhatWasWrong) {
   EXPECT_EQ(Harness({"video", id, "--db", Db(), "--camera", "nowhere", "--out", mp4}), 2);
   EXPECT_NE(err_.find("--camera nowhere: task RS-Lift has no such camera (it has: "), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(mp4));
+  // A copy of the store without the checkpoints (what `import` gives): the done learner has no policy to replay.
+  const fs::path copy = *dir_ / "no_checkpoints" / "copy.db";
+  fs::create_directories(copy.parent_path());
+  fs::copy_file(Db(), copy, fs::copy_options::overwrite_existing);
+  EXPECT_EQ(Harness({"video", id, "--db", copy.string(), "--out", mp4}), 2);
+  EXPECT_NE(err_.find("is done but has no checkpoint in"), std::string::npos) << err_;
+  EXPECT_EQ(Harness({"video", Cell("scripted").id, "--db", copy.string(), "--out", mp4}), 0) << err_;  // a planner needs none
 }
 
 }  // namespace
