@@ -12,9 +12,15 @@ description: "Fig. C.2: single-stage tasks (RS-Lift, RS-Door, MW-Disassemble), l
 budget: quick
 grid:
   method: [psl, e2e, raps]
-  task: [RS-Lift, RS-Door, MW-Disassemble]
   seed: budget
+# psl on Meta-World runs tableC2's setting: the stage object's position observed, action repeat 2 (200 env steps,
+# 100 decisions) and a 50-step stage timeout (25 decisions, PSL's H_l); robosuite keeps table1's.
+zip:
+  task: [RS-Lift, RS-Door, MW-Disassemble]
+  psl.obs: [state_local, state_local, state_local+object]
+  psl.action_repeat: [1, 1, 2]
+  seq.stage_timeout: [25, 25, 50]
 methods:
-  psl: {psl.obs: state_local, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
+  psl: {seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
 fixed:
   rl.stddev_schedule: "linear(1.0,0.1,50%)"
