@@ -83,15 +83,19 @@ peer-deps:
 
 # Paper reproductions (owner: results). Each runs its grid at $(BUDGET) (quick by default; BUDGET=smoke for a
 # minute-long check, BUDGET=paper needs GPUs or a cluster), then writes the table results/<grid>.md (ours beside
-# the paper, with the max-over-evaluations column) and the figures results/figures/<grid>/*.{png,pdf}. The table
-# and figures are written even when some cells failed; the exit status is then the run's.
+# the paper, with the max-over-evaluations column), the figures results/figures/<grid>/*.{png,pdf} and a page of
+# first frames per method and task, results/figures/<grid>/rollouts/rollouts.md. The table and figures are written
+# even when some cells failed; the exit status is then the run's.
 .PHONY: reproduce-table1 reproduce-table3 reproduce-camera reproduce-timeout plots
 define reproduce_grid
 	@rc=0; $(BIN) run experiments/$(1).yaml --budget $(BUDGET) --db $(DB) || rc=$$?; \
 	$(BIN) status experiments/$(1).yaml --budget $(BUDGET) --db $(DB) || true; \
 	$(BIN) table experiments/$(1).yaml --budget $(BUDGET) --db $(DB) --max --out results/$(1).md || rc=$$?; \
 	$(BIN) plot experiments/$(1).yaml --budget $(BUDGET) --db $(DB) --out results/figures/$(1) || rc=$$?; \
-	echo "reproduce $(1) (budget $(BUDGET)): table results/$(1).md, figures results/figures/$(1)/"; exit $$rc
+	$(BIN) rollouts experiments/$(1).yaml --budget $(BUDGET) --db $(DB) --out results/figures/$(1)/rollouts \
+	  --width 240 --height 180 > /dev/null || rc=$$?; \
+	echo "reproduce $(1) (budget $(BUDGET)): table results/$(1).md, figures results/figures/$(1)/, first frames" \
+	  "results/figures/$(1)/rollouts/rollouts.md"; exit $$rc
 endef
 
 reproduce-table1: deps build
