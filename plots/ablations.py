@@ -10,43 +10,54 @@ from figure_io import SUCCESS_LABEL, group_colors, key_label, plt, save
 from store import FINAL_LABEL, format_value, same_value
 
 
-def sweep_values(cells, key):
-    """The axis values: numbers in numeric order, other values in the grid's order (cells come in cell order)."""
-    values = {json_key(c.params[key]): c.params[key] for c in cells if key in c.params}
+def sweep_values(cells, axis):
+    """The axis values (tuples, one value per key of the axis): numbers in numeric order, other values in the
+    grid's order (cells come in cell order)."""
+    values = {}
+    for c in cells:
+        value = tuple(c.params[k] for k in axis)
+        values.setdefault(json_key(value), value)
     items = list(values.values())
-    if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in items):
-        return sorted(items)
+    if all(isinstance(v[0], (int, float)) and not isinstance(v[0], bool) for v in items):
+        return sorted(items, key=lambda v: v[0])
     return items
 
 
 def json_key(value):
-    return f"{type(value).__name__}:{value}"
+    return repr([(type(v).__name__, v) for v in value])
 
 
-def paper_point(paper, method, tasks, key, value):
-    """The paper's number for this method at key=value, when it prints one for the (single) task shown."""
+def at_value(cell, axis, value):
+    return all(same_value(cell.params[k], str(v)) for k, v in zip(axis, value))
+
+
+def paper_point(paper, method, tasks, axis, value):
+    """The paper's number for this method at the axis value, when it prints one for the (single) task shown and
+    names the axis's first key."""
     if len(tasks) != 1:
         return None
-    hits = [p for p in paper if p.method == method and p.task in tasks and key in p.setting
-            and same_value(value, p.setting[key])]
+    hits = [p for p in paper if p.method == method and p.task in tasks and axis[0] in p.setting
+            and all(same_value(v, p.setting[k]) for k, v in zip(axis, value) if k in p.setting)]
     return hits[0] if len(hits) == 1 else None
 
 
-def plot_sweep(cells, key, series_of, paper, out_dir, reps=20000, rng=None, experiment=""):
-    """cells with a final score; series_of(cell) -> series label (method + the other ablation keys)."""
+def plot_sweep(cells, axis, series_of, paper, out_dir, reps=20000, rng=None, experiment=""):
+    """cells with a final score; axis: the keys that move together (one key, or a zip group);
+    series_of(cell) -> series label (method + the other ablation keys)."""
     rng = np.random.default_rng(0) if rng is None else rng
-    cells = [c for c in cells if c.success and key in c.params]
-    values = sweep_values(cells, key)
+    cells = [c for c in cells if c.success and all(k in c.params for k in axis)]
+    values = sweep_values(cells, axis)
     series = sorted(set(series_of(c) for c in cells))
     colors = group_colors(series)
-    numeric = not isinstance(values[0], str)
+    numeric = not isinstance(values[0][0], str)
     width = 0.8 / len(series)
     fig, ax = plt.subplots(figsize=(max(5.5, 1.3 * len(values) + 2.5), 4))
     paper_drawn = False
     for i, label in enumerate(series):
         offset = (i - (len(series) - 1) / 2) * (0.08 if numeric else width)
+        labelled = False
         for j, value in enumerate(values):
-            mine = [c for c in cells if series_of(c) == label and same_value(c.params[key], str(value))]
+            mine = [c for c in cells if series_of(c) == label and at_value(c, axis, value)]
             if not mine:
                 continue
             by_task = {}
@@ -54,14 +65,16 @@ def plot_sweep(cells, key, series_of, paper, out_dir, reps=20000, rng=None, expe
                 by_task.setdefault(c.task, []).append(c.final_success())
             point, low, high = stats.stratified_bootstrap_ci(list(by_task.values()), stats.mean, reps=reps, rng=rng)
             x = j + offset
+            # The legend entry goes with the series' first drawn value (it may have none at the first).
+            legend = None if labelled else label
+            labelled = True
             if numeric:
                 ax.errorbar([x], [point], yerr=[[point - low], [high - point]], fmt="o", color=colors[label],
-                            capsize=4, label=label if j == 0 else None)
+                            capsize=4, label=legend)
             else:
-                ax.bar([x], [point], width=width * 0.9, color=colors[label], alpha=0.75,
-                       label=label if j == 0 else None)
+                ax.bar([x], [point], width=width * 0.9, color=colors[label], alpha=0.75, label=legend)
                 ax.errorbar([x], [point], yerr=[[point - low], [high - point]], fmt="none", ecolor="k", capsize=4)
-            ref = paper_point(paper, mine[0].method, set(by_task), key, value)
+            ref = paper_point(paper, mine[0].method, set(by_task), axis, value)
             if ref is not None:
                 ax.plot([x], [ref.mean], marker="D", mfc="none", mec="k", ms=8, ls="none",
                         label=None if paper_drawn else "paper (printed mean)")
@@ -69,21 +82,21 @@ def plot_sweep(cells, key, series_of, paper, out_dir, reps=20000, rng=None, expe
         if numeric:
             xs, ys = [], []
             for j, value in enumerate(values):
-                mine = [c.final_success() for c in cells
-                        if series_of(c) == label and same_value(c.params[key], str(value))]
+                mine = [c.final_success() for c in cells if series_of(c) == label and at_value(c, axis, value)]
                 if mine:
                     xs.append(j + offset)
                     ys.append(np.mean(mine))
             ax.plot(xs, ys, color=colors[label], lw=1.2, alpha=0.7)
     ax.set_xticks(range(len(values)))
-    ax.set_xticklabels([format_value(v) for v in values])
-    ax.set_xlabel(key_label(key))
+    ax.set_xticklabels([", ".join(format_value(x) for x in v) for v in values])
+    ax.set_xlabel(", ".join(key_label(k) for k in axis))
     ax.set_ylabel(f"{SUCCESS_LABEL} ({FINAL_LABEL})")
     ax.set_ylim(-0.03, 1.08)
     ax.grid(axis="y", alpha=0.3)
     tasks = sorted(set(c.task for c in cells))
-    ax.set_title(f"{experiment}: {key} on {', '.join(tasks)}\nmean over seeds, 95% bootstrap CI", fontsize=10)
+    ax.set_title(f"{experiment}: {', '.join(axis)} on {', '.join(tasks)}\nmean over seeds, 95% bootstrap CI",
+                 fontsize=10)
     fig.tight_layout()
     fig.legend(*ax.get_legend_handles_labels(), loc="upper center", bbox_to_anchor=(0.5, 0.0),
                ncol=min(3, len(series) + 1), frameon=False)
-    return save(fig, out_dir, "sweep_" + key.replace(".", "_"))
+    return save(fig, out_dir, "sweep_" + axis[0].replace(".", "_"))

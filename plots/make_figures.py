@@ -94,8 +94,8 @@ def main(argv):
     args = parse_args(argv)
     cells, finished = load_finished(args)
     paper = store.load_paper(args.paper)
-    keys = store.varying_keys(finished)
-    label_of = lambda c: store.group_label(c, keys)  # noqa: E731
+    by_method = store.varying_keys_by_method(finished)
+    label_of = lambda c: store.group_label(c, by_method.get(c.method, []))  # noqa: E731
     rng = np.random.default_rng(0)
     written = []
     title = f"{args.experiment}: success rate vs training episodes (mean over seeds, 95% bootstrap band)"
@@ -106,10 +106,16 @@ def main(argv):
     written += aggregates.plot_aggregates(strata, args.out, reps=args.reps, rng=rng, experiment=args.experiment)
     written += aggregates.plot_profiles(strata, args.out, reps=2000, rng=rng, experiment=args.experiment)
     written += aggregates.plot_improvement(strata, args.out, reps=2000, rng=rng, experiment=args.experiment) or []
-    for key in keys:
-        others = [k for k in keys if k != key]
-        series_of = lambda c, others=others: store.group_label(c, others)  # noqa: E731
-        written += ablations.plot_sweep(done, key, series_of, paper, args.out, rng=rng,
+    groups = store.varying_groups(finished)
+    for axis in store.sweep_axes(finished):
+        # Only the (method, task)s that sweep this axis: a method or task at one value would stand as a bar of
+        # its own beside the others' sweep.
+        swept = [c for c in done if axis[0] in groups.get((c.method, c.task), [])]
+        if not swept:
+            continue
+        series_of = lambda c, axis=axis: store.group_label(  # noqa: E731
+            c, [k for k in by_method.get(c.method, []) if k not in axis])
+        written += ablations.plot_sweep(swept, axis, series_of, paper, args.out, rng=rng,
                                          experiment=args.experiment)
     written += learner.plot_learner(finished, label_of, args.db, args.out, experiment=args.experiment)
     skipped = len(cells) - len(finished)

@@ -112,15 +112,52 @@ def stored_budgets(db_path, experiment):
     return sorted(r[0] for r in rows if r[0] is not None)
 
 
-def varying_keys(cells):
-    """The grid's ablation axes: keys that take more than one value within one (method, task), sorted. A key
+def varying_groups(cells):
+    """{(method, task): sorted keys that take more than one value there}, for the pairs that sweep any key. A key
     whose value differs only between methods (two defaults of a shared key) or only between tasks (a per-task
     setting zipped with the task axis) is no axis."""
     values = {}
     for c in cells:
         for k, v in c.params.items():
             values.setdefault((c.method, c.task, k), set()).add(json.dumps(v))
-    return sorted(set(k for (_, _, k), vs in values.items() if len(vs) > 1))
+    groups = {}
+    for (method, task, k), vs in values.items():
+        if len(vs) > 1:
+            groups.setdefault((method, task), set()).add(k)
+    return {pair: sorted(keys) for pair, keys in groups.items()}
+
+
+def varying_keys(cells):
+    """The grid's ablation axes: keys that take more than one value within one (method, task), sorted."""
+    return sorted(set(k for keys in varying_groups(cells).values() for k in keys))
+
+
+def varying_keys_by_method(cells):
+    """{method: the ablation keys that method sweeps on some task}: a key one method sweeps does not split another
+    method's series (tableC2 sweeps psl's place pre-pose, which saycan declares too)."""
+    out = {}
+    for (method, _), keys in varying_groups(cells).items():
+        out.setdefault(method, set()).update(keys)
+    return {m: sorted(keys) for m, keys in out.items()}
+
+
+def sweep_axes(cells):
+    """The sweeps to draw: groups of ablation keys whose values move together in every (method, task) that sweeps
+    them (a zip group such as seq.place with seq.place_dz is one axis, not two figures), first key sorted."""
+    keys = varying_keys(cells)
+    def together(a, b):
+        pairs = set((json.dumps(c.params.get(a)), json.dumps(c.params.get(b))) for c in cells
+                    if a in c.params and b in c.params)
+        return len(set(x for x, _ in pairs)) == len(pairs) == len(set(y for _, y in pairs))
+    axes = []
+    for k in keys:
+        for axis in axes:
+            if all(together(k, other) for other in axis):
+                axis.append(k)
+                break
+        else:
+            axes.append([k])
+    return [tuple(axis) for axis in axes]
 
 
 def group_label(cell, keys):

@@ -83,6 +83,18 @@ class FiguresTest(unittest.TestCase):
         swept = per_task + [cell("RS-Can", {"rl.stddev_schedule": "c"})]
         self.assertEqual(store.varying_keys(swept), ["rl.stddev_schedule"])
 
+    def test_a_sweep_of_one_method_splits_only_its_series_and_a_zip_is_one_axis(self):
+        # tableC2: psl sweeps the place pre-pose (two zipped keys) on Assembly; saycan declares the keys too.
+        def cell(method, task, place, dz):
+            return types.SimpleNamespace(method=method, task=task, params={"seq.place": place, "seq.place_dz": dz})
+        cells = [cell("psl", "MW-Assembly", "fixed", 0.0), cell("psl", "MW-Assembly", "held", -0.02),
+                 cell("psl", "MW-BinPick", "fixed", 0.0), cell("saycan", "MW-Assembly", "fixed", 0.0)]
+        self.assertEqual(store.varying_keys_by_method(cells), {"psl": ["seq.place", "seq.place_dz"]})
+        self.assertEqual(store.varying_groups(cells), {("psl", "MW-Assembly"): ["seq.place", "seq.place_dz"]})
+        self.assertEqual(store.sweep_axes(cells), [("seq.place", "seq.place_dz")])
+        crossed = [cell("psl", "T", p, d) for p in ("fixed", "held") for d in (0.0, -0.02)]
+        self.assertEqual(store.sweep_axes(crossed), [("seq.place",), ("seq.place_dz",)])
+
     def test_improvement_pairs_read_better_over_worse(self):
         import aggregates
         strata = {"e2e": {"RS-Can": [0.0, 0.1], "RS-Lift": [0.0]}, "psl": {"RS-Can": [1.0, 0.9]},
