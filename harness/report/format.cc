@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <map>
 #include <vector>
 
 #include "harness/api/errors.h"
@@ -83,6 +85,30 @@ std::string FailureSection(const ResultTable& t) {
   return out;
 }
 
+// Per row, the columns where our number lies within, above or below the paper's (VersusPaper).
+std::string VersusSection(const ResultTable& t) {
+  std::string out = "\n### Beside the paper\n\nWhere our mean lies against the paper's printed mean ± spread (the "
+                    "spread read as the std over its seeds); (k/N): k of N seeds finished so far.\n\n"
+                    "| method | within | above | below |\n|---|---|---|---|\n";
+  bool any = false;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    std::map<std::string, std::vector<std::string>> by;
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const TableEntry& e = t.entries[r][c];
+      const std::string v = VersusPaper(e);
+      if (v.empty()) continue;
+      std::string name = ColumnTitle(t, t.columns[c]);
+      if (e.finished < e.expected) name += fmt::format(" ({}/{})", e.finished, e.expected);
+      by[v].push_back(name);
+    }
+    if (by.empty()) continue;
+    any = true;
+    out += fmt::format("| {} | {} | {} | {} |\n", t.rows[r].label, fmt::join(by["within"], ", "),
+                       fmt::join(by["above"], ", "), fmt::join(by["below"], ", "));
+  }
+  return any ? out : "";
+}
+
 std::string MarkdownCell(const std::string& text) {
   std::string out;
   for (char ch : text) out += ch == '|' || ch == '*' ? std::string("\\") + ch : std::string(1, ch);
@@ -126,7 +152,7 @@ std::string Markdown(const ResultTable& t, const TableOptions& o) {
   }
   out += "\n";
   for (const std::string& line : Legend(t, o, /*setting_lines=*/false)) out += "- " + line + "\n";
-  return out + SettingSection(t) + FailureSection(t);
+  return out + VersusSection(t) + SettingSection(t) + FailureSection(t);
 }
 
 std::string CsvField(const std::string& s) {
@@ -141,7 +167,8 @@ std::string Number(double v) { return fmt::format("{:.4f}", v); }
 std::string Csv(const ResultTable& t, const TableOptions& o) {
   std::string out =
       "row,method,setting,column_key,column,ours_final_mean,ours_final_std,ours_max_mean,ours_max_std,ours_n,"
-      "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget,eval_episodes,failures\n";
+      "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget,eval_episodes,failures,"
+      "vs_paper\n";
   for (size_t r = 0; r < t.rows.size(); ++r) {
     std::string setting;
     for (const auto& [k, v] : t.rows[r].setting) {
@@ -157,7 +184,8 @@ std::string Csv(const ResultTable& t, const TableOptions& o) {
           has ? Number(e.max_success.mean) : "", has ? Number(e.max_success.std) : "",
           std::to_string(e.finished), std::to_string(e.expected), std::to_string(e.failed), OursText(e, false),
           e.paper ? Number(e.paper->mean) : "", e.paper && e.paper->spread ? Number(*e.paper->spread) : "",
-          e.paper ? e.paper->spread_kind : "", t.budget.name, std::to_string(e.eval_episodes), FailureCounts(e)};
+          e.paper ? e.paper->spread_kind : "", t.budget.name, std::to_string(e.eval_episodes), FailureCounts(e),
+          VersusPaper(e)};
       for (std::string& field : f) field = CsvField(field);
       out += fmt::format("{}\n", fmt::join(f.begin(), f.end(), ","));
     }
@@ -282,6 +310,13 @@ std::string FailureCounts(const TableEntry& e) {
   std::string out;
   for (const auto& [reason, count] : e.failures) out += fmt::format("{}{}={:g}", out.empty() ? "" : ";", reason, count);
   return out;
+}
+
+std::string VersusPaper(const TableEntry& e) {
+  if (!e.paper || e.finished == 0) return "";
+  const double gap = e.final_success.mean - e.paper->mean;
+  if (std::abs(gap) <= e.paper->spread.value_or(0.0) + 0.005) return "within";
+  return gap > 0 ? "above" : "below";
 }
 
 std::string PaperText(const TableEntry& e) {

@@ -25,6 +25,10 @@ std::string PaperText(const TableEntry& entry);
 std::string FailureText(const TableEntry& entry);
 // The raw counts for CSV: "grasp_slipped=15;ik=5" (sorted by reason).
 std::string FailureCounts(const TableEntry& entry);
+// Our mean against the paper's: "within" when it lies within the printed ± (read as the std over the paper's
+// seeds; a printed number is rounded, so half a hundredth more), else "above" or "below"; "" when either side has
+// no number. The README's "within / above / below" statements come from this.
+std::string VersusPaper(const TableEntry& entry);
 
 std::string RenderTable(const ResultTable& table, TableFormat format, const TableOptions& options);
 

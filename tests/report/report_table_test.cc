@@ -274,10 +274,40 @@ TEST(RenderTable, MarkdownCsvAndLatexShowOursBesidePaper) {
   std::string csv = RenderTable(t, TableFormat::kCsv, {});
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "row,method,setting,column_key,column,ours_final_mean,ours_final_std,ours_max_mean,ours_max_std,ours_n,"
-            "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget,eval_episodes,failures");
+            "cells_expected,cells_failed,ours_text,paper_mean,paper_spread,paper_spread_kind,budget,eval_episodes,failures,"
+            "vs_paper");
   EXPECT_NE(csv.find("PSL,psl,,task,RS-Can,0.5000,0.0000,0.5000,0.0000,1,1,0,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",below\n"), std::string::npos) << csv;  // 0.50 against 1.00 ± 0.10
+  EXPECT_NE(md.find("### Beside the paper"), std::string::npos) << md;
+  EXPECT_NE(md.find("| PSL |  |  | RS-Can |"), std::string::npos) << md;
   std::string tex = RenderTable(t, TableFormat::kLatex, {});
   EXPECT_NE(tex.find("PSL & $0.50 \\pm 0.00$ (n=1) & $1.00 \\pm 0.10$ \\\\"), std::string::npos) << tex;
+}
+
+// "within" is the paper's printed ± around its mean, plus half a hundredth for its rounding.
+TEST(VersusPaper, WithinTheSpreadAboveOrBelow) {
+  TableEntry e;
+  e.expected = e.finished = 3;
+  EXPECT_EQ(VersusPaper(e), "");  // no paper number
+  PaperNumber p = Paper("PSL", "psl", "RS-Can", 0.85, {});
+  p.spread = 0.21;
+  e.paper = p;
+  e.final_success.mean = 0.64;
+  EXPECT_EQ(VersusPaper(e), "within");
+  e.final_success.mean = 0.60;
+  EXPECT_EQ(VersusPaper(e), "below");
+  e.final_success.mean = 1.0;
+  EXPECT_EQ(VersusPaper(e), "within");
+  e.paper->spread = 0.0;
+  e.paper->mean = 0.5;
+  EXPECT_EQ(VersusPaper(e), "above");
+  e.final_success.mean = 0.504;  // 0.50 as printed
+  EXPECT_EQ(VersusPaper(e), "within");
+  e.paper->spread.reset();       // no printed spread: only the rounding
+  e.final_success.mean = 0.49;
+  EXPECT_EQ(VersusPaper(e), "below");
+  e.finished = 0;
+  EXPECT_EQ(VersusPaper(e), "");  // nothing of ours yet
 }
 
 // table2 trains e2e on fewer episodes than psl: the legend then names no one schedule for all.
@@ -321,7 +351,7 @@ TEST(RenderTable, FailureReasonsArePooledOverSeedsAsSharesOfEvaluationEpisodes) 
   EXPECT_NE(md.find("| saycan | grasp_slipped 0.15, ik 0.05 (of 20) |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| psl | none |"), std::string::npos) << md;  // rows without failures stay out of it
   std::string csv = RenderTable(t, TableFormat::kCsv, {});
-  EXPECT_NE(csv.find(",20,grasp_slipped=3;ik=1\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",20,grasp_slipped=3;ik=1,\n"), std::string::npos) << csv;  // no paper number: no vs_paper
 }
 
 TEST(RenderTable, NoFailureSectionWhenNoMethodRecordsFailures) {
