@@ -113,13 +113,15 @@ reproduce-camera: deps build
 reproduce-timeout: deps build
 	$(call reproduce_grid,timeout_ablation)
 
-# Tables and figures again from what the store holds (no running), for every paper grid with results.
+# Tables, figures and first frames again from what the store holds (no running), for every paper grid with results.
 REPORT_GRIDS := table1 table2 noise_ablation camera_ablation timeout_ablation
 plots: build
 	@for g in $(REPORT_GRIDS); do \
 	  $(BIN) table experiments/$$g.yaml --budget $(BUDGET) --db $(DB) --max --out results/$$g.md && \
-	  $(BIN) plot experiments/$$g.yaml --budget $(BUDGET) --db $(DB) --out results/figures/$$g \
-	  || echo "plots: $$g skipped (no results at budget $(BUDGET) in $(DB))"; done
+	  $(BIN) plot experiments/$$g.yaml --budget $(BUDGET) --db $(DB) --out results/figures/$$g && \
+	  $(BIN) rollouts experiments/$$g.yaml --budget $(BUDGET) --db $(DB) --out results/figures/$$g/rollouts \
+	    --width 240 --height 180 > /dev/null \
+	  || echo "plots: $$g skipped or incomplete (no results at budget $(BUDGET) in $(DB), or a replay failed)"; done
 
 clean:
 	rm -rf $(BUILD_DIR)
