@@ -74,9 +74,11 @@ FileText MetricsFile(const std::vector<CellResults>& cells) {
   return out;
 }
 
-FileText ExperimentText(Store& store, const std::string& name) {
-  std::optional<DbRow> row = ReadExperimentRow(store, name);
-  if (!row) throw std::runtime_error(fmt::format("{}: the experiments table has no row '{}'", store.path(), name));
+// The store's row for the grid; a grid never run under its own name (all its cells ran in other grids) gets the
+// row `run` would have written, from the grid file, with no creation time.
+FileText ExperimentText(Store& store, const Grid& grid) {
+  std::optional<DbRow> row = ReadExperimentRow(store, grid.name);
+  if (!row) row = DbRow{grid.name, grid.description, grid.path, grid.budget_name, grid.yaml_text, std::monostate{}};
   std::vector<CsvField> fields;
   for (const DbValue& v : *row) fields.push_back(FormatValue(v));
   return {ExperimentFile().name, Header(ExperimentFile()) + CsvLine(fields), 1};
@@ -106,6 +108,13 @@ FileText ManifestText(const Grid& grid, size_t cells, const std::vector<FileText
   return {ManifestFile().name, text};
 }
 
+DbValue FirstRegistration(Store& store, const std::string& id) {
+  Stmt q(store.db(), "SELECT MIN(registered_at) FROM experiment_cells WHERE cell_id = ?1");
+  q.Bind(1, id);
+  if (!q.Step() || q.IsNull(0)) return std::monostate{};
+  return q.Double(0);
+}
+
 // Every file beside its final name first, then renamed, so that a failed export leaves the old files whole.
 void WriteFiles(const fs::path& dir, const std::vector<FileText>& files) {
   fs::create_directories(dir);
@@ -126,10 +135,13 @@ ExportSummary ExportGridResults(Store& store, const Grid& grid, const std::strin
   std::vector<CellResults> cells;
   for (const Cell& cell : grid.cells) {
     std::optional<CellResults> c = ReadCellResults(store, grid.name, cell.id);
-    if (!c || c->membership.empty()) {
+    if (!c) {
       summary.not_stored += 1;
       continue;
     }
+    // A cell another grid ran and registered is this grid's too (its id is one of the grid's: `table` and `plot`
+    // read it); it travels with the grid's position and its first registration's time.
+    if (c->membership.empty()) c->membership = {static_cast<int64_t>(cell.index), FirstRegistration(store, cell.id)};
     summary.running += c->status() == "running";
     cells.push_back(std::move(*c));
   }
@@ -137,7 +149,7 @@ ExportSummary ExportGridResults(Store& store, const Grid& grid, const std::strin
     throw UsageError(fmt::format("export: none of the {} cells of grid '{}' (budget {}) is stored in {} (run it first, "
                                  "or pass the --budget it ran at)",
                                  grid.cells.size(), grid.name, grid.budget_name, store.path()));
-  std::vector<FileText> files = {ExperimentText(store, grid.name)};
+  std::vector<FileText> files = {ExperimentText(store, grid)};
   for (FileText& f : CellFiles(cells)) files.push_back(std::move(f));
   files.push_back(ManifestText(grid, cells.size(), files));
   WriteFiles(dir, files);

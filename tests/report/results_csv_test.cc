@@ -170,8 +170,11 @@ class ResultsCsv : public testing::Test {
     return s;  // saycan seed 1 stays pending with no results
   }
 
+  // As `psl-harness table` reads a store: the grid's cells by id, wherever they were registered.
   std::string Table(const std::string& db, TableFormat format) {
-    return RenderTable(BuildTable(grid_, LoadStoredCells(db, "g"), {}), format, {.show_max = true});
+    std::vector<std::string> ids;
+    for (const Cell& c : grid_.cells) ids.push_back(c.id);
+    return RenderTable(BuildTable(grid_, LoadStoredCells(db, "g", ids), {}), format, {.show_max = true});
   }
 
   fs::path dir_;
@@ -197,6 +200,23 @@ TEST_F(ResultsCsv, RoundTripKeepsEveryRowTheReportsReadAndTheTable) {
   // Only g's cells and memberships travel: the cell of `other` alone and the membership in `other` stay behind.
   EXPECT_EQ(Rows(target, "cells", "method = 'random'").size(), 0u);
   EXPECT_EQ(Rows(target, "experiment_cells", "experiment = 'other'").size(), 0u);
+}
+
+// figC2 reads cells that learn_rs ran: a cell another grid registered is exported with this grid (at its position
+// here), so the folder's table is the store's.
+TEST_F(ResultsCsv, ACellAnotherGridRanTravelsWithThisGrid) {
+  Store source = Fresh("source.db");
+  RegisterGrid(source, other_);  // g itself was never run (no experiments row): its psl seed 0 cell is other's
+  RecordLearner(source, CellOf("psl", 0), 3);
+  SetStatus(source, CellOf("psl", 0), "done", "", 1);
+  const ExportSummary summary = ExportGridResults(source, grid_, (dir_ / "out").string());
+  EXPECT_EQ(summary.cells, 1);
+  EXPECT_EQ(summary.not_stored, 5);
+  Store target = Fresh("target.db");
+  ImportResults(target, ReadResultsFolder((dir_ / "out").string()));
+  EXPECT_EQ(Rows(target, "experiment_cells", "experiment = 'g'").size(), 1u);
+  EXPECT_EQ(Rows(target, "experiments", "name = 'g'").size(), 1u);
+  EXPECT_EQ(Table((dir_ / "target.db").string(), TableFormat::kCsv), Table((dir_ / "source.db").string(), TableFormat::kCsv));
 }
 
 TEST_F(ResultsCsv, TrainingEpisodesAreSummedPerEvaluationIntervalAndSurviveAReExport) {
