@@ -98,8 +98,15 @@ std::vector<Rollout> WriteRollouts(const ResultTable& t, const RolloutOptions& o
   std::vector<Rollout> rollouts;
   for (size_t c = 0; c < t.columns.size(); ++c)
     for (size_t r = 0; r < t.rows.size(); ++r) {
-      const TableEntry& e = t.entries[r][c];
-      if (!e.finished_ids.empty()) rollouts.push_back(Replay(t, t.rows[r].label, t.columns[c], e.finished_ids[0], o));
+      // The lowest seed whose replay works (a cell's checkpoint may be gone); else the first one's error.
+      std::optional<Rollout> chosen;
+      for (const std::string& id : t.entries[r][c].finished_ids) {
+        Rollout one = Replay(t, t.rows[r].label, t.columns[c], id, o);
+        const bool ok = one.error.empty();
+        if (!chosen || ok) chosen = std::move(one);
+        if (ok) break;
+      }
+      if (chosen) rollouts.push_back(*chosen);
     }
   const std::string page = (std::filesystem::path(o.out_dir) / "rollouts.md").string();
   std::ofstream out(page);

@@ -1,6 +1,7 @@
 // `psl-harness rollouts GRID`: a page of first frames per method and task for a grid (issue 18's "embed a GIF or
 // first frames per method"). For every row and column of the grid's table it replays one evaluation episode of the
-// first finished cell there (grid order: the lowest seed) and writes a PNG strip of frames, optionally the MP4,
+// first finished cell there whose replay works (the lowest seed; a cell's checkpoint may be gone) and writes a PNG
+// strip of frames, optionally the MP4,
 // and a Markdown page that embeds them, so a README can link one file per grid. Owner: results.
 #pragma once
 
