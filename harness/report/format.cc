@@ -13,9 +13,6 @@
 namespace harness {
 namespace {
 
-std::string ColumnTitle(const ResultTable& t, const std::string& column) {
-  return t.column_key == "task" ? column : fmt::format("{}={}", t.column_key, column);
-}
 
 std::string BudgetLine(const ResultTable& t) {
   const methods::Budget& b = t.budget;
@@ -273,6 +270,10 @@ std::string LatexTable(const ResultTable& t, const TableOptions& o) {
 }
 
 }  // namespace
+
+std::string ColumnTitle(const ResultTable& t, const std::string& column) {
+  return t.column_key == "task" ? column : fmt::format("{}={}", t.column_key, column);
+}
 
 TableFormat ParseTableFormat(const std::string& name) {
   if (name == "md") return TableFormat::kMarkdown;

@@ -30,6 +30,9 @@ std::string FailureCounts(const TableEntry& entry);
 // no number. The README's "within / above / below" statements come from this.
 std::string VersusPaper(const TableEntry& entry);
 
+// A column's title: the task, or "key=value" for an ablation column.
+std::string ColumnTitle(const ResultTable& table, const std::string& column);
+
 std::string RenderTable(const ResultTable& table, TableFormat format, const TableOptions& options);
 
 }  // namespace harness

@@ -8,16 +8,13 @@
 #include <optional>
 
 #include "harness/api/errors.h"
+#include "harness/report/format.h"
 #include "harness/report/video.h"
 #include "harness/store/cells.h"
 #include "harness/store/store.h"
 
 namespace harness {
 namespace {
-
-std::string ColumnTitle(const ResultTable& t, const std::string& column) {
-  return t.column_key == "task" ? column : fmt::format("{}={}", t.column_key, column);
-}
 
 std::string Summary(const EpisodeReplay& replay) {
   const EpisodeRecord& r = replay.outcome;

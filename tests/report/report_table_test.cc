@@ -30,6 +30,13 @@ Cell MakeCell(const std::string& method, const std::string& task, uint64_t seed,
   return c;
 }
 
+Grid NamedGrid(const std::string& name) {
+  Grid grid;
+  grid.name = name;
+  grid.budget_name = "quick";
+  return grid;
+}
+
 StoredCell Stored(const Cell& c, std::vector<StoredPoint> curve, const std::string& status = "done") {
   StoredCell s;
   s.id = c.id;
@@ -144,9 +151,7 @@ TEST(BuildTable, ASettingThatChangesOnlyWithTheTaskSplitsNoRow) {
 // tableC2 sweeps psl's place pre-pose on one task. The sweep splits psl's rows only (saycan declares the key
 // too), and the paper's PSL row, which names no pre-pose, stands beside the cells at the declared default.
 TEST(BuildTable, ASweepOfOneMethodSplitsOnlyItsRowsAndThePaperRowStandsAtTheDefault) {
-  Grid grid;
-  grid.name = "c2";
-  grid.budget_name = "quick";
+  Grid grid = NamedGrid("c2");
   auto add = [&](const std::string& method, const std::string& task, const std::string& place) {
     Cell c = MakeCell(method, task, 0, 0);
     c.params = ParamSet({{"seq.place", place}});
@@ -312,9 +317,7 @@ TEST(VersusPaper, WithinTheSpreadAboveOrBelow) {
 
 // table2 trains e2e on fewer episodes than psl: the legend then names no one schedule for all.
 TEST(RenderTable, TheLegendNamesOneScheduleOnlyWhenEveryCellRanIt) {
-  Grid grid;
-  grid.name = "g";
-  grid.budget_name = "quick";
+  Grid grid = NamedGrid("g");
   grid.cells.push_back(MakeCell("psl", "RS-Can", 0, 0));
   grid.cells.push_back(MakeCell("e2e", "RS-Can", 0, 0));
   std::string one = RenderTable(BuildTable(grid, {}, {}), TableFormat::kMarkdown, {});
