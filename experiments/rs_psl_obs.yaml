@@ -3,7 +3,8 @@
 # second (milk) in ~25%, while a grasped object was placed ~75% of the time. state_local shows the learner the stage
 # target as Seq estimated it when the stage began, not where the object is once the fingers touch it; the paper's wrist
 # camera sees the object. Does adding the object's position in the end-effector frame lift the grasps? The
-# state_local cells are table2.yaml's (same config, same ids).
+# state_local cells were table2.yaml's (same config, same ids) until table2 moved to state_local+object on this
+# grid's result; its +object cells are now table2's.
 name: rs_psl_obs
 description: "psl on RS-CerealMilk: psl.obs state_local vs state_local+object, table2's setting (2000 episodes)"
 budget: quick

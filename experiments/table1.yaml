@@ -12,19 +12,23 @@ grid:
   task: [RS-Bread, RS-Can, RS-Milk, RS-Cereal, RS-NutRound, RS-NutSquare]
   seed: budget
 # Learners run the CPU learner setting of experiments/learn_rs.yaml (methods/rl/README.md, "The CPU learner setting"):
-# psl with state_local observations, oracle target poses, teleport between stages and no motion planning (the official
+# psl with state_local+object observations, oracle target poses, teleport between stages and no motion planning (the official
 # code's training setup: methods/psl/README.md, "What the official code does"), and DrQ-v2's "easy" exploration
 # schedule (std 1.0 -> 0.1 over the first half of the cell's agent steps, `50%`; methods/rl/README.md "Learning
 # stability"). Measured with `psl-harness bench seq`: the full Seq pipeline (motion planning against the
 # point-cloud checker at every stage transition) adds ~0.3 CPU s per 4-stage episode, ~10 min per 2000-episode
 # cell (methods/seq/README.md, "Cost").
+# psl.obs state_local+object (since 2026-12-25; state_local before): the stage target's pose and the stage object's
+# position, both in the end-effector frame, the state analog of what the paper's wrist camera sees. With state_local
+# psl on RS-CerealMilk plateaued at 0.10 (its grasps met their condition in ~45% and ~25% of episodes); with +object
+# it reached 0.93 on seed 0 and >= 0.9 by episode 1200 on seeds 1-2 (experiments/rs_psl_obs.yaml, methods/psl/LEARN.md).
 # For the paper budget on a GPU, use the paper's settings instead: delete these overrides and the `fixed:`
 # schedule (medium: linear(1.0,0.1,500000)) and set psl.obs: wrist.
 # TAMP is stochastic (samplers, planner): the paper averages it over 50 evaluations (App. E.3).
 # raps: RL over the RAPS robosuite primitives with DrQ-v2 on state_global (raps.learner drqv2), not the paper's
 # DreamerV2 on the fixed camera; horizon 5 primitives for one-stage tasks, 15 for multi-stage (methods/raps/README.md).
 methods:
-  psl: {psl.obs: state_local, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
+  psl: {psl.obs: state_local+object, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
   tamp: {eval_episodes: 50}
   # The oracle needs more time than PSL's horizon (methods/scripted/README.md): at 4x it is the reference row.
   scripted: {scripted.horizon_scale: 4}
