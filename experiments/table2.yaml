@@ -10,7 +10,7 @@ description: "Table 2: multi-stage tasks (RS-CerealMilk, RS-CanBread, RS-NutAsse
 budget: quick
 # The quick preset's 4000 episodes would make this grid ~4.5 h on 2 idle cores (psl costs ~0.29 CPU-s per
 # 50-step episode, these tasks have 100); 2000 keeps `make reproduce-table2` near the 3 hours it is meant to
-# take. `--budget paper` (or any --budget) replaces this override with the preset's own numbers.
+# take. `--budget paper` (any --budget but quick) replaces this override with the preset's own numbers.
 fixed:
   rl.stddev_schedule: "linear(1.0,0.1,50%)"
   train_episodes: 2000

@@ -113,6 +113,7 @@ class GridBuilder {
   std::vector<const methods::MethodInfo*> methods_;  // methods the grid uses, first-mention order
   std::map<std::string, KeyKind> kinds_;             // key -> kind, for every key the grid names
   methods::Budget preset_;                           // the chosen preset
+  bool keep_grid_budget_keys_ = true;                // false when --budget names another preset than the grid's
   std::string budget_name_;
 };
 
@@ -295,15 +296,23 @@ void GridBuilder::ResolveBudget() {
     return fmt::format("unknown budget preset '{}'{}; presets in {}: {}", name, grid_yaml::DidYouMean(name, names),
                        budgets_.path, grid_yaml::JoinNames(names));
   };
+  std::optional<std::string> own;  // the preset the grid names
+  if (spec_.budget) {
+    own = grid_yaml::ScalarText(spec_.budget->value, file_, "budget", spec_.budget->key_node);
+    if (!budgets_.presets.count(*own) && !override_)
+      Fail(file_, LineOf(spec_.budget->value, spec_.budget->key_node), "budget", unknown(*own));
+  }
   if (override_) {
     if (!budgets_.presets.count(*override_)) throw UsageError("--budget: " + unknown(*override_));
     budget_name_ = *override_;
-  } else if (spec_.budget) {
-    budget_name_ = grid_yaml::ScalarText(spec_.budget->value, file_, "budget", spec_.budget->key_node);
-    if (!budgets_.presets.count(budget_name_)) Fail(file_, LineOf(spec_.budget->value, spec_.budget->key_node), "budget", unknown(budget_name_));
+  } else if (own) {
+    budget_name_ = *own;
   } else {
     Fail(file_, 1, "budget", "missing: name a preset (" + grid_yaml::JoinNames(names) + ") or pass --budget");
   }
+  // The grid's budget keys refine its own preset: `--budget` naming that same preset (as `make reproduce-*` does
+  // with BUDGET=quick) must run the grid as written; naming another preset replaces them.
+  keep_grid_budget_keys_ = own == budget_name_;
   preset_ = budgets_.presets.at(budget_name_);
 }
 
@@ -363,7 +372,7 @@ void GridBuilder::Resolve(const Combination& c, const methods::MethodInfo& info,
   auto apply = [&](const Entry& e, const YAML::Node& v) {
     if (const ParamSpec* p = FindParam(info, e.key)) {
       params->Set(e.key, grid_yaml::ConvertScalar(v, *p, file_, e.path, e.key_node));
-    } else if (const ParamSpec* b = FindBudgetKey(e.key); b && !override_) {
+    } else if (const ParamSpec* b = FindBudgetKey(e.key); b && keep_grid_budget_keys_) {
       SetBudgetValue(e.key, grid_yaml::ConvertScalar(v, *b, file_, e.path, e.key_node), budget);
     }
   };

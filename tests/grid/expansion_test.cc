@@ -251,6 +251,27 @@ methods: {psl: {eval_episodes: 50}}
   EXPECT_EQ(b.eval_episodes, 2);
 }
 
+// `make reproduce-table2` passes --budget quick to a quick grid whose per-method train_episodes cut its cost: the
+// grid must expand as written, to the same ids as without --budget.
+TEST(GridExpansion, BudgetOverrideNamingTheGridsOwnPresetKeepsItsBudgetKeys) {
+  const char* yaml = R"(
+name: own
+budget: quick
+fixed: {task: RS-Can, seed: 0, train_episodes: 2000}
+grid: {method: [psl, random]}
+methods: {psl: {train_episodes: 1000}}
+)";
+  const harness::Grid as_written = Load(yaml);
+  const harness::Grid named = Load(yaml, "quick");
+  ASSERT_EQ(named.cells.size(), 2u);
+  EXPECT_EQ(named.cells.at(0).budget.train_episodes, 1000);
+  EXPECT_EQ(named.cells.at(1).budget.train_episodes, 2000);
+  for (size_t i = 0; i < named.cells.size(); ++i) EXPECT_EQ(named.cells[i].id, as_written.cells[i].id);
+  const harness::Grid other = Load(yaml, "paper");
+  EXPECT_EQ(other.cells.at(0).budget.train_episodes, 10000);
+  EXPECT_NE(other.cells.at(0).id, as_written.cells.at(0).id);
+}
+
 TEST(GridExpansion, BudgetMayComeFromOverrideOnly) {
   harness::Grid g = Load("name: nobudget\nfixed: {method: random, task: RS-Can, seed: 0}\n", "quick");
   EXPECT_EQ(g.cells.at(0).budget.name, "quick");
