@@ -23,6 +23,8 @@ grid:
 # position, both in the end-effector frame, the state analog of what the paper's wrist camera sees. With state_local
 # psl on RS-CerealMilk plateaued at 0.10 (its grasps met their condition in ~45% and ~25% of episodes); with +object
 # it reached 0.93 on seed 0 and >= 0.9 by episode 1200 on seeds 1-2 (experiments/rs_psl_obs.yaml, methods/psl/LEARN.md).
+# Under pose noise, +object still gives the simulator's object position, at any distance; the paper's wrist camera
+# sees the object only while it is in view, so at large sigma our psl knows more than the paper's.
 # For the paper budget on a GPU, use the paper's settings instead: delete these overrides and the `fixed:`
 # schedule (medium: linear(1.0,0.1,500000)) and set psl.obs: wrist.
 methods:
