@@ -1,6 +1,6 @@
 # psl on RS-CerealMilk with state_local vs state_local+object (methods/psl/LEARN.md). At table2's setting, state_local
-# plateaued: over training episodes 1000-2000 of seed 0 the first grasp (cereal) succeeded in ~45% of episodes and the
-# second (milk) in ~25%, while a grasped object was placed ~75% of the time. state_local shows the learner the stage
+# ended at 0.10: after agent step 100K of seed 0 the cereal grasp met its condition in 35% of its stages and the milk
+# grasp in 11% (metric seq.stageK.condition; a stage also ends on its timeout). state_local shows the learner the stage
 # target as Seq estimated it when the stage began, not where the object is once the fingers touch it; the paper's wrist
 # camera sees the object. Does adding the object's position in the end-effector frame lift the grasps? The
 # state_local cells were table2.yaml's (same config, same ids) until table2 moved to state_local+object on this

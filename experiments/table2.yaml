@@ -25,10 +25,8 @@ grid:
 # stability"). Measured with `psl-harness bench seq`: the full Seq pipeline (motion planning against the
 # point-cloud checker at every stage transition) adds ~0.3 CPU s per 4-stage episode, ~10 min per 2000-episode
 # cell (methods/seq/README.md, "Cost").
-# psl.obs state_local+object (since 2026-12-25; state_local before): the stage target's pose and the stage object's
-# position, both in the end-effector frame, the state analog of what the paper's wrist camera sees. With state_local
-# psl on RS-CerealMilk plateaued at 0.10 (its grasps met their condition in ~45% and ~25% of episodes); with +object
-# it reached 0.93 on seed 0 and >= 0.9 by episode 1200 on seeds 1-2 (experiments/rs_psl_obs.yaml, methods/psl/LEARN.md).
+# psl.obs state_local+object (since 2026-12-25; state_local before): the stage object's position is observed, as the
+# paper's wrist camera sees it; why and what it changed: methods/psl/LEARN.md item 2 (experiments/rs_psl_obs.yaml).
 # For the paper budget on a GPU, use the paper's settings instead: delete these overrides and the `fixed:`
 # schedule (medium: linear(1.0,0.1,500000)) and set psl.obs: wrist.
 # TAMP is stochastic (samplers, planner): the paper averages it over 50 evaluations (App. E.3).

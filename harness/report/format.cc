@@ -13,7 +13,6 @@
 namespace harness {
 namespace {
 
-
 std::string BudgetLine(const ResultTable& t) {
   const methods::Budget& b = t.budget;
   // table2 gives e2e fewer episodes than psl: one schedule would misstate the others.
