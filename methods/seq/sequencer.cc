@@ -12,6 +12,18 @@
 namespace methods::seq {
 namespace {
 
+// Where a held object ends up relative to the hand after a move that turns the hand from `hand_now` to `hand_goal`:
+// the object keeps its pose in the hand (TeleportArm pins it there; a tracked carry holds it by friction). A robosuite
+// place turns the hand from the grasp's yaw back to the reset orientation, which swings a nut's ring, 5-6 cm from
+// the handle the fingers hold, around the hand (methods/seq/README.md, "Place targets"). Meta-World's hand never
+// turns; below a milliradian the vector is kept as it is, so those cells repeat bit for bit.
+Eigen::Vector3d HeldAfterTurn(const Eigen::Vector3d& object_from_hand_w, const Eigen::Quaterniond& hand_now,
+                              const Eigen::Quaterniond& hand_goal) {
+  const Eigen::Quaterniond turn = hand_goal.normalized() * hand_now.normalized().conjugate();
+  if (turn.angularDistance(Eigen::Quaterniond::Identity()) < 1e-3) return object_from_hand_w;
+  return turn * object_from_hand_w;
+}
+
 std::string Lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -235,7 +247,9 @@ void Sequencer::BeginStage(envs::StepResult* fold) {
     // The rule's xy offset is the scripted grasp's hand-to-object vector; take the actual one instead (from the
     // pose source, as the region's target), so the held object's origin comes over the target. Unseen: the rule.
     if (auto held = ObjectPosition(snap, context.held_object))
-      rule.offset_w.head<2>() = (fold->obs.ee_pos_w - *held).head<2>();
+      rule.offset_w.head<2>() = -HeldAfterTurn(*held - fold->obs.ee_pos_w, fold->obs.ee_quat_w,
+                                               ApplyRule(rule, noisy, yaw, reset_ee_quat_).quat_w)
+                                     .head<2>();
   }
   if (step.condition == Condition::kPlace) rule.offset_w.z() += config_.place_dz;
   target_ = ApplyRule(rule, noisy, yaw, reset_ee_quat_);

@@ -5,12 +5,22 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <string>
+
 #include "envs/core/ik.h"
 #include "envs/registry.h"
 #include "methods/seq/motion.h"
 #include "methods/seq/pose_source.h"
 
 namespace {
+
+// An OSC action of the Panda: translation, no rotation, gripper (+1 closes).
+Eigen::VectorXd Action7(double x, double y, double z, double grip) {
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(7);
+  a << x, y, z, 0, 0, 0, grip;
+  return a;
+}
 
 methods::seq::SeqConfig FastConfig() {
   methods::seq::SeqConfig c;
@@ -189,6 +199,53 @@ TEST(Sequencer, TrackedGraspLeavesTheCanWhereItStoodAndGraspable) {
     EXPECT_LT(st.object_moved_m, 0.005);
     for (int k = 0; k < 24 && seq.stage() == 0; ++k) seq.Step(k < 8 ? close : lift);
     EXPECT_TRUE(seq.stats()[0].condition_met);
+  }
+}
+
+// A nut is grasped by its handle, 5-6 cm from its ring, with the hand turned to the nut's yaw; the place move turns the
+// hand back to the reset orientation and the ring swings around it. The fixed place pre-pose (the official peg +
+// [-0.065, 0, 0.15]) fits one way round, so on some seeds it leaves the ring far off the peg (training's
+// seq.stage1.held_offset_m averaged 7-9 cm on RS-NutAssembly); seq.place held carries the hand-to-ring vector through
+// the turn, so the ring comes over the peg and letting go drops it on.
+TEST(Sequencer, AHeldPlaceCarriesTheNutsRingThroughTheHandsTurn) {
+  for (const char* task : {"RS-NutRound", "RS-NutSquare"}) {
+    for (const auto place : {methods::seq::PlaceTarget::kFixed, methods::seq::PlaceTarget::kHeld}) {
+      const bool held = place == methods::seq::PlaceTarget::kHeld;
+      SCOPED_TRACE(std::string(task) + (held ? " held" : " fixed"));
+      methods::seq::SeqConfig config = FastConfig();
+      config.motion_plan = false;  // the training setup
+      config.place = place;
+      const auto env = envs::MakeEnv(task);
+      methods::seq::Sequencer seq(env.get(), methods::seq::GroundPlanExact(env->task()), config);
+      double worst = 0;
+      int solved = 0, grasped = 0;
+      for (uint64_t seed = 0; seed < 6; ++seed) {
+        seq.Reset(seed);
+        // The pre-pose is 3 cm above the handle as the nut was at reset, 6 cm above where it lands (robosuite drops
+        // it): down to the handle with the fingers open, close, then lift until the grasp condition ends stage 0.
+        const int nut = seq.plan()[0].object;
+        int k = 0;
+        for (; k < 20 && seq.Step(Action7(0, 0, -1, -1)).obs.ee_pos_w.z() > methods::seq::BodyPosition(*env, nut).z() + 0.005;)
+          ++k;
+        for (int c = 0; c < 6; ++c) seq.Step(Action7(0, 0, 0, 1));
+        for (int up = 0; up < 15 && seq.stage() == 0; ++up) seq.Step(Action7(0, 0, 1, 1));
+        if (seq.stage() != 1 || !seq.stats()[0].condition_met) continue;
+        ++grasped;
+        EXPECT_TRUE(seq.stats()[1].reached) << seq.stats()[1].failure;
+        worst = std::max(worst, seq.Metrics().at("seq.stage1.held_offset_m"));
+        envs::StepResult r;
+        for (int k = 0; k < 25 && !r.success; ++k) r = seq.Step(Action7(0, 0, 0, -1));
+        solved += r.success;
+      }
+      EXPECT_GE(grasped, 5);
+      if (held) {
+        EXPECT_LT(worst, 0.015);
+        EXPECT_EQ(solved, grasped);
+      } else {
+        EXPECT_GT(worst, 0.05);
+        EXPECT_LT(solved, grasped);
+      }
+    }
   }
 }
 
