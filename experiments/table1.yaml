@@ -25,8 +25,12 @@ grid:
 # TAMP is stochastic (samplers, planner): the paper averages it over 50 evaluations (App. E.3).
 # raps: RL over the RAPS robosuite primitives with DrQ-v2 on state_global (raps.learner drqv2), not the paper's
 # DreamerV2 on the fixed camera; horizon 5 primitives for one-stage tasks, 15 for multi-stage (methods/raps/README.md).
+# seq.place held (since 2026-12-25; fixed, the official rule, before): a place pre-pose puts the held object, not the
+# hand, over the target. On the nut tasks the fixed rule left the ring 7-9 cm from its peg after a learned grasp and
+# RS-NutAssembly's places met their condition in 3-6% of stages; with held, 60% by episode 2000 (methods/seq/README.md,
+# "Place targets"; experiments/rs_psl_place.yaml). On the bins it moves the object by a learned grasp's offset, 1-2 cm.
 methods:
-  psl: {psl.obs: state_local+object, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
+  psl: {psl.obs: state_local+object, seq.place: held, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
   tamp: {eval_episodes: 50}
   # The oracle needs more time than PSL's horizon (methods/scripted/README.md): at 4x it is the reference row.
   scripted: {scripted.horizon_scale: 4}

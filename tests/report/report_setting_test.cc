@@ -80,6 +80,18 @@ TEST(Setting, TheFullSequencingModuleAndASweptValueListEachValueOnce) {
   EXPECT_EQ(s[0].seeds, "1 (0)");
 }
 
+// A place rule other than the official one is named with the execution (MW-Assembly's lowered held arm).
+TEST(Setting, APlaceRuleOtherThanTheOfficialOneIsNamed) {
+  const Grid grid = LoadTestGrid(
+      "name: g\nbudget: quick\ngrid:\n  method: [psl]\n  task: [MW-Assembly]\n  seed: [0]\n"
+      "zip:\n  seq.place: [fixed, held]\n  seq.place_dz: [0.0, -0.02]\n");
+  const std::vector<MethodSetting> s = DescribeSettings(Configs(grid));
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].execution,
+            "teleport (joints set) | teleport (joints set), place pre-pose from the held object, place pre-pose "
+            "height -0.02 m");
+}
+
 // raps's legend says its learner is DrQ-v2 over the flat primitive action, not the paper's DreamerV2, and adds RAPS's
 // exploration.
 TEST(Setting, RapsSaysItsLearnerIsNotThePapers) {
