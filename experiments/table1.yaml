@@ -28,7 +28,8 @@ grid:
 # seq.place held (since 2026-12-25; fixed, the official rule, before): a place pre-pose puts the held object, not the
 # hand, over the target. On the nut tasks the fixed rule left the ring 7-9 cm from its peg after a learned grasp and
 # RS-NutAssembly's places met their condition in 0-6% of stages over its last ~600 episodes; with held 13-64%, and
-# seeds 0-2 ended at 0.03, 0.20, 0.03 against 0.00 (methods/seq/README.md, "Place targets"; experiments/rs_psl_place.yaml). On the bins it moves the object by a learned grasp's offset, 1-2 cm.
+# seeds 0-2 ended at 0.03, 0.20, 0.03 against 0.00 (methods/seq/README.md, "Place targets";
+# experiments/rs_psl_place.yaml). On the bins it moves the object by a learned grasp's offset, 1-2 cm.
 methods:
   psl: {psl.obs: state_local+object, seq.place: held, seq.pose: oracle, seq.exec: teleport, seq.motion_plan: false}
   tamp: {eval_episodes: 50}
