@@ -68,6 +68,26 @@ TEST_P(RegisteredTask, NotSolvedAtResetOver50Seeds) {
   }
 }
 
+// How far each object falls once the simulation runs after a reset (robosuite's placement): the nuts start 6 cm
+// above the table and drop, the Lift cube 1 cm, the PickPlace objects sit at most 5 mm above where they rest. The first
+// stage target is read at reset, before any fall (methods/seq/README.md, "Place targets").
+TEST_P(RegisteredTask, ObjectsSettleByTheirKnownDropAfterReset) {
+  auto env = MakeEnv(GetParam());
+  const bool nut = GetParam().rfind("RS-Nut", 0) == 0;
+  const double drop = nut ? 0.06 : GetParam() == "RS-Lift" ? 0.01 : 0.0;
+  for (uint64_t seed = 0; seed < 3; ++seed) {
+    env->Reset(seed);
+    const State before = env->GetState();
+    for (int t = 0; t < 40; ++t) env->Step(Eigen::VectorXd::Zero(7));
+    const State after = env->GetState();
+    for (size_t i = 0; i < before.objects.size(); ++i) {
+      if (!env->task().objects[i].movable) continue;  // bins, pegs, the door
+      const double fell = before.objects[i].pos_w.z() - after.objects[i].pos_w.z();
+      EXPECT_NEAR(fell, drop, 0.006) << env->task().objects[i].name << " seed " << seed;
+    }
+  }
+}
+
 TEST_P(RegisteredTask, TaskInfoIsBound) {
   auto env = MakeEnv(GetParam());
   const TaskInfo& info = env->task();

@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "envs/core/ik.h"
@@ -224,9 +225,10 @@ TEST(Sequencer, AHeldPlaceCarriesTheNutsRingThroughTheHandsTurn) {
         // The pre-pose is 3 cm above the handle as the nut was at reset, 6 cm above where it lands (robosuite drops
         // it): down to the handle with the fingers open, close, then lift until the grasp condition ends stage 0.
         const int nut = seq.plan()[0].object;
-        int k = 0;
-        for (; k < 20 && seq.Step(Action7(0, 0, -1, -1)).obs.ee_pos_w.z() > methods::seq::BodyPosition(*env, nut).z() + 0.005;)
-          ++k;
+        for (int down = 0; down < 20; ++down) {
+          const double hand_z = seq.Step(Action7(0, 0, -1, -1)).obs.ee_pos_w.z();
+          if (hand_z < methods::seq::BodyPosition(*env, nut).z() + 0.005) break;
+        }
         for (int c = 0; c < 6; ++c) seq.Step(Action7(0, 0, 0, 1));
         for (int up = 0; up < 15 && seq.stage() == 0; ++up) seq.Step(Action7(0, 0, 1, 1));
         if (seq.stage() != 1 || !seq.stats()[0].condition_met) continue;
@@ -237,6 +239,9 @@ TEST(Sequencer, AHeldPlaceCarriesTheNutsRingThroughTheHandsTurn) {
         for (int k = 0; k < 25 && !r.success; ++k) r = seq.Step(Action7(0, 0, 0, -1));
         solved += r.success;
       }
+      // The measurement methods/seq/README.md quotes.
+      std::printf("%s %s: worst ring-to-peg %.2f cm, on the peg %d of %d grasped\n", task, held ? "held" : "fixed",
+                  100 * worst, solved, grasped);
       EXPECT_GE(grasped, 5);
       if (held) {
         EXPECT_LT(worst, 0.015);
